@@ -1,0 +1,38 @@
+# The two set-up commands of the README are `make serve` and `make test`; both build .venv/ first.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+# pytest's arguments, e.g. `make test PYTEST_ARGS="tests/motion -x"`
+PYTEST_ARGS ?=
+
+.PHONY: serve test venv venv-train system-deps clean
+
+# Serving dependencies only: the service never needs torch.
+$(BIN)/bodyformer: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --upgrade --quiet pip
+	$(BIN)/pip install --quiet -e .
+	touch $@
+
+venv: $(BIN)/bodyformer
+
+# Training, export, evaluation and tests: torch and the test tools on top.
+$(VENV)/.train-installed: $(BIN)/bodyformer
+	$(BIN)/pip install --quiet -e '.[train,test]'
+	touch $@
+
+venv-train: $(VENV)/.train-installed
+
+# espeak-ng makes the demo corpus and the speech fixtures.
+system-deps:
+	@command -v espeak-ng >/dev/null && [ -e /usr/include/espeak-ng/speak_lib.h ] || \
+	  { apt-get update -qq && apt-get install -y -qq espeak-ng libespeak-ng-dev >/dev/null; }
+
+serve: venv
+	$(BIN)/bodyformer serve
+
+test: venv-train system-deps
+	$(BIN)/pytest $(PYTEST_ARGS)
+
+clean:
+	rm -rf $(VENV) .pytest_cache
