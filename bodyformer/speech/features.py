@@ -1,0 +1,83 @@
+"""The 59-d speech feature of each 20 fps frame, with its speaking mode (paper sec. 3.1, app. A)."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from bodyformer.constants import AUDIO_RATE, FPS, N_MELS, SPEECH_DIM, WORD_DIM
+from bodyformer.speech.mel import frame_span, log_mel, num_frames
+from bodyformer.speech.modes import DEFAULT_PAUSE, speaking_modes, split_utterances, voice_activity_modes
+from bodyformer.speech.words import Word, validate_words
+
+
+class UtteranceEncoder(Protocol):
+    def encode_utterances(self, utterances: list[list[str]]) -> list[np.ndarray]: ...  # each [W_i, 384]
+
+
+class WordProjection(Protocol):
+    def transform(self, vectors: np.ndarray) -> np.ndarray: ...  # [N, 384] -> [N, WORD_DIM]
+
+
+@dataclass(frozen=True)
+class SpeechFeatures:
+    """Per-frame model inputs for one clip; T = num_frames(len(audio), rate, fps)."""
+
+    features: np.ndarray  # [T, 59] float32: 0:27 log-mel, 27:59 word vector (0 where silent)
+    mode: np.ndarray  # [T] int8: MODE_NS / MODE_SS / MODE_LS
+    mode_time: np.ndarray  # [T] float32: frames since the frame's mode segment began
+    fps: int
+    has_words: bool  # False: modes came from voice activity and the word columns are zero
+    words: tuple[Word, ...]
+
+
+class SpeechFeaturizer:
+    """Audio (+ word timings) -> SpeechFeatures. Holds the loaded text encoder and PCA.
+
+    Either may be None for a featurizer that only serves requests without words.
+    """
+
+    def __init__(self, text_encoder: UtteranceEncoder | None, pca: WordProjection | None,
+                 rate: int = AUDIO_RATE, fps: int = FPS, pause: float = DEFAULT_PAUSE):
+        self.text_encoder = text_encoder
+        self.pca = pca
+        self.rate = rate
+        self.fps = fps
+        self.pause = pause
+
+    def compute(self, audio: np.ndarray, words: list[Word] | None = None) -> SpeechFeatures:
+        """Features of mono float32 audio at `self.rate`.
+
+        `words=None` means no transcript: modes come from voice activity. An empty list means a
+        transcript with no words: every frame is not-speaking. Raises WordTimingError for
+        timings that do not fit the audio.
+        """
+        total = num_frames(len(audio), self.rate, self.fps)
+        features = np.zeros((total, SPEECH_DIM), dtype=np.float32)
+        features[:, :N_MELS] = log_mel(audio, self.rate, self.fps)
+        if words is None:
+            mode, mode_time = voice_activity_modes(audio, self.rate, total, self.fps, self.pause)
+            return SpeechFeatures(features, mode, mode_time, self.fps, False, ())
+        validate_words(words, len(audio) / self.rate)
+        if words:
+            features[:, N_MELS:] = self._word_columns(words, total)
+        mode, mode_time = speaking_modes(words, total, self.fps, self.pause)
+        return SpeechFeatures(features, mode, mode_time, self.fps, True, tuple(words))
+
+    def _word_columns(self, words: list[Word], total: int) -> np.ndarray:
+        """[T, WORD_DIM]: each frame whose centre lies in a word gets that word's PCA'd vector."""
+        if self.text_encoder is None or self.pca is None:
+            raise ValueError("word timings need a text encoder and a word PCA; this featurizer has none")
+        # each utterance is encoded alone, so its words are the context of each other; one batched
+        # call for all of them is twice as fast as one call each
+        utterances = [[words[i].word for i in utterance] for utterance in split_utterances(words, self.pause)]
+        vectors = np.concatenate(self.text_encoder.encode_utterances(utterances))  # [W, 384]
+        reduced = self.pca.transform(vectors)  # [W, WORD_DIM]
+        if reduced.shape != (len(words), WORD_DIM):
+            raise ValueError(f"the word PCA gives {reduced.shape[1]} numbers a word; the features need {WORD_DIM}")
+        columns = np.zeros((total, WORD_DIM), dtype=np.float32)
+        for word, vector in zip(words, reduced):
+            first, stop = frame_span(word.start, word.end, self.fps, total)
+            columns[first:stop] = vector
+        return columns
