@@ -1,0 +1,114 @@
+"""POST /v1/models/{model}/generate: speech in, gesture sequences out (JSON, BVH or a zip of BVHs).
+
+The body is multipart (`audio` file, optional `words` file or JSON text, and the parameters as
+form fields) or JSON with the audio in base64; the route reads it itself, since FastAPI cannot
+declare one route with both, and documents both in the OpenAPI schema.
+"""
+from __future__ import annotations
+
+import base64
+import binascii
+import io
+import json
+import zipfile
+
+from fastapi import APIRouter, Request, Response
+from starlette.datastructures import UploadFile
+
+from bodyformer.runtime.output import to_bvh
+from service.api.deps import ContextDep, DataPlaneDep, parse_params
+from service.api.schemas import ErrorBody, GenerateJSON, GenerateMultipart, GenerateOut, GenerateParams
+from service.dataplane import GenerateRequest, Motion, parse_words_field
+from service.errors import InvalidInput
+
+router = APIRouter(prefix="/v1/models", tags=["generate"])
+
+_ERRORS = {status: {"model": ErrorBody} for status in (400, 404, 413, 429, 503, 504)}
+_BODY_DOC = {"requestBody": {"required": True, "content": {
+    "multipart/form-data": {"schema": GenerateMultipart.model_json_schema()},
+    "application/json": {"schema": GenerateJSON.model_json_schema()},
+}}}
+_JSON_DECIMALS = 6  # quaternion components: float32 holds ~7 significant digits
+
+
+@router.post("/{model}/generate", response_model=GenerateOut, openapi_extra=_BODY_DOC,
+             responses={**_ERRORS, 200: {"content": {"application/json": {}, "text/plain": {}, "application/zip": {}},
+                                         "description": "JSON motion; with format=bvh a BVH file or a zip of them"}},
+             summary="Generate gesture sequences for speech audio")
+async def generate(model: str, request: Request, dataplane: DataPlaneDep, ctx: ContextDep) -> Response:
+    """`model` is a name, `name@version` (e.g. `demo@3`) or `default`."""
+    params, audio, words = await _read_body(request)
+    generate_request = GenerateRequest(
+        model=model, audio=audio, words=words, num_samples=params.num_samples, seed=params.seed,
+        temperature=params.temperature, encoding=params.encoding, sample_rate=params.sample_rate)
+    encode = _encode_bvh if params.format == "bvh" else _encode_json
+    content, media_type, filename = await dataplane.generate(generate_request, ctx, encode)
+    headers = {"Content-Disposition": f'attachment; filename="{filename}"'} if filename else None
+    return Response(content, media_type=media_type, headers=headers)
+
+
+async def _read_body(request: Request) -> tuple[GenerateParams, bytes, list | None]:
+    content_type = request.headers.get("content-type", "").split(";")[0].strip().lower()
+    if content_type == "multipart/form-data":
+        return await _read_multipart(request)
+    if content_type == "application/json":
+        return await _read_json(request)
+    raise InvalidInput(f"send multipart/form-data or application/json, not {content_type or 'no content type'!r}",
+                       "content-type")
+
+
+async def _read_multipart(request: Request) -> tuple[GenerateParams, bytes, list | None]:
+    form = await request.form()
+    audio = form.get("audio")
+    if not isinstance(audio, UploadFile):
+        raise InvalidInput("multipart field 'audio' must be a file", "audio")
+    words = form.get("words")
+    if isinstance(words, UploadFile):
+        words = parse_words_field(await words.read(), words.filename)
+    elif words:
+        words = parse_words_field(words)
+    fields = {k: v for k, v in form.items() if k not in ("audio", "words") and v != ""}
+    return parse_params(GenerateParams, fields), await audio.read(), words or None
+
+
+async def _read_json(request: Request) -> tuple[GenerateParams, bytes, list | None]:
+    try:
+        body = json.loads(await request.body())
+    except (json.JSONDecodeError, UnicodeDecodeError) as error:
+        raise InvalidInput(f"the body is not JSON: {error}", "body") from None
+    if not isinstance(body, dict):
+        raise InvalidInput("the JSON body must be an object with 'audio_base64'", "body")
+    params = parse_params(GenerateJSON, body)
+    try:
+        audio = base64.b64decode(params.audio_base64, validate=True)
+    except (binascii.Error, ValueError):
+        raise InvalidInput("audio_base64 is not valid base64", "audio_base64") from None
+    words = params.words
+    if words is not None:  # a structure goes through the same parser as a file's text
+        words = parse_words_field(words if isinstance(words, str) else json.dumps(words))
+    return GenerateParams(**params.model_dump(include=set(GenerateParams.model_fields))), audio, words or None
+
+
+# Encoders run on the inference thread (they get the finished Motion): (content, media type, file name).
+def _encode_json(motion: Motion) -> tuple[bytes, str, None]:
+    header = motion.header
+    quaternions = motion.quaternions.round(_JSON_DECIMALS)
+    body = {"model": header.model, "version": header.version, "fps": header.fps, "joints": header.joints,
+            "parents": header.parents, "has_words": header.has_words,
+            "samples": [{"seed": seed, "frames": quaternions[i].tolist()} for i, seed in enumerate(header.seeds)]}
+    return json.dumps(body, separators=(",", ":")).encode(), "application/json", None
+
+
+def _encode_bvh(motion: Motion) -> tuple[bytes, str, str]:
+    header = motion.header
+    stem = f"{header.model}-v{header.version}"
+    files = [(f"{stem}-seed{seed}.bvh", to_bvh(motion.skeleton, motion.rotations[i], header.fps))
+             for i, seed in enumerate(header.seeds)]
+    if len(files) == 1:
+        name, text = files[0]
+        return text.encode(), "text/plain; charset=utf-8", name
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED) as archive:
+        for name, text in files:
+            archive.writestr(name, text)
+    return buffer.getvalue(), "application/zip", f"{stem}-{len(files)}-samples.zip"

@@ -1,0 +1,109 @@
+"""Pydantic models of the REST API: every route's response model, and the generate parameters."""
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class ErrorBody(BaseModel):
+    error: str = Field(description="machine-readable kind, e.g. invalid_input, model_not_found")
+    detail: str
+    field: str | None = Field(None, description="the request field at fault, where there is one")
+
+
+class Limits(BaseModel):
+    max_audio_seconds: float
+    max_num_samples: int
+    max_request_bytes: int
+    request_timeout_seconds: float
+
+
+class VersionStatus(BaseModel):
+    version: int
+    state: Literal["LOADING", "READY", "UNAVAILABLE", "UNLOADED"]
+    reason: str
+
+
+class ModelOut(BaseModel):
+    model_config = ConfigDict(protected_namespaces=())
+
+    name: str
+    version: int = Field(description="the version a request without one gets; 0 when none is ready")
+    ready: bool
+    reason: str = Field(description="why the model is not ready; empty when it is")
+    is_default: bool
+    fps: float
+    audio_rate: int
+    joints: list[str]
+    parents: list[int] = Field(description="parent index of each joint; -1 for the root")
+    limits: Limits
+    versions: list[VersionStatus]
+    licence: str
+    training_data: str
+
+
+class ModelList(BaseModel):
+    models: list[ModelOut]
+
+
+class Live(BaseModel):
+    live: bool
+
+
+class Ready(BaseModel):
+    ready: bool
+    reason: str = ""
+
+
+class ModelReady(BaseModel):
+    name: str
+    ready: bool
+    reason: str = ""
+
+
+class GenerateParams(BaseModel):
+    """The generate parameters, from multipart form fields or the JSON body."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    num_samples: int = Field(1, description="how many different gesture sequences to sample")
+    seed: int | None = Field(None, description="sample i uses seed + i; absent: the server picks one")
+    temperature: float = Field(1.0, description="scale of the prior's noise")
+    format: Literal["json", "bvh"] = Field("json", description="bvh: one sample's BVH file, or a zip of them")
+    encoding: Literal["container", "pcm_s16le", "pcm_f32le"] = Field(
+        "container", description="container: WAV/FLAC/OGG/MP3; or raw little-endian mono PCM")
+    sample_rate: int | None = Field(None, description="raw PCM only")
+
+
+class GenerateJSON(GenerateParams):
+    """`application/json` body, for clients that cannot send multipart."""
+
+    audio_base64: str = Field(description="the audio file (or raw PCM), base64-encoded")
+    words: Any = Field(None, description='word timings: [{"word", "start", "end"}] in seconds, '
+                                         '{"words": [...]}, or the text of any supported format')
+
+
+class GenerateMultipart(GenerateParams):
+    """multipart/form-data body (documentation only: the route reads the form itself)."""
+
+    audio: bytes = Field(json_schema_extra={"format": "binary"})
+    words: bytes | str | None = Field(None, json_schema_extra={"format": "binary"},
+                                      description="word timings: a file (JSON, TSV, TextGrid) or JSON text")
+
+
+class Sample(BaseModel):
+    seed: int
+    frames: list[list[list[float]]] = Field(description="[frame][joint] -> quaternion [w, x, y, z]")
+
+
+class GenerateOut(BaseModel):
+    model_config = ConfigDict(protected_namespaces=())
+
+    model: str
+    version: int
+    fps: float
+    joints: list[str]
+    parents: list[int]
+    has_words: bool = Field(description="false when the request carried no word timings")
+    samples: list[Sample]

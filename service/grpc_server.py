@@ -1,0 +1,212 @@
+"""The gRPC transport: a thin servicer over the data plane, an interceptor for errors and logs,
+standard health and reflection. Started and stopped by the FastAPI app's lifespan.
+"""
+from __future__ import annotations
+
+import asyncio
+import contextvars
+import logging
+from dataclasses import asdict
+
+import grpc
+import numpy as np
+from grpc_health.v1 import health_pb2, health_pb2_grpc
+from grpc_health.v1.health import aio as health_aio
+from grpc_reflection.v1alpha import reflection
+
+from bodyformer.speech.words import Word
+from service import protos
+from service.dataplane import (DataPlane, GenerateRequest, ModelInfo, Motion, FrameChunk, MotionHeader,
+                               StreamEnd)
+from service.errors import ServiceError, as_service_error, grpc_code
+from service.logs import RequestContext, request_id
+from service.settings import Settings
+
+log = logging.getLogger(__name__)
+pb, pb_grpc = protos.load()
+SERVICE_NAME = pb.DESCRIPTOR.services_by_name["GestureService"].full_name
+_ENCODINGS = {pb.AUDIO_ENCODING_UNSPECIFIED: "container", pb.AUDIO_ENCODING_PCM_S16LE: "pcm_s16le",
+              pb.AUDIO_ENCODING_PCM_F32LE: "pcm_f32le"}
+# The interceptor makes each call's RequestContext; the servicer reads it from here.
+_current: contextvars.ContextVar[RequestContext] = contextvars.ContextVar("request_context")
+
+
+# --- edges: proto <-> data plane types ---------------------------------------------------
+def to_request(message, context: grpc.aio.ServicerContext) -> GenerateRequest:
+    encoding = _ENCODINGS.get(message.encoding, f"enum value {message.encoding}")
+    return GenerateRequest(
+        model=message.model or "default", audio=message.audio,
+        words=[Word(w.word, w.start, w.end) for w in message.words] or None,
+        num_samples=message.num_samples or 1,
+        seed=message.seed if message.HasField("seed") else None,
+        temperature=message.temperature if message.HasField("temperature") else 1.0,
+        encoding=encoding, sample_rate=message.sample_rate or None,
+        chunk_frames=message.chunk_frames or None, timeout=context.time_remaining())
+
+
+def model_message(info: ModelInfo):
+    values = asdict(info)
+    values["limits"] = pb.Limits(**values["limits"])
+    values["versions"] = [pb.VersionStatus(**v) for v in values["versions"]]
+    return pb.ModelInfo(**values)
+
+
+def frames(quaternions: np.ndarray, start_frame: int, fps: float) -> list:
+    """[t, J, 4] quaternions of one sample -> Frame messages with their time codes."""
+    return [pb.Frame(index=start_frame + i, time=(start_frame + i) / fps,
+                     rotations=[pb.Quaternion(w=q[0], x=q[1], y=q[2], z=q[3]) for q in frame])
+            for i, frame in enumerate(quaternions.tolist())]
+
+
+def _header_fields(header: MotionHeader) -> dict:
+    return dict(model=header.model, version=header.version, fps=header.fps, joints=header.joints,
+                parents=header.parents, has_words=header.has_words)
+
+
+def generate_response(motion: Motion):
+    header = motion.header
+    return pb.GenerateResponse(**_header_fields(header), samples=[
+        pb.Sample(seed=seed, frames=frames(motion.quaternions[i], 0, header.fps))
+        for i, seed in enumerate(header.seeds)])
+
+
+class GestureServicer(pb_grpc.GestureServiceServicer):
+    def __init__(self, dataplane: DataPlane) -> None:
+        self.dataplane = dataplane
+
+    async def ListModels(self, request, context):
+        return pb.ListModelsResponse(models=[model_message(m) for m in self.dataplane.list_models()])
+
+    async def GetModel(self, request, context):
+        return model_message(self.dataplane.model_info(request.model or "default"))
+
+    async def Generate(self, request, context):
+        return await self.dataplane.generate(to_request(request, context), _current.get(), generate_response)
+
+    async def GenerateStream(self, request, context):
+        fps = 0.0
+        async for event in self.dataplane.generate_stream(to_request(request, context), _current.get()):
+            if isinstance(event, MotionHeader):
+                fps = event.fps
+                yield pb.GenerateStreamResponse(header=pb.StreamHeader(
+                    **_header_fields(event), seeds=event.seeds, total_frames=event.total_frames,
+                    audio_seconds=event.audio_seconds))
+            elif isinstance(event, FrameChunk):
+                for sample, quaternions in enumerate(event.quaternions):
+                    yield pb.GenerateStreamResponse(chunk=pb.MotionChunk(
+                        sample=sample, frames=frames(quaternions, event.start_frame, fps)))
+            elif isinstance(event, StreamEnd):
+                yield pb.GenerateStreamResponse(status=pb.StreamStatus(
+                    code=grpc.StatusCode.OK.value[0], message="OK", frames=event.frames,
+                    compute_seconds=event.compute_seconds))
+
+
+class ServiceInterceptor(grpc.aio.ServerInterceptor):
+    """Per call of GestureService: the request id (x-request-id metadata, echoed back), one log
+    line, and every error turned into its gRPC code by the table in service/errors.py."""
+
+    async def intercept_service(self, continuation, details):
+        handler = await continuation(details)
+        if handler is None or not details.method.startswith(f"/{SERVICE_NAME}/"):
+            return handler
+        method = details.method
+        if handler.unary_unary is not None:
+            inner = handler.unary_unary
+
+            async def unary(request, context):
+                ctx = await _begin(method, context)
+                try:
+                    response = await inner(request, context)
+                except BaseException as error:
+                    await _fail(ctx, context, error)
+                ctx.emit("ok", grpc.StatusCode.OK.name)
+                return response
+
+            return grpc.unary_unary_rpc_method_handler(unary, handler.request_deserializer,
+                                                       handler.response_serializer)
+        inner_stream = handler.unary_stream
+
+        async def stream(request, context):
+            ctx = await _begin(method, context)
+            try:
+                async for response in inner_stream(request, context):
+                    yield response
+            except BaseException as error:
+                await _fail(ctx, context, error)
+            ctx.emit("ok", grpc.StatusCode.OK.name)
+
+        return grpc.unary_stream_rpc_method_handler(stream, handler.request_deserializer,
+                                                    handler.response_serializer)
+
+
+async def _begin(method: str, context: grpc.aio.ServicerContext) -> RequestContext:
+    client_id = dict(context.invocation_metadata() or ()).get("x-request-id")
+    ctx = RequestContext(request_id=request_id(client_id), transport="grpc", method=method)
+    _current.set(ctx)
+    await context.send_initial_metadata((("x-request-id", ctx.request_id),))
+    return ctx
+
+
+async def _fail(ctx: RequestContext, context: grpc.aio.ServicerContext, error: BaseException) -> None:
+    if isinstance(error, asyncio.CancelledError):  # the client went away or its deadline passed
+        ctx.emit("cancelled", grpc.StatusCode.CANCELLED.name)
+        raise error
+    if not isinstance(error, Exception):
+        raise error
+    if not isinstance(error, ServiceError):
+        log.error("internal error in %s (request %s)", ctx.method, ctx.request_id, exc_info=error)
+    service_error = as_service_error(error)
+    code = grpc_code(service_error)
+    ctx.emit("error", code.name, service_error.code)
+    trailing = tuple((f"bodyformer-{k}", v) for k, v in service_error.body().items())
+    await context.abort(code, service_error.detail, trailing_metadata=trailing)
+
+
+class GrpcServer:
+    """grpc.aio server with GestureService, Health and reflection; health follows readiness."""
+
+    def __init__(self, dataplane: DataPlane, settings: Settings) -> None:
+        self.dataplane = dataplane
+        self.settings = settings
+        limit = settings.max_request_bytes + 256 * 1024  # the audio plus room for words and parameters
+        self.server = grpc.aio.server(interceptors=[ServiceInterceptor()], options=[
+            ("grpc.max_receive_message_length", limit),
+            ("grpc.max_send_message_length", settings.grpc_max_send_bytes),
+        ])
+        pb_grpc.add_GestureServiceServicer_to_server(GestureServicer(dataplane), self.server)
+        self.health = health_aio.HealthServicer()
+        health_pb2_grpc.add_HealthServicer_to_server(self.health, self.server)
+        reflection.enable_server_reflection(
+            (SERVICE_NAME, health_pb2.DESCRIPTOR.services_by_name["Health"].full_name, reflection.SERVICE_NAME),
+            self.server)
+        self.port = 0
+        self._loop: asyncio.AbstractEventLoop | None = None
+
+    async def start(self) -> int:
+        self.port = self.server.add_insecure_port(f"{self.settings.grpc_host}:{self.settings.grpc_port}")
+        if self.port == 0:
+            raise RuntimeError(f"cannot listen for gRPC on {self.settings.grpc_host}:{self.settings.grpc_port}")
+        self._loop = asyncio.get_running_loop()
+        self.dataplane.on_change(self._readiness_changed)
+        await self._update_health()
+        await self.server.start()
+        return self.port
+
+    def _readiness_changed(self) -> None:
+        # Called from the loop, a worker thread or uvicorn's signal handler: hop onto the loop.
+        if self._loop is not None and not self._loop.is_closed():
+            self._loop.call_soon_threadsafe(lambda: asyncio.ensure_future(self._update_health()))
+
+    async def _update_health(self) -> None:
+        serving, not_serving = health_pb2.HealthCheckResponse.SERVING, health_pb2.HealthCheckResponse.NOT_SERVING
+        ready, _ = self.dataplane.ready()
+        for service in ("", SERVICE_NAME):
+            await self.health.set(service, serving if ready else not_serving)
+        for info in self.dataplane.list_models():  # per model too, as "bodyformer.v1.GestureService/<model>"
+            await self.health.set(f"{SERVICE_NAME}/{info.name}", serving if ready and info.ready else not_serving)
+
+    async def stop(self, grace: float) -> None:
+        """Refuse new calls, let calls in flight (streams included) finish within `grace`."""
+        await self.health.enter_graceful_shutdown()
+        await self.server.stop(grace)
+

@@ -1,0 +1,32 @@
+"""Prometheus metrics, in a registry of their own per app (tests build several apps in one process)."""
+from __future__ import annotations
+
+from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram, generate_latest
+
+_LABELS = ("model", "version", "transport")
+# Seconds: from a few ms (short clips on a warm model) to minutes (long audio, many samples).
+_BUCKETS = (0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1, 2.5, 5, 10, 30, 60, 120, 300)
+
+
+class Metrics:
+    def __init__(self) -> None:
+        self.registry = CollectorRegistry()
+        r = self.registry
+        self.requests = Counter("bodyformer_requests", "Generation requests", _LABELS, registry=r)
+        self.failures = Counter("bodyformer_request_failures", "Generation requests that failed",
+                                (*_LABELS, "error"), registry=r)
+        self.queue_seconds = Histogram("bodyformer_queue_seconds", "Wait for an inference thread",
+                                       _LABELS, buckets=_BUCKETS, registry=r)
+        self.compute_seconds = Histogram("bodyformer_compute_seconds",
+                                         "Decode, features and sampling on the inference thread",
+                                         _LABELS, buckets=_BUCKETS, registry=r)
+        self.samples = Counter("bodyformer_samples_generated", "Gesture sequences generated", _LABELS, registry=r)
+        self.frames = Counter("bodyformer_frames_generated", "Motion frames generated (all samples)",
+                              _LABELS, registry=r)
+        self.in_flight = Gauge("bodyformer_generations_in_flight", "Generations admitted and not finished",
+                               registry=r)
+        self.models_loaded = Gauge("bodyformer_models_loaded", "Model versions loaded and ready",
+                                   ("model",), registry=r)
+
+    def render(self) -> bytes:
+        return generate_latest(self.registry)

@@ -1,0 +1,50 @@
+"""The service's configuration: environment variables (BODYFORMER_*) and `bodyformer serve` flags.
+
+Nothing reads the environment at import: `Settings()` is built by the CLI (or a test) and
+handed to `create_app(settings)`.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from pydantic import Field, SecretStr
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+MIB = 1024 * 1024
+
+
+class Settings(BaseSettings):
+    model_config = SettingsConfigDict(env_prefix="BODYFORMER_", protected_namespaces=())
+
+    host: str = "0.0.0.0"
+    port: int = Field(8000, ge=0, le=65535)
+    grpc_host: str = "[::]"
+    grpc_port: int = Field(50051, ge=0, le=65535)  # 0: pick a free port (tests)
+
+    model_store: Path = Path("model_store")
+    # The model the name "default" stands for; None: the only model, or the first by name.
+    default_model: str | None = None
+    # Repository control (/v2/repository/...) needs this as a Bearer token; None disables it.
+    admin_token: SecretStr | None = None
+
+    # Limits, all checked before any work starts.
+    max_request_bytes: int = Field(32 * MIB, gt=0)  # a REST body or a gRPC message (413 / RESOURCE_EXHAUSTED)
+    # A unary gRPC answer holds every frame of every sample; longer ones belong on GenerateStream.
+    grpc_max_send_bytes: int = Field(256 * MIB, gt=0)
+    max_audio_seconds: float = Field(120.0, gt=0)
+    max_num_samples: int = Field(8, gt=0)
+    max_temperature: float = Field(2.0, gt=0)
+    # Generations admitted at once (running or waiting for an inference thread); beyond it 429.
+    max_concurrent_generations: int = Field(4, gt=0)
+    retry_after_seconds: int = Field(1, ge=0)
+    request_timeout_seconds: float = Field(120.0, gt=0)  # a gRPC deadline may shorten it
+
+    # Inference runs on this many threads, off the event loop; each onnxruntime session gets
+    # `onnx_threads` intra-op threads, so the two multiply to the cores used.
+    inference_threads: int = Field(2, gt=0)
+    onnx_threads: int = Field(1, gt=0)
+    stream_chunk_frames: int = Field(10, gt=0)  # 0.5 s at 20 fps
+
+    # On SIGTERM: readiness goes false, then in-flight requests and streams get this long.
+    shutdown_grace_seconds: float = Field(30.0, ge=0)
+    log_level: str = "INFO"
