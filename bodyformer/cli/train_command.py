@@ -1,0 +1,97 @@
+"""`bodyformer train`: fill the two config dataclasses from the command line, load the corpus's
+training windows and run both phases. Under `torchrun --nproc_per_node K` it trains data-parallel."""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+CONFIG_NAMES = ("tiny", "small", "paper")
+DEFAULT_TEXT_ENCODER = Path("model_store/text-encoders/all-minilm-l6-v2")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    source = parser.add_mutually_exclusive_group(required=True)
+    source.add_argument("--corpus", type=Path, help="corpus directory (GENEA-like layout, train and val splits)")
+    source.add_argument("--windows", type=Path,
+                        help="directory of saved TrainingWindows (train.npz, val.npz), e.g. RUN_DIR/windows")
+    parser.add_argument("--config", choices=CONFIG_NAMES, default="small", help="model and schedule size")
+    parser.add_argument("--out", type=Path, required=True, help="run directory: logs and checkpoints")
+    parser.add_argument("--epochs-pretrain", type=int, help="phase-1 epochs (intra-modal pre-training)")
+    parser.add_argument("--epochs", type=int, help="phase-2 epochs (cross-modal learning)")
+    parser.add_argument("--batch-size", type=int)
+    parser.add_argument("--resume", action="store_true", help="continue from RUN_DIR/last.pt, with its configs")
+    parser.add_argument("--seed", type=int)
+    parser.add_argument("--device", choices=("cpu", "cuda"), help="default: cuda when available")
+    parser.add_argument("--threads", type=int, default=2, help="torch CPU threads per process")
+    parser.add_argument("--text-encoder", type=Path, default=DEFAULT_TEXT_ENCODER,
+                        help=f"text encoder directory (default {DEFAULT_TEXT_ENCODER})")
+    parser.add_argument("--word-pca", type=Path, help="word PCA .npz (default: <corpus>/word_pca.npz, "
+                                                      "fitted on the train split when missing)")
+    ablations = parser.add_argument_group("ablations (paper sec. 4.4)")
+    ablations.add_argument("--no-mpe", action="store_true", help="global positional embedding only")
+    ablations.add_argument("--no-pretrain", action="store_true", help="skip intra-modal pre-training")
+    ablations.add_argument("--no-decoder-pretrain", action="store_true", help="pre-train the encoder only")
+    ablations.add_argument("--no-audio", action="store_true", help="zero the log-mel columns")
+    ablations.add_argument("--no-words", action="store_true", help="zero the word-vector columns")
+
+
+def _configs(args: argparse.Namespace, pose_dim: int, window: int):
+    from bodyformer.nn import MODEL_CONFIGS, BodyFormerConfig
+    from bodyformer.train.checkpoint import load_checkpoint
+    from bodyformer.train.config import TRAIN_CONFIGS, TrainConfig
+
+    last = args.out / "last.pt"
+    if args.resume and last.exists():
+        state = load_checkpoint(last)
+        model_config = BodyFormerConfig.from_dict(state["model_config"])
+        train_config = TrainConfig.from_dict(state["train_config"])
+    else:
+        model_config = MODEL_CONFIGS[args.config].with_(
+            pose_dim=pose_dim, window=window, use_mpe=not args.no_mpe, use_audio=not args.no_audio,
+            use_words=not args.no_words)
+        train_config = TRAIN_CONFIGS[args.config].with_(
+            pretrain=not args.no_pretrain, pretrain_decoder=not args.no_decoder_pretrain)
+    overrides = {"epochs_pretrain": args.epochs_pretrain, "epochs": args.epochs, "batch_size": args.batch_size,
+                 "seed": args.seed}
+    train_config = train_config.with_(**{k: v for k, v in overrides.items() if v is not None})
+    if model_config.pose_dim != pose_dim:
+        raise SystemExit(f"bodyformer train: the corpus has pose_dim {pose_dim}, the run {model_config.pose_dim}")
+    return model_config, train_config
+
+
+def run(args: argparse.Namespace) -> int:
+    import torch
+    import torch.distributed as dist
+
+    from bodyformer.nn import MODEL_CONFIGS
+    from bodyformer.train.config import TRAIN_CONFIGS
+    from bodyformer.train.corpus import prepare_run_data
+    from bodyformer.train.trainer import Trainer, setup_distributed, teardown_distributed
+
+    torch.set_num_threads(args.threads)
+    device = args.device or ("cuda" if torch.cuda.is_available() else "cpu")
+    ddp = setup_distributed(device)
+    try:
+        if ddp.world_size > 1 and not ddp.is_main:
+            dist.barrier()  # rank 0 computes the features and windows first; the others read its files
+        data = prepare_run_data(args.out, MODEL_CONFIGS[args.config].window, args.corpus, args.windows,
+                                args.text_encoder, args.word_pca, TRAIN_CONFIGS[args.config].val_fraction,
+                                seed=0, progress=ddp.is_main)
+        if ddp.world_size > 1 and ddp.is_main:
+            dist.barrier()
+        window = data.train.speech.shape[1]
+        model_config, train_config = _configs(args, data.train.motion.shape[-1], window)
+        trainer = Trainer(model_config, train_config, data, args.out, ddp)
+        if ddp.is_main:
+            print(f"bodyformer train: {trainer.model.num_parameters() / 1e6:.2f}M parameters, "
+                  f"{len(data.train)} training / {len(data.val)} validation windows of {window} frames, "
+                  f"{ddp.world_size} x {device}")
+            (args.out / "config.json").write_text(json.dumps(
+                {"model": model_config.to_dict(), "train": train_config.to_dict()}, indent=2))
+        summary = trainer.fit(resume=args.resume)
+        if ddp.is_main:
+            print(json.dumps(summary, indent=2))
+    finally:
+        teardown_distributed(ddp)
+    return 0

@@ -1,0 +1,64 @@
+"""The BodyFormer architecture's one config, and the shipped sizes."""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields, replace
+
+from bodyformer.constants import FPS, SPEECH_DIM
+
+NUM_MODES = 3  # NS, SS, LS (constants.MODE_*)
+
+
+@dataclass(frozen=True)
+class BodyFormerConfig:
+    speech_dim: int = SPEECH_DIM  # 27 log-mel + 32 word-PCA columns a frame
+    pose_dim: int = 6 * 15  # 6J: the 6D local rotation of every joint; set from the data
+    d_model: int = 256  # also the size of the latent eta, which is added to embedded poses
+    n_heads: int = 4
+    n_encoder_layers: int = 3
+    n_decoder_layers: int = 3
+    d_ff: int = 1024
+    posterior_ff: int = 512  # feed-forward size inside the set transformer's MAB/PMA blocks
+    dropout: float = 0.1
+    window: int = 15 * FPS  # training window in frames (paper: 15 s); GPE itself has no limit
+    use_mpe: bool = True  # ablation "w/o M": GPE only
+    use_audio: bool = True  # ablation "w/o Audio": log-mel columns 0:27 zeroed at the input
+    use_words: bool = True  # ablation "w/o Word": word columns 27:59 zeroed at the input
+
+    def __post_init__(self) -> None:
+        if self.d_model % self.n_heads:
+            raise ValueError(f"d_model {self.d_model} is not divisible by n_heads {self.n_heads}")
+        if self.d_model % 2:
+            raise ValueError("d_model must be even: positional embeddings are [sin, cos] pairs")
+        if self.pose_dim % 6:
+            raise ValueError(f"pose_dim {self.pose_dim} is not 6 x joints")
+
+    @property
+    def num_joints(self) -> int:
+        return self.pose_dim // 6
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, values: dict) -> "BodyFormerConfig":
+        known = {f.name for f in fields(cls)}
+        unknown = set(values) - known
+        if unknown:
+            raise ValueError(f"unknown BodyFormerConfig fields: {sorted(unknown)}")
+        return cls(**values)
+
+    def with_(self, **changes) -> "BodyFormerConfig":
+        return replace(self, **changes)
+
+
+# paper: d = 512 (sec. 3.2); the paper gives no depth, 5 + 5 layers of 8 heads is our choice.
+PAPER = BodyFormerConfig(d_model=512, n_heads=8, n_encoder_layers=5, n_decoder_layers=5,
+                         d_ff=2048, posterior_ff=1024, dropout=0.1)
+# small: trains on a 2-core CPU in about an hour on the ~2 h demo corpus.
+SMALL = BodyFormerConfig(d_model=256, n_heads=4, n_encoder_layers=3, n_decoder_layers=3,
+                         d_ff=1024, posterior_ff=512, dropout=0.1)
+# tiny: for tests only.
+TINY = BodyFormerConfig(d_model=32, n_heads=2, n_encoder_layers=1, n_decoder_layers=1,
+                        d_ff=64, posterior_ff=64, dropout=0.0, window=32)
+
+MODEL_CONFIGS = {"paper": PAPER, "small": SMALL, "tiny": TINY}

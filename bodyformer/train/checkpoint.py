@@ -1,0 +1,40 @@
+"""Checkpoints: plain dicts of tensors, numbers, strings and lists, saved with torch.save and read back
+with weights_only=True. Never a pickled module, so loading one runs no code."""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import torch
+
+from bodyformer.nn import BodyFormer, BodyFormerConfig
+
+FORMAT = "bodyformer-checkpoint/1"
+
+
+def save_checkpoint(path: Path, state: dict) -> None:
+    """Write atomically (temp file + rename), so an interrupted run never leaves half a checkpoint."""
+    path = Path(path)
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    torch.save({"format": FORMAT, **state}, tmp)
+    os.replace(tmp, path)
+
+
+def load_checkpoint(path: Path, map_location: str | torch.device = "cpu") -> dict:
+    state = torch.load(Path(path), map_location=map_location, weights_only=True)
+    if state.get("format") != FORMAT:
+        raise ValueError(f"{path}: not a {FORMAT} file (format {state.get('format')!r})")
+    return state
+
+
+def load_model(path: Path, map_location: str | torch.device = "cpu") -> tuple[BodyFormer, dict]:
+    """The model of a checkpoint, in eval mode, and the checkpoint itself (stats, joints, fps...).
+    Shapes are checked: a state dict that does not match its own config is an error."""
+    state = load_checkpoint(path, map_location)
+    model = BodyFormer(BodyFormerConfig.from_dict(state["model_config"]))
+    expected = model.state_dict()
+    mismatched = [k for k, v in state["model"].items() if k in expected and expected[k].shape != v.shape]
+    if mismatched:
+        raise ValueError(f"{path}: parameter shapes do not match the config: {mismatched[:5]}")
+    model.load_state_dict(state["model"], strict=True)
+    return model.to(map_location).eval(), state

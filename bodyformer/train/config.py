@@ -1,0 +1,60 @@
+"""Training hyper-parameters (sec. 3.4-3.5 and 4.1 of the paper) and the shipped schedules."""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields, replace
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    batch_size: int = 16
+    epochs_pretrain: int = 8  # phase 1, intra-modal pre-training (paper: 50)
+    epochs: int = 40  # phase 2, cross-modal learning (paper: 1500)
+    lr_pretrain: float = 3e-4  # paper 1e-4 / 1e-5 for 50 / 1500 epochs; ours are far shorter
+    lr: float = 2e-4
+    weight_decay: float = 1e-2
+    beta1: float = 0.9
+    beta2: float = 0.999
+    warmup_fraction_pretrain: float = 0.1  # of the phase's steps, then cosine decay
+    warmup_fraction: float = 0.25  # paper: 400 warmup epochs of 1500
+    min_lr_fraction: float = 0.1  # the cosine ends at lr * this
+    grad_clip: float = 1.0
+    # phase 1: 20% of frames changed, 10% of those to N(0,1) noise and the rest to zero
+    mask_ratio: float = 0.2
+    mask_noise_ratio: float = 0.1
+    # phase 2 loss: MSE + magnitude_weight * L_m + lambda3 * KL, lambda3 cycling kl_min -> kl_max
+    magnitude_weight: float = 0.3
+    kl_min: float = 0.2
+    kl_max: float = 3.0
+    kl_cycle_epochs: int = 10
+    spec_augment_max: float = 0.2  # zero up to this fraction of consecutive frames, audio and words apart
+    # frame-level dropout of the decoder's pose inputs, annealed during the phase-2 warmup
+    motion_dropout_start: float = 1.0
+    motion_dropout_end: float = 0.6
+    # ablations "w/o P" and "w/o D.P"
+    pretrain: bool = True
+    pretrain_decoder: bool = True
+    val_fraction: float = 0.1  # windows held out by clip id when the corpus has no validation split
+    seed: int = 1337
+    log_every: int = 10  # steps between log.jsonl records
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, values: dict) -> "TrainConfig":
+        known = {f.name for f in fields(cls)}
+        unknown = set(values) - known
+        if unknown:
+            raise ValueError(f"unknown TrainConfig fields: {sorted(unknown)}")
+        return cls(**values)
+
+    def with_(self, **changes) -> "TrainConfig":
+        return replace(self, **changes)
+
+
+TRAIN_CONFIGS = {
+    "paper": TrainConfig(batch_size=32, epochs_pretrain=50, epochs=1500, lr_pretrain=1e-4, lr=1e-5,
+                         warmup_fraction=400 / 1500),
+    "small": TrainConfig(),
+    "tiny": TrainConfig(batch_size=4, epochs_pretrain=1, epochs=2, lr_pretrain=1e-3, lr=1e-3, log_every=1),
+}

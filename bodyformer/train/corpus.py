@@ -1,0 +1,67 @@
+"""From a corpus directory (or windows saved by an earlier run) to `TrainingData`."""
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+from bodyformer.data.windows import TrainingWindows, fit_word_pca, training_windows
+from bodyformer.train.data import TrainingData, training_data
+
+TRAIN_FILE, VAL_FILE = "train.npz", "val.npz"
+
+
+def corpus_windows(corpus: Path, window: int, text_encoder: Path, word_pca: Path | None,
+                   progress: bool = True) -> tuple[TrainingWindows, TrainingWindows | None, Path]:
+    """Train and val windows of a corpus (val None when it has none), and the word PCA used. The PCA
+    is read from `word_pca` (default <corpus>/word_pca.npz) or fitted on the train split and saved
+    there, where `bodyformer evaluate` looks for it."""
+    from bodyformer.speech.features import SpeechFeaturizer
+    from bodyformer.speech.pca import WordPCA
+    from bodyformer.speech.text_encoder import TextEncoder
+
+    encoder = TextEncoder.load(text_encoder)
+    pca_path = word_pca or corpus / "word_pca.npz"
+    if pca_path.exists():
+        pca = WordPCA.load(pca_path)
+    else:
+        pca = fit_word_pca(corpus, encoder)
+        pca.save(pca_path)
+    featurizer = SpeechFeaturizer(encoder, pca)
+    train = training_windows(corpus, "train", featurizer, length=window, hop=window // 2, progress=progress)
+    try:
+        val = training_windows(corpus, "val", featurizer, length=window, hop=window // 2, progress=progress)
+    except FileNotFoundError:
+        val = None
+    return train, (val if val is not None and len(val) else None), pca_path
+
+
+def save_windows(directory: Path, train: TrainingWindows, val: TrainingWindows | None) -> None:
+    directory.mkdir(parents=True, exist_ok=True)
+    train.save(directory / TRAIN_FILE)
+    if val is not None:
+        val.save(directory / VAL_FILE)
+
+
+def load_windows(directory: Path) -> tuple[TrainingWindows, TrainingWindows | None]:
+    """Windows saved by `save_windows` (TrainingWindows.save files: train.npz and optionally val.npz)."""
+    train = TrainingWindows.load(directory / TRAIN_FILE)
+    val = TrainingWindows.load(directory / VAL_FILE) if (directory / VAL_FILE).exists() else None
+    return train, val
+
+
+def prepare_run_data(run_dir: Path, window: int, corpus: Path | None, windows: Path | None,
+                     text_encoder: Path, word_pca: Path | None, val_fraction: float, seed: int,
+                     progress: bool = True) -> TrainingData:
+    """The windows a run trains on, kept in <run>/windows/ (so --resume and other ranks reuse them)
+    with the word PCA beside them in <run>/word_pca.npz."""
+    kept = run_dir / "windows"
+    if windows is None and (kept / TRAIN_FILE).exists():
+        windows = kept
+    if windows is not None:
+        train, val = load_windows(windows)
+    else:
+        train, val, pca_path = corpus_windows(corpus, window, text_encoder, word_pca, progress)
+        save_windows(kept, train, val)
+        run_dir.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(pca_path, run_dir / "word_pca.npz")
+    return training_data(train, val, val_fraction, seed)

@@ -1,0 +1,113 @@
+"""Training windows as a torch Dataset, and the input corruptions used in training."""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+
+from bodyformer.constants import N_MELS
+from bodyformer.data.windows import NormalisationStats, TrainingWindows, normalisation_stats
+
+
+def stats_to_tensors(stats: NormalisationStats) -> dict[str, torch.Tensor]:
+    """The normalisation statistics as a checkpoint stores them."""
+    return {name: torch.as_tensor(np.asarray(getattr(stats, name), dtype=np.float32))
+            for name in ("speech_mean", "speech_std", "motion_mean", "motion_std")}
+
+
+class WindowDataset(Dataset):
+    """Normalised windows: speech [N,T,59], mode [N,T] int, mode_time [N,T], motion [N,T,6J]."""
+
+    def __init__(self, speech: np.ndarray, mode: np.ndarray, mode_time: np.ndarray, motion: np.ndarray,
+                 stats: NormalisationStats):
+        self.speech = torch.as_tensor((speech - stats.speech_mean) / stats.speech_std, dtype=torch.float32)
+        self.mode = torch.as_tensor(mode, dtype=torch.long)
+        self.mode_time = torch.as_tensor(mode_time, dtype=torch.float32)
+        self.motion = torch.as_tensor((motion - stats.motion_mean) / stats.motion_std, dtype=torch.float32)
+
+    def __len__(self) -> int:
+        return self.speech.shape[0]
+
+    def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
+        return {"speech": self.speech[i], "mode": self.mode[i], "mode_time": self.mode_time[i],
+                "motion": self.motion[i]}
+
+
+def corrupt_frames(x: torch.Tensor, ratio: float, noise_ratio: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """Masked modelling input (sec. 3.4): `ratio` of the frames of x [B,T,C] are changed, `noise_ratio`
+    of those to N(0,1) noise and the rest to zero. Returns (changed x, changed frames [B,T] bool)."""
+    B, T, _ = x.shape
+    changed = torch.rand(B, T, device=x.device) < ratio
+    noisy = changed & (torch.rand(B, T, device=x.device) < noise_ratio)
+    x = torch.where(changed.unsqueeze(-1), torch.zeros_like(x), x)
+    x = torch.where(noisy.unsqueeze(-1), torch.randn_like(x), x)
+    return x, changed
+
+
+def _random_spans(B: int, T: int, max_fraction: float, device: torch.device) -> torch.Tensor:
+    """A run of 0..max_fraction*T consecutive frames per row, at a random start: [B,T] bool."""
+    length = (torch.rand(B, device=device) * max_fraction * T).long()  # [B]
+    start = (torch.rand(B, device=device) * (T - length + 1)).long()  # [B]
+    t = torch.arange(T, device=device)
+    return (t >= start[:, None]) & (t < (start + length)[:, None])  # [B,T]
+
+
+def spec_augment(speech: torch.Tensor, max_fraction: float) -> torch.Tensor:
+    """Zero a random run of consecutive frames of the audio columns and, independently, of the word
+    columns (sec. 3.5). speech [B,T,59] -> [B,T,59]."""
+    B, T, C = speech.shape
+    audio = _random_spans(B, T, max_fraction, speech.device).unsqueeze(-1)  # [B,T,1]
+    words = _random_spans(B, T, max_fraction, speech.device).unsqueeze(-1)
+    column_is_audio = torch.arange(C, device=speech.device) < N_MELS  # [C]
+    drop = torch.where(column_is_audio, audio, words)  # [B,T,C]
+    return speech.masked_fill(drop, 0.0)
+
+
+def frame_dropout(poses: torch.Tensor, p: float) -> torch.Tensor:
+    """Zero whole frames of the decoder's pose inputs [B,T,6J] with probability p (no rescaling:
+    a zero frame is the mean pose, a missing-input signal rather than a scaled one)."""
+    B, T, _ = poses.shape
+    keep = torch.rand(B, T, 1, device=poses.device) >= p
+    return poses * keep
+
+
+@dataclass
+class TrainingData:
+    train: WindowDataset
+    val: WindowDataset
+    stats: NormalisationStats  # of the training windows
+    joint_names: list[str]
+    parents: list[int]
+    fps: int
+
+
+def _select(windows: TrainingWindows, keep: np.ndarray) -> TrainingWindows:
+    return replace(windows, speech=windows.speech[keep], mode=windows.mode[keep], mode_time=windows.mode_time[keep],
+                   motion=windows.motion[keep], recording_ids=tuple(np.asarray(windows.recording_ids)[keep]),
+                   starts=windows.starts[keep])
+
+
+def _dataset(windows: TrainingWindows, stats: NormalisationStats) -> WindowDataset:
+    return WindowDataset(windows.speech, windows.mode, windows.mode_time, windows.motion, stats)
+
+
+def training_data(train: TrainingWindows, val: TrainingWindows | None = None, val_fraction: float = 0.1,
+                  seed: int = 0) -> TrainingData:
+    """Normalised datasets from the data layer's windows, with statistics of the training windows.
+    Without a validation split, whole recordings are held out, so none is on both sides."""
+    if val is None:
+        ids = np.asarray(train.recording_ids)
+        names = np.unique(ids)
+        held = np.random.default_rng(seed).permutation(names)[:int(round(val_fraction * len(names)))]
+        if len(names) > 1 and len(held) == 0:
+            held = names[:1]
+        is_val = np.isin(ids, held)
+        train, val = _select(train, ~is_val), _select(train, is_val)
+    if tuple(val.joint_names) != tuple(train.joint_names):
+        raise ValueError("the validation windows have another skeleton than the training windows")
+    stats = normalisation_stats(train)
+    return TrainingData(train=_dataset(train, stats), val=_dataset(val, stats), stats=stats,
+                        joint_names=list(train.joint_names), parents=[int(p) for p in train.parents],
+                        fps=int(train.fps))

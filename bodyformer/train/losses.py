@@ -1,0 +1,51 @@
+"""Loss terms (sec. 3.3) and the schedules that weigh them (sec. 3.4-3.5)."""
+from __future__ import annotations
+
+import math
+
+import torch
+
+
+def masked_mse(pred: torch.Tensor, target: torch.Tensor, frames: torch.Tensor,
+               columns: torch.Tensor | None = None) -> torch.Tensor:
+    """Mean squared error over the selected frames [B,T] (bool) and, optionally, columns [C]."""
+    err = (pred - target) ** 2  # [B,T,C]
+    if columns is not None:
+        err = err * columns
+    width = columns.sum() if columns is not None else pred.shape[-1]
+    frames = frames.to(err.dtype)
+    return (err.sum(-1) * frames).sum() / (frames.sum() * width).clamp(min=1.0)
+
+
+def magnitude_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """L_m: squared difference of each joint's velocity norm ||z_t - z_{t-1}|| (6D per joint),
+    predicted against ground truth, averaged over frames and joints. pred/target [B,T,6J]."""
+    B, T, P = pred.shape
+    vel_pred = (pred[:, 1:] - pred[:, :-1]).view(B, T - 1, P // 6, 6).norm(dim=-1)  # [B,T-1,J]
+    vel_true = (target[:, 1:] - target[:, :-1]).view(B, T - 1, P // 6, 6).norm(dim=-1)
+    return ((vel_pred - vel_true) ** 2).mean()
+
+
+def gaussian_kl(mu_q: torch.Tensor, logvar_q: torch.Tensor, mu_p: torch.Tensor, logvar_p: torch.Tensor) -> torch.Tensor:
+    """KL(q || p) between diagonal Gaussians, summed over the last dimension: [B,d] -> [B]."""
+    return 0.5 * (logvar_p - logvar_q + (logvar_q.exp() + (mu_q - mu_p) ** 2) / logvar_p.exp() - 1.0).sum(-1)
+
+
+def kl_weight(epoch: float, low: float, high: float, cycle_epochs: int) -> float:
+    """Cyclical annealing: lambda3 rises uniformly from low to high over cycle_epochs, then resets."""
+    return low + (high - low) * ((epoch % cycle_epochs) / cycle_epochs)
+
+
+def motion_dropout(step: int, warmup_steps: int, start: float, end: float) -> float:
+    """Drop probability of decoder pose inputs: annealed linearly from start to end over the warmup."""
+    if warmup_steps <= 0:
+        return end
+    return start + (end - start) * min(step / warmup_steps, 1.0)
+
+
+def warmup_cosine(step: int, warmup_steps: int, total_steps: int, min_fraction: float) -> float:
+    """Learning-rate multiplier: linear warmup, then cosine decay to min_fraction."""
+    if step < warmup_steps:
+        return (step + 1) / warmup_steps
+    progress = min((step - warmup_steps) / max(total_steps - warmup_steps, 1), 1.0)
+    return min_fraction + (1.0 - min_fraction) * 0.5 * (1.0 + math.cos(math.pi * progress))

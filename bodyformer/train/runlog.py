@@ -1,0 +1,34 @@
+"""The run directory's logs: every record in log.jsonl, one row per epoch and split in epochs.csv."""
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+EPOCH_COLUMNS = ("phase", "epoch", "split", "step", "lr", "loss", "msm", "mmm", "mse", "magnitude", "kl",
+                 "kl_weight", "motion_dropout", "metric", "frames_per_second", "seconds")
+
+
+class RunLog:
+    def __init__(self, run_dir: Path, enabled: bool = True):
+        self.enabled = enabled  # only rank 0 writes
+        self.jsonl = Path(run_dir) / "log.jsonl"
+        self.csv = Path(run_dir) / "epochs.csv"
+
+    def record(self, **fields) -> None:
+        if not self.enabled:
+            return
+        with self.jsonl.open("a") as f:
+            f.write(json.dumps(fields) + "\n")
+
+    def epoch(self, **fields) -> None:
+        """An epoch summary goes to both files; columns it lacks stay empty in the CSV."""
+        if not self.enabled:
+            return
+        self.record(kind="epoch", **fields)
+        new = not self.csv.exists()
+        with self.csv.open("a", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=EPOCH_COLUMNS, extrasaction="ignore")
+            if new:
+                writer.writeheader()
+            writer.writerow({k: fields.get(k, "") for k in EPOCH_COLUMNS})

@@ -1,0 +1,226 @@
+"""The training loop: phase 1 (intra-modal pre-training), then phase 2 (cross-modal), on CPU or CUDA,
+in one process or under torchrun (DistributedDataParallel; gloo on CPU, NCCL on CUDA)."""
+from __future__ import annotations
+
+import math
+import os
+import time
+from collections import defaultdict
+from dataclasses import dataclass
+from pathlib import Path
+
+import torch
+import torch.distributed as dist
+import torch.nn as nn
+from torch.nn.parallel import DistributedDataParallel
+from torch.utils.data import DataLoader, DistributedSampler
+from tqdm import tqdm
+
+from bodyformer.nn import BodyFormer, BodyFormerConfig
+from bodyformer.train.checkpoint import load_checkpoint, save_checkpoint
+from bodyformer.train.config import TrainConfig
+from bodyformer.train.data import TrainingData, WindowDataset, stats_to_tensors
+from bodyformer.train.losses import kl_weight, motion_dropout, warmup_cosine
+from bodyformer.train.objectives import CrossModalObjective, PretrainObjective, validation_terms
+from bodyformer.train.runlog import RunLog
+
+PRETRAIN, CROSSMODAL = "pretrain", "crossmodal"
+
+
+@dataclass(frozen=True)
+class Distributed:
+    rank: int = 0
+    world_size: int = 1
+    device: torch.device = torch.device("cpu")
+
+    @property
+    def is_main(self) -> bool:
+        return self.rank == 0
+
+
+def setup_distributed(device: str) -> Distributed:
+    """One process, or the process group torchrun describes in its environment variables."""
+    world_size = int(os.environ.get("WORLD_SIZE", "1"))
+    if world_size == 1:
+        return Distributed(device=torch.device(device))
+    local_rank = int(os.environ.get("LOCAL_RANK", "0"))
+    if device == "cuda":
+        torch.cuda.set_device(local_rank)
+    dist.init_process_group("nccl" if device == "cuda" else "gloo")
+    where = torch.device(f"cuda:{local_rank}") if device == "cuda" else torch.device("cpu")
+    return Distributed(rank=dist.get_rank(), world_size=world_size, device=where)
+
+
+def teardown_distributed(ddp: Distributed) -> None:
+    if ddp.world_size > 1:
+        dist.destroy_process_group()
+
+
+def build_optimizer(module: nn.Module, lr: float, config: TrainConfig) -> torch.optim.AdamW:
+    """AdamW with weight decay on Linear weights only: not on biases, LayerNorms, the learnable
+    frequencies, the start pose, the prior or the PMA seed."""
+    decay = {id(m.weight) for m in module.modules() if isinstance(m, nn.Linear)}
+    params = [p for p in module.parameters() if p.requires_grad]
+    groups = [{"params": [p for p in params if id(p) in decay], "weight_decay": config.weight_decay},
+              {"params": [p for p in params if id(p) not in decay], "weight_decay": 0.0}]
+    return torch.optim.AdamW(groups, lr=lr, betas=(config.beta1, config.beta2))
+
+
+class Trainer:
+    def __init__(self, model_config: BodyFormerConfig, config: TrainConfig, data: TrainingData, run_dir: Path,
+                 ddp: Distributed = Distributed()):
+        self.model_config = model_config
+        self.config = config
+        self.data = data
+        self.run_dir = Path(run_dir)
+        self.ddp = ddp
+        self.device = ddp.device
+        torch.manual_seed(config.seed)  # the same initial weights on every rank
+        self.model = BodyFormer(model_config).to(self.device)
+        self.log = RunLog(self.run_dir, enabled=ddp.is_main)
+        if ddp.is_main:
+            self.run_dir.mkdir(parents=True, exist_ok=True)
+        self.best_val = math.inf
+        self.best_epoch = -1
+
+    # --- the plan -----------------------------------------------------------------------------------
+
+    def fit(self, resume: bool = False) -> dict:
+        """Run both phases (or what remains of them after `resume`); returns the last epoch's numbers."""
+        phases = ([(PRETRAIN, self.config.epochs_pretrain)] if self.config.pretrain else []) + \
+                 [(CROSSMODAL, self.config.epochs)]
+        state = None
+        last = self.run_dir / "last.pt"
+        if resume and last.exists():
+            state = load_checkpoint(last, self.device)
+            self.model.load_state_dict(state["model"])
+            self.best_val, self.best_epoch = state["best_val"], state["best_epoch"]
+            names = [name for name, _ in phases]
+            phases = phases[names.index(state["phase"]):] if state["phase"] in names else phases
+        summary: dict = {}
+        for name, epochs in phases:
+            resumed = state if state is not None and state["phase"] == name else None
+            summary = self._run_phase(name, epochs, resumed)
+        return summary
+
+    def _loader(self, dataset: WindowDataset, shuffle: bool) -> DataLoader:
+        # a DistributedSampler with explicit rank works without a process group, so one code path
+        sampler = DistributedSampler(dataset, num_replicas=self.ddp.world_size, rank=self.ddp.rank,
+                                     shuffle=shuffle, seed=self.config.seed, drop_last=False)
+        return DataLoader(dataset, batch_size=self.config.batch_size, sampler=sampler)
+
+    def _run_phase(self, phase: str, epochs: int, state: dict | None) -> dict:
+        c = self.config
+        objective = (PretrainObjective(self.model, c) if phase == PRETRAIN else CrossModalObjective(self.model, c))
+        objective.to(self.device)
+        loader = self._loader(self.data.train, shuffle=True)
+        total_steps = max(epochs * len(loader), 1)
+        warmup = int((c.warmup_fraction_pretrain if phase == PRETRAIN else c.warmup_fraction) * total_steps)
+        optimizer = build_optimizer(objective, c.lr_pretrain if phase == PRETRAIN else c.lr, c)
+        scheduler = torch.optim.lr_scheduler.LambdaLR(
+            optimizer, lambda s: warmup_cosine(s, warmup, total_steps, c.min_lr_fraction))
+        start_epoch, step = 0, 0
+        if state is not None:
+            optimizer.load_state_dict(state["optimizer"])
+            scheduler.load_state_dict(state["scheduler"])
+            if phase == PRETRAIN:
+                objective.speech_head.load_state_dict(state["pretrain_head"])
+            start_epoch, step = state["epoch"], state["step"]
+        # phase 1 leaves cross-attention, posterior and prior unused
+        wrapped = (DistributedDataParallel(objective, find_unused_parameters=phase == PRETRAIN)
+                   if self.ddp.world_size > 1 else objective)
+        summary: dict = {}
+        for epoch in range(start_epoch, epochs):
+            # seeded per (phase, epoch, rank): a resumed run draws the same masks as an unbroken one
+            torch.manual_seed(c.seed + 1_000_003 * (phase == CROSSMODAL) + 1009 * epoch + self.ddp.rank)
+            loader.sampler.set_epoch(epoch)
+            started = time.perf_counter()
+            train, step, frames = self._train_epoch(phase, wrapped, optimizer, scheduler, loader, epoch, epochs,
+                                                    step, warmup)
+            seconds = time.perf_counter() - started
+            val = self._validate(phase, objective)
+            self.log.epoch(phase=phase, epoch=epoch + 1, split="train", step=step, lr=scheduler.get_last_lr()[0],
+                           frames_per_second=frames * self.ddp.world_size / seconds, seconds=seconds, **train)
+            if val:
+                self.log.epoch(phase=phase, epoch=epoch + 1, split="val", step=step, **val)
+            improved = phase == CROSSMODAL and val.get("metric", train["loss"]) < self.best_val
+            if improved:
+                self.best_val, self.best_epoch = val.get("metric", train["loss"]), epoch + 1
+            if self.ddp.is_main:
+                head = objective.speech_head.state_dict() if phase == PRETRAIN else None
+                state_now = self._state(phase, epoch + 1, step, optimizer, scheduler, head)
+                save_checkpoint(self.run_dir / "last.pt", state_now)
+                if improved:
+                    save_checkpoint(self.run_dir / "best.pt",
+                                    {k: v for k, v in state_now.items() if k not in ("optimizer", "scheduler")})
+            summary = {"phase": phase, "epoch": epoch + 1, "step": step, "train": train, "val": val,
+                       "best_val": self.best_val, "frames_per_second": frames * self.ddp.world_size / seconds}
+        return summary
+
+    # --- one epoch ----------------------------------------------------------------------------------
+
+    def _train_epoch(self, phase, wrapped, optimizer, scheduler, loader, epoch, epochs, step, warmup):
+        c = self.config
+        self.model.train()
+        sums: dict[str, float] = defaultdict(float)
+        frames, batches = 0, 0
+        bar = tqdm(loader, desc=f"{phase} {epoch + 1}/{epochs}", disable=not self.ddp.is_main, leave=False,
+                   dynamic_ncols=True)
+        for i, batch in enumerate(bar):
+            batch = {k: v.to(self.device, non_blocking=True) for k, v in batch.items()}
+            extra = {}
+            if phase == CROSSMODAL:
+                extra = {"kl_weight": kl_weight(epoch + i / len(loader), c.kl_min, c.kl_max, c.kl_cycle_epochs),
+                         "motion_dropout": motion_dropout(step, warmup, c.motion_dropout_start,
+                                                          c.motion_dropout_end)}
+            terms = wrapped(batch, **extra)
+            optimizer.zero_grad(set_to_none=True)
+            terms["loss"].backward()
+            torch.nn.utils.clip_grad_norm_(self.model.parameters(), c.grad_clip)
+            optimizer.step()
+            scheduler.step()
+            step += 1
+            batches += 1
+            frames += batch["speech"].shape[0] * batch["speech"].shape[1]
+            values = {k: float(v.detach()) for k, v in terms.items()} | extra
+            for k, v in values.items():
+                sums[k] += v
+            bar.set_postfix(loss=f"{values['loss']:.4f}")
+            if step % c.log_every == 0:
+                self.log.record(kind="step", phase=phase, epoch=epoch + 1, step=step,
+                                lr=scheduler.get_last_lr()[0], **values)
+        return {k: v / max(batches, 1) for k, v in sums.items()}, step, frames
+
+    @torch.no_grad()
+    def _validate(self, phase: str, objective: nn.Module) -> dict[str, float]:
+        """Mean loss terms over the validation windows, each rank taking a shard and summing."""
+        if len(self.data.val) == 0:
+            return {}
+        self.model.eval()
+        objective.eval()
+        sums: dict[str, torch.Tensor] = {}
+        count = torch.zeros((), device=self.device)
+        with torch.random.fork_rng(devices=[self.device] if self.device.type == "cuda" else []):
+            torch.manual_seed(self.config.seed)  # the same masks every epoch: comparable numbers
+            for batch in self._loader(self.data.val, shuffle=False):
+                batch = {k: v.to(self.device) for k, v in batch.items()}
+                B = batch["speech"].shape[0]
+                terms = objective(batch) if phase == PRETRAIN else validation_terms(self.model, batch, self.config)
+                for k, v in terms.items():
+                    sums[k] = sums.get(k, torch.zeros((), device=self.device)) + v.detach() * B
+                count += B
+        if self.ddp.world_size > 1:
+            for v in [*sums.values(), count]:
+                dist.all_reduce(v)
+        objective.train()
+        return {k: float(v / count) for k, v in sums.items()}
+
+    def _state(self, phase, epoch, step, optimizer, scheduler, pretrain_head) -> dict:
+        stats = stats_to_tensors(self.data.stats)
+        return {"model_config": self.model_config.to_dict(), "train_config": self.config.to_dict(),
+                "model": self.model.state_dict(), "pretrain_head": pretrain_head,
+                "optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict(),
+                "phase": phase, "epoch": epoch, "step": step,
+                "best_val": self.best_val, "best_epoch": self.best_epoch,
+                "normalisation": stats, "joint_names": list(self.data.joint_names),
+                "parents": [int(p) for p in self.data.parents], "fps": int(self.data.fps)}

@@ -1,0 +1,69 @@
+"""`bodyformer train` on saved synthetic windows, and on a tiny built corpus where the tools exist."""
+from __future__ import annotations
+
+import csv
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+torch = pytest.importorskip("torch")
+
+from bodyformer.cli import main  # noqa: E402
+from bodyformer.train.checkpoint import load_checkpoint, load_model  # noqa: E402
+from bodyformer.train.corpus import save_windows  # noqa: E402
+
+TEXT_ENCODER = Path(__file__).resolve().parents[2] / "model_store" / "text-encoders" / "all-minilm-l6-v2"
+
+
+def _train(windows_dir, run_dir, *extra: str) -> int:
+    return main(["train", "--windows", str(windows_dir), "--config", "tiny", "--out", str(run_dir),
+                 "--epochs-pretrain", "1", "--epochs", "1", "--threads", "1", *extra])
+
+
+@pytest.fixture
+def windows_dir(tmp_path, windows_factory):
+    save_windows(tmp_path / "windows", windows_factory(clips=2), windows_factory(clips=1, seed=1))
+    return tmp_path / "windows"
+
+
+def test_both_phases_then_resume(windows_dir, tmp_path):
+    run = tmp_path / "run"
+    assert _train(windows_dir, run) == 0
+    assert json.loads((run / "config.json").read_text())["model"]["window"] == 16
+    assert load_checkpoint(run / "last.pt")["epoch"] == 1
+    assert _train(windows_dir, run, "--resume", "--epochs", "2") == 0
+    state = load_checkpoint(run / "last.pt")
+    assert (state["phase"], state["epoch"]) == ("crossmodal", 2)
+    rows = list(csv.DictReader((run / "epochs.csv").open()))
+    assert [r["phase"] for r in rows].count("pretrain") == 2  # train + val, once
+    model, _ = load_model(run / "best.pt")
+    assert model.config.pose_dim == 18
+
+
+def test_ablation_switches_reach_the_configs(windows_dir, tmp_path):
+    run = tmp_path / "run"
+    assert _train(windows_dir, run, "--no-mpe", "--no-audio", "--no-words", "--no-pretrain", "--seed", "3") == 0
+    config = json.loads((run / "config.json").read_text())
+    assert not config["model"]["use_mpe"] and not config["model"]["use_audio"] and not config["model"]["use_words"]
+    assert not config["train"]["pretrain"] and config["train"]["seed"] == 3
+    assert "pretrain" not in (run / "log.jsonl").read_text()
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(shutil.which("espeak-ng") is None or not (TEXT_ENCODER / "model.onnx").exists(),
+                    reason="needs espeak-ng and the exported text encoder")
+def test_train_from_a_built_corpus(tmp_path):
+    from bodyformer.data.corpus_builder import CorpusConfig, build_corpus
+
+    clips = Path(__file__).resolve().parents[1] / "fixtures" / "data" / "bandai-namco"
+    corpus = tmp_path / "corpus"
+    build_corpus(CorpusConfig(source=clips, out=corpus, hours=0.02, seed=0, recording_seconds=(20.0, 25.0)),
+                 progress=False)
+    run = tmp_path / "run"
+    assert main(["train", "--corpus", str(corpus), "--config", "tiny", "--out", str(run), "--epochs-pretrain", "1",
+                 "--epochs", "1", "--threads", "1", "--text-encoder", str(TEXT_ENCODER)]) == 0
+    assert (run / "windows" / "train.npz").exists() and (run / "word_pca.npz").exists()
+    state = load_checkpoint(run / "last.pt")
+    assert len(state["joint_names"]) * 6 == state["model_config"]["pose_dim"]
