@@ -23,10 +23,11 @@ $(VENV)/.train-installed: $(BIN)/bodyformer
 
 venv-train: $(VENV)/.train-installed
 
-# espeak-ng makes the demo corpus and the speech fixtures.
+# espeak-ng makes the demo corpus and the speech fixtures; Debian's Chromium runs the page tests.
 system-deps:
 	@command -v espeak-ng >/dev/null && [ -e /usr/include/espeak-ng/speak_lib.h ] || \
 	  { apt-get update -qq && apt-get install -y -qq espeak-ng libespeak-ng-dev >/dev/null; }
+	tests/web/install-browser.sh
 
 serve: venv
 	$(BIN)/bodyformer serve

@@ -12,10 +12,12 @@ import asyncio
 import logging
 from contextlib import asynccontextmanager
 from http import HTTPStatus
+from pathlib import Path
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from fastapi.staticfiles import StaticFiles
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.types import ASGIApp, Receive, Scope, Send
 
@@ -30,6 +32,7 @@ from service.registry import Registry
 from service.settings import Settings
 
 log = logging.getLogger(__name__)
+STATIC_DIR = Path(__file__).parent / "static"
 
 
 def create_app(settings: Settings, model_factory=None) -> FastAPI:
@@ -44,6 +47,8 @@ def create_app(settings: Settings, model_factory=None) -> FastAPI:
     app.state.settings, app.state.dataplane, app.state.grpc_port = settings, dataplane, None
     for router in (generate.router, models.router, health.router, repository.router, metrics.router):
         app.include_router(router)
+    # the try-it page (built from web/); a mount at "/" catches every path, so it comes last
+    app.mount("/", StaticFiles(directory=STATIC_DIR, html=True), name="web")
 
     app.add_exception_handler(ServiceError, _service_error)
     app.add_exception_handler(RequestValidationError, _validation_error)

@@ -1,0 +1,93 @@
+"""Fixtures for the browser tests of the page at `/`: the real service on a random-weight model,
+and headless Debian Chromium driven by Playwright (from PyPI; never Playwright's own browser).
+
+The page's static files are built by `cd web && npm ci && npm run build` into service/static/
+(committed). Chromium: `tests/web/install-browser.sh` (apt-get install chromium).
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).parents[2]
+STATIC = ROOT / "service" / "static"
+SPEECH = ROOT / "tests" / "fixtures" / "speech"
+CHROMIUM = os.environ.get("BODYFORMER_CHROMIUM", "/usr/bin/chromium")
+CHROMIUM_FLAGS = [
+    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+    "--disable-background-networking", "--disable-component-update", "--disable-sync",
+    "--use-fake-ui-for-media-stream", "--use-fake-device-for-media-stream",  # a fake microphone
+    "--autoplay-policy=no-user-gesture-required",
+]
+
+sys.path.insert(0, str(ROOT / "tests" / "service"))  # servicekit: the shared LiveServer
+
+
+def _unavailable(reason: str):
+    """In CI a missing browser is a failure; on a developer's machine the tests skip."""
+    if os.environ.get("CI"):
+        pytest.fail(reason)
+    pytest.skip(reason)
+
+
+def _export(store: Path) -> None:
+    try:
+        from servicekit import export_model
+        export_model(store, name="demo")
+    except ImportError:  # before bodyformer.export.random_model exists
+        from bodyformer.export.version_dir import export_random_model
+        export_random_model(store / "demo" / "1", name="demo")
+    encoders = store / "text-encoders"
+    if not encoders.exists():  # word timings need the shared text encoder
+        encoders.symlink_to(ROOT / "model_store" / "text-encoders", target_is_directory=True)
+
+
+@pytest.fixture(scope="session")
+def web_server(tmp_path_factory):
+    """The real service (create_app over a one-model store), with the page at `/`."""
+    if not (STATIC / "index.html").exists():
+        pytest.fail("service/static/index.html is missing: run `cd web && npm ci && npm run build`")
+    from servicekit import LiveServer, settings_for
+
+    store = tmp_path_factory.mktemp("web_store")
+    _export(store)
+    live = LiveServer(settings_for(store))
+    live.wait_ready()
+    if live.rest.get("/").status_code == 404:
+        # Until create_app mounts the page itself, mount it here, exactly as the service should.
+        from fastapi.staticfiles import StaticFiles
+        live.app.mount("/", StaticFiles(directory=STATIC, html=True), name="web")
+    yield live
+    live.stop()
+
+
+@pytest.fixture(scope="session")
+def browser():
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        _unavailable("playwright is not installed (pip install playwright)")
+    if not Path(CHROMIUM).exists():
+        _unavailable(f"no Chromium at {CHROMIUM}: run tests/web/install-browser.sh")
+    with sync_playwright() as playwright:  # launch() gives Chromium a fresh, empty profile
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_FLAGS)
+        yield browser
+        browser.close()
+
+
+@pytest.fixture()
+def page(browser, web_server):
+    context = browser.new_context(viewport={"width": 1280, "height": 1000}, accept_downloads=True,
+                                  base_url=f"http://127.0.0.1:{web_server.port}")
+    page = context.new_page()
+    errors: list[str] = []
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    page.goto("/")
+    page.wait_for_function("document.getElementById('model').options.length > 1")
+    yield page
+    context.close()
+    assert not errors, f"JavaScript errors on the page: {errors}"

@@ -1,0 +1,144 @@
+"""The page at `/` against the real service, in headless Chromium: upload speech and words,
+watch N skeletons move in sync with the audio, download BVH and JSON, see the API's errors."""
+from __future__ import annotations
+
+import io
+import json
+
+import numpy as np
+from PIL import Image
+
+from bodyformer.motion import forward_kinematics, read_bvh
+from bodyformer.motion.rotations import quaternion_to_matrix
+
+from conftest import ROOT, SPEECH
+
+N = 3
+SEED = 11
+SCREENSHOT = ROOT / "docs" / "images" / "web-ui.png"
+
+
+def generate(page, audio=SPEECH / "speech_16k.wav", words=SPEECH / "words_whisper.json", n=N, seed=SEED):
+    page.set_input_files("#audio-file", str(audio))
+    if words:
+        page.set_input_files("#words-file", str(words))
+    page.fill("#num-samples", str(n))
+    page.fill("#seed", str(seed))
+    page.click("#generate")
+    page.wait_for_function("['ready', 'error'].includes(document.body.dataset.state)", timeout=60_000)
+
+
+def canvas_strips(page, n: int) -> list[np.ndarray]:
+    """The 3D view as N vertical strips (the skeletons stand side by side), as float arrays."""
+    image = np.asarray(Image.open(io.BytesIO(page.locator("#view").screenshot())).convert("RGB"), dtype=np.float32)
+    return np.array_split(image, n, axis=1)
+
+
+def answer_joints(page) -> list[str]:
+    return page.evaluate("window.bodyformer.page.answer.joints")
+
+
+def seek(page, seconds: float) -> None:
+    page.evaluate("t => window.bodyformer.player.seek(t)", seconds)
+    page.wait_for_function("t => Math.abs(document.getElementById('audio').currentTime - t) < 0.01", arg=seconds)
+
+
+def test_samples_play_in_sync_and_download(page, web_server, tmp_path):
+    generate(page)
+    assert page.evaluate("document.body.dataset.state") == "ready", page.inner_text("#error")
+    assert page.locator("#error").is_hidden()
+    assert page.locator("#labels > div").count() == N
+    assert page.locator("#labels > div").all_inner_texts() == [f"seed {SEED + i}" for i in range(N)]
+    assert page.locator("#downloads li").count() == N
+    assert "modes computed here" in page.inner_text("#timeline-note")
+
+    # Every skeleton moves: each one's strip of the canvas changes between two frames.
+    seek(page, 0.0)
+    before = canvas_strips(page, N)
+    seek(page, 2.5)
+    assert page.inner_text("#frame").startswith("frame 51 /")
+    after = canvas_strips(page, N)
+    for i, (a, b) in enumerate(zip(before, after)):
+        changed = np.mean(np.abs(a - b).max(axis=2) > 8)
+        assert changed > 0.001, f"skeleton {i + 1} did not move ({changed:.5f} of its pixels changed)"
+
+    # The audio plays and its clock drives the frame.
+    seek(page, 0.0)
+    page.click("#play")
+    page.wait_for_function("document.getElementById('audio').currentTime > 1.0", timeout=15_000)
+    playing = page.evaluate("({t: document.getElementById('audio').currentTime, paused: document.getElementById('audio').paused,"
+                            " frame: window.bodyformer.player.lastFrame})")
+    assert not playing["paused"] and playing["frame"] >= int(1.0 * 20) - 1
+    page.click("#play")  # pause
+    assert page.evaluate("document.getElementById('audio').paused")
+
+    # Speed: the select sets the playback rate.
+    page.select_option("#speed", "0.5")
+    assert page.evaluate("document.getElementById('audio').playbackRate") == 0.5
+
+    # Hovering a joint names it (raycasting).
+    seek(page, 1.0)
+    where = page.evaluate("window.bodyformer.view.screenPosition(1, 5)")  # sample 2, Head
+    box = page.locator("#view").bounding_box()
+    page.mouse.move(box["x"] + where["x"], box["y"] + where["y"])
+    page.wait_for_selector("#tooltip:not([hidden])")
+    name, _, sample = page.inner_text("#tooltip").partition(" · ")
+    assert name in answer_joints(page) and sample == "sample 2"  # the Head or a joint in front of it
+    SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(SCREENSHOT), full_page=True)
+
+    # The BVH download is the server's and parses; it is sample 2's motion.
+    answer = web_server.rest.post("/v1/models/default/generate", files={
+        "audio": ("s.wav", (SPEECH / "speech_16k.wav").read_bytes(), "audio/wav"),
+        "words": ("w.json", (SPEECH / "words_whisper.json").read_bytes(), "application/json"),
+    }, data={"num_samples": str(N), "seed": str(SEED)}).json()
+    with page.expect_download() as download:
+        page.click("#downloads li:nth-child(2) .download-bvh")
+    path = tmp_path / download.value.suggested_filename
+    download.value.save_as(path)
+    assert path.name == f"demo-v1-seed{SEED + 1}.bvh"
+    bvh = read_bvh(path)
+    assert list(bvh.skeleton.names) == answer["joints"]
+    frames = np.array(answer["samples"][1]["frames"])  # [T, J, 4]
+    assert len(bvh.values) == len(frames)
+    np.testing.assert_allclose(bvh.rotations(), quaternion_to_matrix(frames), atol=2e-3)
+    # The page's forward kinematics (JSON quaternions on the BVH's rest translations) is the project's.
+    frame = 20
+    seek(page, frame / 20 + 0.01)
+    drawn = np.array(page.evaluate("window.bodyformer.view.jointPositions(1)"))
+    expected = forward_kinematics(bvh.skeleton, bvh.rotations()[frame], bvh.root_positions()[frame], bvh.translations()[frame])
+    np.testing.assert_allclose(drawn, expected, atol=0.05)  # cm; the JSON has 6 decimals
+
+    with page.expect_download() as download:
+        page.click("#downloads li:nth-child(3) .download-json")
+    path = tmp_path / download.value.suggested_filename
+    download.value.save_as(path)
+    one = json.loads(path.read_text())
+    assert [s["seed"] for s in one["samples"]] == [SEED + 2]
+    assert one["samples"][0]["frames"] == answer["samples"][2]["frames"]
+
+
+def test_api_error_is_shown(page, tmp_path):
+    """An MP4 renamed to .wav: the service's 400 detail appears on the page."""
+    fake = tmp_path / "speech.wav"
+    mp4 = b"\x00\x00\x00\x20ftypisom\x00\x00\x02\x00isomiso2avc1mp41" + b"\x00\x00\x00\x08free" + b"\x00\x00\x04\x08mdat" + bytes(1024)
+    fake.write_bytes(mp4)
+    generate(page, audio=fake, words=None, n=1)
+    assert page.evaluate("document.body.dataset.state") == "error"
+    message = page.inner_text("#error")
+    assert "audio could not be decoded" in message and "HTTP 400 invalid_input" in message and "field: audio" in message
+
+
+def test_recorded_speech_is_sent_as_wav(page):
+    """The microphone (Chromium's fake device): MediaRecorder's webm is re-encoded as WAV."""
+    page.click("#record")
+    page.wait_for_function("document.getElementById('record-status').textContent === 'recording…'")
+    page.wait_for_timeout(1500)
+    page.click("#record")
+    page.wait_for_function("document.getElementById('record-status').textContent.startsWith('recorded')", timeout=15_000)
+    page.fill("#num-samples", "2")
+    page.click("#generate")
+    page.wait_for_function("['ready', 'error'].includes(document.body.dataset.state)", timeout=60_000)
+    assert page.evaluate("document.body.dataset.state") == "ready", page.inner_text("#error")
+    assert page.locator("#labels > div").count() == 2
+    assert "no word timings" in page.inner_text("#timeline-note")

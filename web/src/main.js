@@ -1,0 +1,270 @@
+// The page: the request form, the 3D view, the player, the word timeline and the downloads.
+import { ApiError, generate, getModel, listModels } from "./api.js";
+import { parseBvh } from "./bvh.js";
+import { Player } from "./player.js";
+import { Recorder } from "./recorder.js";
+import { SkeletonView } from "./skeleton.js";
+import { Timeline } from "./timeline.js";
+import { parseWords, segmentsFromFrames, speakingModes } from "./words.js";
+
+const $ = (id) => document.getElementById(id);
+const page = {
+  audio: null, // {blob, name}
+  words: null, // {blob, name, list | null}
+  models: [],
+  rigs: new Map(), // "model@version" -> rig
+  bvhCache: new Map(), // "model@version#seed" -> {text, filename}
+  answer: null,
+  request: null,
+};
+
+function setState(state, message = "") {
+  document.body.dataset.state = state;
+  $("status").textContent = message;
+  $("generate").disabled = state === "generating";
+}
+
+function showError(error) {
+  const box = $("error");
+  box.hidden = false;
+  box.textContent = error instanceof ApiError ? error.describe() : `Error: ${error.message || error}`;
+  setState("error", "");
+}
+
+function clearError() {
+  $("error").hidden = true;
+  $("error").textContent = "";
+}
+
+// --- models ------------------------------------------------------------------------------
+async function loadModels() {
+  try {
+    page.models = await listModels();
+  } catch (error) {
+    showError(error);
+    return;
+  }
+  const select = $("model");
+  const fallback = page.models.find((m) => m.is_default);
+  const options = [new Option(fallback ? `default (${fallback.name})` : "default", "default")];
+  for (const m of page.models) {
+    const state = m.ready ? `v${m.version}` : `not ready: ${m.reason || "loading"}`;
+    options.push(new Option(`${m.name} (${state})`, m.name));
+  }
+  select.replaceChildren(...options);
+  describeModel();
+}
+
+function selectedModel() {
+  const value = $("model").value;
+  return value === "default" ? page.models.find((m) => m.is_default) : page.models.find((m) => m.name === value);
+}
+
+function describeModel() {
+  const m = selectedModel();
+  if (!m) {
+    $("model-info").textContent = "";
+    return;
+  }
+  $("model-info").textContent = `${m.joints.length} joints at ${m.fps} fps; at most ${m.limits.max_num_samples} samples ` +
+    `and ${m.limits.max_audio_seconds} s of audio`;
+  $("num-samples").max = String(m.limits.max_num_samples);
+}
+
+// --- inputs ------------------------------------------------------------------------------
+$("audio-file").addEventListener("change", () => {
+  const file = $("audio-file").files[0];
+  page.audio = file ? { blob: file, name: file.name } : null;
+  $("record-status").textContent = file ? "" : "or record from the microphone";
+});
+
+$("words-file").addEventListener("change", async () => {
+  const file = $("words-file").files[0];
+  page.words = null;
+  if (!file) return;
+  let list = null;
+  try {
+    list = parseWords(await file.text(), file.name);
+  } catch (error) {
+    console.warn("could not read the words file for the timeline:", error);
+  }
+  page.words = { blob: file, name: file.name, list };
+});
+
+const recorder = new Recorder();
+$("record").addEventListener("click", async () => {
+  const button = $("record");
+  try {
+    if (!recorder.recording) {
+      await recorder.start();
+      button.classList.add("on");
+      button.textContent = "■ Stop";
+      $("record-status").textContent = "recording…";
+    } else {
+      button.disabled = true;
+      const wav = await recorder.stop();
+      button.disabled = false;
+      button.classList.remove("on");
+      button.textContent = "● Record";
+      page.audio = { blob: wav, name: "recording.wav" };
+      $("audio-file").value = "";
+      $("record-status").textContent = `recorded ${((wav.size - 44) / 32000).toFixed(1)} s (16 kHz WAV)`;
+    }
+  } catch (error) {
+    button.disabled = false;
+    button.classList.remove("on");
+    button.textContent = "● Record";
+    showError(new Error(`microphone: ${error.message}`));
+  }
+});
+
+$("model").addEventListener("change", describeModel);
+
+// --- the answer --------------------------------------------------------------------------
+const view = new SkeletonView($("view"), $("labels"), $("tooltip"));
+const timeline = new Timeline($("timeline"), (t) => player.seek(t));
+const player = new Player($("audio"), {
+  play: $("play"), scrub: $("scrub"), clock: $("clock"), speed: $("speed"), frame: $("frame"),
+}, (frame, time) => {
+  if (frame !== null) view.showFrame(frame);
+  timeline.setTime(time);
+});
+
+/** The skeleton for `model@version`: from GET /v1/models/{model} if it has offsets, else a BVH answer. */
+async function rigFor(key, seed) {
+  if (page.rigs.has(key)) return page.rigs.get(key);
+  let rig = null;
+  const info = await getModel(key);
+  if (Array.isArray(info.offsets)) {
+    rig = { names: info.joints, parents: info.parents, offsets: info.offsets,
+            translations: info.rest_translations || info.offsets, endSites: info.end_sites || [] };
+  } else {
+    const bvh = await generate({ ...page.request, model: key, numSamples: 1, seed }, "bvh");
+    page.bvhCache.set(`${key}#${seed}`, bvh);
+    rig = parseBvh(bvh.text);
+  }
+  page.rigs.set(key, rig);
+  return rig;
+}
+
+function check(rig, answer) {
+  const same = rig.names.length === answer.joints.length && rig.names.every((n, j) => n === answer.joints[j]);
+  if (!same) throw new Error(`the BVH skeleton's joints do not match the answer's (${rig.names.length} vs ${answer.joints.length})`);
+}
+
+$("request").addEventListener("submit", async (event) => {
+  event.preventDefault();
+  clearError();
+  if (!page.audio) {
+    showError(new Error("choose an audio file or record some speech first"));
+    return;
+  }
+  const seedText = $("seed").value.trim();
+  page.request = {
+    model: $("model").value,
+    audio: page.audio.blob,
+    audioName: page.audio.name,
+    words: page.words ? page.words.blob : null,
+    wordsName: page.words ? page.words.name : null,
+    numSamples: parseInt($("num-samples").value, 10) || 1,
+    seed: seedText === "" ? null : parseInt(seedText, 10),
+    temperature: $("temperature").value.trim(),
+  };
+  setState("generating", `generating ${page.request.numSamples} sample(s)…`);
+  const started = performance.now();
+  try {
+    const answer = await generate(page.request, "json");
+    const key = `${answer.model}@${answer.version}`;
+    setState("generating", "loading the skeleton…");
+    const rig = await rigFor(key, answer.samples[0].seed);
+    check(rig, answer);
+    show(answer, key, rig);
+    const seconds = ((performance.now() - started) / 1000).toFixed(1);
+    setState("ready", `${answer.samples.length} sample(s) from ${key}, ${answer.samples[0].frames.length} frames at ${answer.fps} fps (${seconds} s)`);
+  } catch (error) {
+    showError(error);
+  }
+});
+
+function show(answer, key, rig) {
+  page.answer = answer;
+  $("result").hidden = false;
+  const frames = answer.samples[0].frames.length;
+  if (page.audioUrl) URL.revokeObjectURL(page.audioUrl);
+  page.audioUrl = URL.createObjectURL(page.request.audio);
+  view.build(rig, answer.samples);
+  view.resize();
+  player.load(page.audioUrl, answer.fps, frames);
+  // The timeline: words and modes from the answer when it has them, else from the uploaded file.
+  const duration = frames / answer.fps;
+  const words = answer.words || (page.request.words && page.words && page.words.list) || [];
+  let segments = [];
+  let note = "";
+  if (Array.isArray(answer.modes)) segments = segmentsFromFrames(answer.modes, answer.fps);
+  else if (words.length) segments = speakingModes(words, duration);
+  else note = answer.has_words ? "" : "no word timings: the service took modes from voice activity (not in the answer)";
+  if (!answer.modes && words.length) note = "modes computed here from the word timings (0.5 s pause splits utterances)";
+  $("timeline-note").textContent = note;
+  timeline.set(words, segments, duration);
+  downloads(answer, key);
+}
+
+// --- downloads ---------------------------------------------------------------------------
+function save(blob, filename) {
+  const url = URL.createObjectURL(blob);
+  const link = document.createElement("a");
+  link.href = url;
+  link.download = filename;
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10000);
+}
+
+function downloads(answer, key) {
+  const request = page.request;
+  const items = answer.samples.map((sample, i) => {
+    const item = document.createElement("li");
+    item.append(`Sample ${i + 1} (seed ${sample.seed})`);
+    const bvh = document.createElement("button");
+    bvh.type = "button";
+    bvh.textContent = "BVH";
+    bvh.dataset.sample = String(i);
+    bvh.className = "download-bvh";
+    bvh.addEventListener("click", async () => {
+      // The server's BVH is authoritative: the same request for this sample's seed alone
+      // (sample i uses seed + i, so seed = sample.seed with one sample is the same motion).
+      clearError();
+      bvh.disabled = true;
+      try {
+        const cacheKey = `${key}#${sample.seed}`;
+        let file = page.bvhCache.get(cacheKey);
+        if (!file) {
+          file = await generate({ ...request, model: key, numSamples: 1, seed: sample.seed }, "bvh");
+          page.bvhCache.set(cacheKey, file);
+        }
+        save(new Blob([file.text], { type: "text/plain" }), file.filename);
+      } catch (error) {
+        showError(error);
+      } finally {
+        bvh.disabled = false;
+      }
+    });
+    const json = document.createElement("button");
+    json.type = "button";
+    json.textContent = "JSON";
+    json.className = "download-json";
+    json.addEventListener("click", () => {
+      const one = { ...answer, samples: [sample] };
+      save(new Blob([JSON.stringify(one)], { type: "application/json" }), `${answer.model}-v${answer.version}-seed${sample.seed}.json`);
+    });
+    item.append(bvh, json);
+    return item;
+  });
+  $("downloads").replaceChildren(...items);
+}
+
+// For the browser tests and the devtools console.
+window.bodyformer = { page, view, player, timeline };
+setState("idle");
+loadModels();
