@@ -1,0 +1,317 @@
+"""The demo speech-gesture corpus: espeak-ng speech over an idle body, with captured gestures on
+the words that call for them ("goodbye" with a wave, "this way" with a guiding arm).
+
+A recording is a run of utterances and silent gaps. An utterance is one short remark or two or
+three sentences; some hold one gesture phrase from the lexicon. The gesture's stroke lands on
+its phrase with a random lead or lag and is crossfaded into the idle base. Every recording
+draws from its own random stream (seed, index), so the corpus is the same for a seed whatever
+the order or number of worker processes.
+"""
+from __future__ import annotations
+
+import json
+import multiprocessing
+import time
+from collections import Counter
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import soundfile as sf
+from tqdm import tqdm
+
+from bodyformer.constants import AUDIO_RATE, FPS
+from bodyformer.data import lexicon
+from bodyformer.data.blend import crossfade
+from bodyformer.data.espeak import Espeak, Utterance, Voice
+from bodyformer.data.gesture_clips import LICENCE, ClipLibrary, GestureClip, Motion, load_clips
+from bodyformer.data.idle import idle_motion
+from bodyformer.motion.bvh import BVH, write_bvh
+from bodyformer.speech.words import Word, write_words_tsv
+
+SPLITS = ("train", "val", "test")
+# Each block of ten recordings: eight for training, one each for validation and test.
+_SPLIT_PATTERN = ("train", "val", "test", "train", "train", "train", "train", "train", "train", "train")
+# Voice names as libespeak-ng's espeak_SetVoiceByName takes them ("en" is British English).
+DEFAULT_VOICES = ("en-us", "en-us+m3", "en-us+f2", "en", "en+f3", "en-gb-x-rp+m1", "en-us+f4", "en+m4")
+HELD_OUT_VOICES = ("en-gb-scotland+f2", "en-029+m2")
+HELD_OUT_STYLES = ("dataset-1/giant", "dataset-1/chimpira", "dataset-2/exhausted")
+
+
+@dataclass(frozen=True)
+class CorpusConfig:
+    source: Path
+    out: Path
+    hours: float = 2.0
+    seed: int = 0
+    voices: tuple[str, ...] = DEFAULT_VOICES
+    held_out_voices: tuple[str, ...] = HELD_OUT_VOICES  # heard only in val and test
+    held_out_styles: tuple[str, ...] = HELD_OUT_STYLES  # motion styles seen only in val and test
+    recording_seconds: tuple[float, float] = (20.0, 60.0)
+    gesture_probability: float = 0.55  # of an utterance holding one gesture phrase
+    held_out_probability: float = 0.5  # in val and test, of a held-out phrase, voice or style
+    short_probability: float = 0.35  # of an utterance being a single short sentence
+    lag_seconds: tuple[float, float] = (-0.3, 0.2)  # stroke start minus phrase start
+    fade_seconds: float = 0.3
+    gap_seconds: tuple[float, float] = (0.6, 1.6)
+    long_gap_seconds: tuple[float, float] = (2.0, 5.0)
+    long_gap_probability: float = 0.25
+    rate_wpm: tuple[int, int] = (140, 210)
+    pitch: tuple[int, int] = (30, 70)
+    workers: int = 1
+
+
+@dataclass(frozen=True)
+class RecordingPlan:
+    id: str
+    index: int
+    split: str
+    seconds: float  # the recording runs at least this long
+
+
+@dataclass
+class CorpusSummary:
+    root: str
+    seed: int
+    hours: dict[str, float]
+    speaking_hours: dict[str, float]
+    recordings: dict[str, int]
+    class_counts: dict[str, dict[str, int]]
+    build_seconds: float
+    source: str
+    licence: str = LICENCE
+    held_out: dict[str, object] = field(default_factory=dict)
+    skeleton: dict[str, list] = field(default_factory=dict)
+    fps: int = FPS
+    audio_rate: int = AUDIO_RATE
+
+
+def plan_recordings(config: CorpusConfig) -> list[RecordingPlan]:
+    """Recordings with their split and least length, until they add up to `config.hours`."""
+    rng = np.random.default_rng([config.seed, 1 << 20])  # apart from every recording's stream
+    plans, total = [], 0.0
+    while total < config.hours * 3600:
+        index = len(plans)
+        seconds = float(rng.uniform(*config.recording_seconds))
+        plans.append(RecordingPlan(id=f"demo_{index:04d}", index=index,
+                                   split=_SPLIT_PATTERN[index % len(_SPLIT_PATTERN)], seconds=seconds))
+        total += seconds
+    return plans
+
+
+def build_corpus(config: CorpusConfig, progress: bool = True) -> CorpusSummary:
+    """Write the corpus under `config.out` and return its summary (also in corpus.json)."""
+    began = time.perf_counter()
+    library = load_clips(config.source)
+    plans = plan_recordings(config)
+    for split in SPLITS:
+        (config.out / split).mkdir(parents=True, exist_ok=True)
+    bar = tqdm(total=len(plans), desc="corpus", unit="rec", disable=not progress)
+    if config.workers > 1:
+        # fork shares the loaded clips; imap keeps the plans' order, so the output is the same
+        context = multiprocessing.get_context("fork")
+        with context.Pool(config.workers, initializer=_init_worker, initargs=(library, config)) as pool:
+            records = []
+            for record in pool.imap(_build_in_worker, plans):
+                records.append(record)
+                bar.update()
+    else:
+        builder = RecordingBuilder(library, config)
+        records = []
+        for plan in plans:
+            records.append(builder.build(plan))
+            bar.update()
+    bar.close()
+    summary = _summarise(config, library, records, time.perf_counter() - began)
+    labels = {"recordings": [{k: v for k, v in r.items() if k != "gestures"} for r in records],
+              "gestures": [g for r in records for g in r["gestures"]]}
+    (config.out / "labels.json").write_text(json.dumps(labels, indent=1) + "\n")
+    (config.out / "corpus.json").write_text(json.dumps(asdict(summary), indent=1) + "\n")
+    return summary
+
+
+class RecordingBuilder:
+    """Builds one recording at a time: speech first, then the motion that goes with it."""
+
+    def __init__(self, library: ClipLibrary, config: CorpusConfig) -> None:
+        self.library, self.config = library, config
+        self.espeak = Espeak()
+        self.classes = [name for name in lexicon.GESTURE_CLASSES if library.of_class(name)]
+        self.idle_clips = [clip for clip in library.clips if clip.hands_down]
+        if not self.idle_clips:
+            raise ValueError("no clip has a calm, arms-down rest pose to make the idle base from")
+
+    def build(self, plan: RecordingPlan) -> dict:
+        """Write <out>/<split>/<id>.wav, .bvh, .tsv; return its labels (recording and gestures)."""
+        config = self.config
+        rng = np.random.default_rng([config.seed, plan.index])
+        training = plan.split == "train"
+        held_voice = not training and rng.random() < config.held_out_probability and bool(config.held_out_voices)
+        voice = Voice(name=_pick(rng, config.held_out_voices if held_voice else config.voices),
+                      rate=int(rng.integers(config.rate_wpm[0], config.rate_wpm[1] + 1)),
+                      pitch=int(rng.integers(config.pitch[0], config.pitch[1] + 1)))
+        styles = [s for s in self.library.styles if s not in config.held_out_styles]
+        held_styles = [s for s in self.library.styles if s in config.held_out_styles]
+        held_style = not training and bool(held_styles) and rng.random() < config.held_out_probability
+        style = _pick(rng, held_styles if held_style else styles)
+
+        words, gestures, pieces = [], [], []
+        t = float(rng.uniform(0.5, 2.0))
+        free = 0.0  # a new gesture may start from here: gestures never overlap
+        while t < plan.seconds:
+            sentences, gesture_at = self._utterance_sentences(rng, training)
+            text, phrase_chars = _join(sentences, gesture_at)
+            utterance = self.espeak.synthesize(text, voice, AUDIO_RATE, seed=int(rng.integers(2**31)))
+            placed = None
+            if gesture_at is not None:
+                placed = self._choose_gesture(rng, sentences[gesture_at], utterance, phrase_chars, style, training)
+                t = max(t, free - placed["clip_offset"])
+                free = t + placed["clip_offset"] + placed["clip"].seconds + config.fade_seconds
+            pieces.append((t, utterance))
+            words += [Word(w.word, t + w.start, t + w.end) for w in utterance.words]
+            if placed is not None:
+                gestures.append(_gesture_label(plan, placed, t))
+            long_gap = rng.random() < config.long_gap_probability
+            t += utterance.seconds + float(rng.uniform(*(config.long_gap_seconds if long_gap else config.gap_seconds)))
+        hop = AUDIO_RATE // FPS
+        num_frames = int(np.ceil(max(t, free) * FPS))
+        audio = np.zeros(num_frames * hop, dtype=np.float32)
+        for start, utterance in pieces:
+            first = int(round(start * AUDIO_RATE))
+            audio[first:first + len(utterance.audio)] = utterance.audio
+        motion, idle_clip = self._motion(rng, style, num_frames, words, gestures)
+
+        folder = self.config.out / plan.split
+        sf.write(folder / f"{plan.id}.wav", audio, AUDIO_RATE, subtype="PCM_16")
+        write_words_tsv(words, folder / f"{plan.id}.tsv")
+        skeleton = self.library.skeleton
+        write_bvh(BVH.from_rotations(skeleton, motion.rotations, motion.translations[:, 0], FPS,
+                                     motion.translations), folder / f"{plan.id}.bvh")
+        return {
+            "id": plan.id, "split": plan.split, "seconds": num_frames / FPS, "frames": num_frames,
+            "speaking_seconds": round(sum(u.seconds for _, u in pieces), 3),
+            "voice": voice.name, "rate_wpm": voice.rate, "pitch": voice.pitch, "held_out_voice": held_voice,
+            "style": style, "held_out_style": held_style, "idle_clip": idle_clip, "words": len(words),
+            "gestures": gestures,
+        }
+
+    def _utterance_sentences(self, rng: np.random.Generator,
+                             training: bool) -> tuple[list[lexicon.Sentence], int | None]:
+        """The sentences of one utterance, and which of them holds a gesture phrase (or None)."""
+        config = self.config
+        short = rng.random() < config.short_probability
+        count = 1 if short else int(rng.integers(2, 4))
+        gesture_at = int(rng.integers(count)) if rng.random() < config.gesture_probability else None
+        sentences = []
+        for i in range(count):
+            if i == gesture_at:
+                gesture = _pick(rng, self.classes)
+                held = not training and rng.random() < config.held_out_probability
+                phrase = _pick(rng, lexicon.phrases_for(gesture, held_out=held))
+                # a short utterance is the phrase by itself
+                sentences.append(lexicon.gesture_sentence(rng, gesture, phrase, alone=short))
+            else:
+                sentences.append(lexicon.short_neutral_sentence(rng) if short else lexicon.neutral_sentence(rng))
+        return sentences, gesture_at
+
+    def _choose_gesture(self, rng: np.random.Generator, sentence: lexicon.Sentence, utterance: Utterance,
+                        phrase_chars: tuple[int, int], style: str, training: bool) -> dict:
+        """A clip for the sentence's gesture, timed against its phrase in the utterance."""
+        spoken = [w for w in utterance.words if phrase_chars[0] <= w.char_start < phrase_chars[1]]
+        clips = self.library.of_class(sentence.gesture)
+        allowed = [c for c in clips if not (training and c.style in self.config.held_out_styles)] or clips
+        same_style = [c for c in allowed if c.style == style]
+        clip: GestureClip = _pick(rng, same_style or allowed)
+        lag = float(rng.uniform(*self.config.lag_seconds))
+        phrase_start, phrase_end = spoken[0].start, spoken[-1].end
+        return {"clip": clip, "sentence": sentence, "lag": lag, "phrase": (phrase_start, phrase_end),
+                # where the clip starts, relative to the utterance, so its stroke lands on the phrase
+                "clip_offset": phrase_start + lag - clip.stroke[0] / FPS}
+
+    def _motion(self, rng: np.random.Generator, style: str, num_frames: int, words: list[Word],
+                gestures: list[dict]) -> tuple[Motion, str]:
+        """The idle base of the recording's style, with each gesture crossfaded in."""
+        in_style = [c for c in self.idle_clips if c.style == style]
+        idle_clip: GestureClip = _pick(rng, in_style or self.idle_clips)
+        rest = idle_clip.motion.slice(idle_clip.rest_frame, idle_clip.rest_frame + 1)
+        speaking = _speaking_envelope(words, num_frames)
+        rotations, offset = idle_motion(rest.rotations[0], list(self.library.skeleton.names), num_frames, FPS,
+                                        rng, speaking)
+        translations = np.repeat(rest.translations, num_frames, axis=0)
+        translations[:, 0] += offset
+        motion = Motion(rotations, translations)
+        fade = int(round(self.config.fade_seconds * FPS))
+        clips = {clip.name: clip for clip in self.library.clips}
+        for gesture in gestures:
+            clip = clips[gesture["clip"]]
+            start = int(round(gesture["clip_start"] * FPS))
+            motion = crossfade(motion, clip.motion, start, fade)
+        return motion, idle_clip.name
+
+
+def _speaking_envelope(words: list[Word], num_frames: int) -> np.ndarray:
+    """[F] in 0..1: 1 while words are spoken, eased in and out over half a second."""
+    active = np.zeros(num_frames)
+    for word in words:
+        active[int(word.start * FPS):int(np.ceil(word.end * FPS))] = 1.0
+    width = FPS // 2
+    return np.convolve(active, np.ones(width) / width, mode="same")
+
+
+def _gesture_label(plan: RecordingPlan, placed: dict, utterance_start: float) -> dict:
+    clip: GestureClip = placed["clip"]
+    sentence: lexicon.Sentence = placed["sentence"]
+    clip_start = utterance_start + placed["clip_offset"]
+    return {
+        "recording": plan.id, "split": plan.split, "class": sentence.gesture, "phrase": sentence.phrase,
+        "held_out": lexicon.is_held_out(sentence.phrase),
+        "phrase_start": round(utterance_start + placed["phrase"][0], 3),
+        "phrase_end": round(utterance_start + placed["phrase"][1], 3),
+        "stroke_start": round(clip_start + clip.stroke[0] / FPS, 3),
+        "stroke_end": round(clip_start + clip.stroke[1] / FPS, 3),
+        "lag": round(placed["lag"], 3), "clip": clip.name, "clip_style": clip.style,
+        "clip_start": round(clip_start, 3), "clip_end": round(clip_start + clip.seconds, 3),
+    }
+
+
+def _join(sentences: list[lexicon.Sentence], gesture_at: int | None) -> tuple[str, tuple[int, int] | None]:
+    """The utterance's text, and its gesture phrase's characters in it."""
+    text, chars = "", None
+    for i, sentence in enumerate(sentences):
+        if text:
+            text += " "
+        if i == gesture_at:
+            chars = (len(text) + sentence.phrase_chars[0], len(text) + sentence.phrase_chars[1])
+        text += sentence.text
+    return text, chars
+
+
+def _summarise(config: CorpusConfig, library: ClipLibrary, records: list[dict], seconds: float) -> CorpusSummary:
+    hours = {s: round(sum(r["seconds"] for r in records if r["split"] == s) / 3600, 4) for s in SPLITS}
+    speaking = {s: round(sum(r["speaking_seconds"] for r in records if r["split"] == s) / 3600, 4) for s in SPLITS}
+    counts = {s: dict(sorted(Counter(g["class"] for r in records if r["split"] == s for g in r["gestures"]).items()))
+              for s in SPLITS}
+    return CorpusSummary(
+        root=str(config.out), seed=config.seed, hours=hours, speaking_hours=speaking,
+        recordings={s: sum(r["split"] == s for r in records) for s in SPLITS}, class_counts=counts,
+        build_seconds=round(seconds, 1), source=str(config.source),
+        held_out={"phrases": {c: lexicon.phrases_for(c, held_out=True)[0] for c in lexicon.GESTURE_CLASSES},
+                  "voices": list(config.held_out_voices), "styles": list(config.held_out_styles)},
+        skeleton={"joints": list(library.skeleton.names), "parents": library.skeleton.parents.tolist()},
+    )
+
+
+def _pick(rng: np.random.Generator, options):
+    return options[int(rng.integers(len(options)))]
+
+
+_worker: RecordingBuilder | None = None
+
+
+def _init_worker(library: ClipLibrary, config: CorpusConfig) -> None:
+    global _worker  # one espeak engine per process: the library keeps global state
+    _worker = RecordingBuilder(library, config)
+
+
+def _build_in_worker(plan: RecordingPlan) -> dict:
+    return _worker.build(plan)

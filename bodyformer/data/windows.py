@@ -1,0 +1,186 @@
+"""Training windows: speech features, modes and 6D motion of a corpus split, cut into overlapping
+windows, with the normalisation statistics of the training split.
+
+Speech features are cached beside each recording as `<id>.features.npz`, keyed on a hash of
+the featurizer's settings (rate, fps, pause, text encoder, PCA basis); a changed setting makes
+the cache stale and it is recomputed. All files are npz without pickles.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from bodyformer.constants import FPS, SPEECH_DIM, WORD_DIM
+from bodyformer.data.genea_reader import Recording, read_corpus
+from bodyformer.motion.bvh import BVH
+from bodyformer.motion.resample import resample_bvh
+from bodyformer.motion.rotations import matrix_to_sixd
+from bodyformer.speech.features import SpeechFeaturizer
+from bodyformer.speech.modes import DEFAULT_PAUSE, split_utterances
+from bodyformer.speech.pca import WordPCA
+from bodyformer.speech.text_encoder import TextEncoder
+
+DEFAULT_LENGTH = 300  # frames: 15 s at 20 fps
+DEFAULT_HOP = 150
+
+
+@dataclass(frozen=True)
+class TrainingWindows:
+    speech: np.ndarray  # [N, T, 59] float32
+    mode: np.ndarray  # [N, T] int64
+    mode_time: np.ndarray  # [N, T] float32
+    motion: np.ndarray  # [N, T, J*6] float32, 6D local rotations of every joint
+    joint_names: tuple[str, ...]
+    parents: np.ndarray  # [J] int64
+    fps: int
+    recording_ids: tuple[str, ...]  # [N]
+    starts: np.ndarray  # [N] int64, the window's first frame in its recording
+
+    def __len__(self) -> int:
+        return len(self.speech)
+
+    def save(self, path: str | Path) -> None:
+        np.savez(path, speech=self.speech, mode=self.mode, mode_time=self.mode_time, motion=self.motion,
+                 joint_names=np.array(self.joint_names), parents=self.parents, fps=np.int64(self.fps),
+                 recording_ids=np.array(self.recording_ids), starts=self.starts)
+
+    @classmethod
+    def load(cls, path: str | Path) -> TrainingWindows:
+        with np.load(path, allow_pickle=False) as data:
+            return cls(speech=data["speech"], mode=data["mode"], mode_time=data["mode_time"],
+                       motion=data["motion"], joint_names=tuple(data["joint_names"].tolist()),
+                       parents=data["parents"], fps=int(data["fps"]),
+                       recording_ids=tuple(data["recording_ids"].tolist()), starts=data["starts"])
+
+
+@dataclass(frozen=True)
+class NormalisationStats:
+    speech_mean: np.ndarray  # [59] float32
+    speech_std: np.ndarray  # [59] float32, floored
+    motion_mean: np.ndarray  # [J*6] float32
+    motion_std: np.ndarray  # [J*6] float32, floored
+
+    def save(self, path: str | Path) -> None:
+        np.savez(path, speech_mean=self.speech_mean, speech_std=self.speech_std,
+                 motion_mean=self.motion_mean, motion_std=self.motion_std)
+
+    @classmethod
+    def load(cls, path: str | Path) -> NormalisationStats:
+        with np.load(path, allow_pickle=False) as data:
+            return cls(**{key: data[key] for key in ("speech_mean", "speech_std", "motion_mean", "motion_std")})
+
+
+def normalisation_stats(windows: TrainingWindows, std_floor: float = 1e-2) -> NormalisationStats:
+    """Mean and std per channel over every frame of the (training) windows; std at least
+    `std_floor`, so constant channels (a fixed joint, silent word columns) do not blow up."""
+    speech = windows.speech.reshape(-1, windows.speech.shape[-1]).astype(np.float64)
+    motion = windows.motion.reshape(-1, windows.motion.shape[-1]).astype(np.float64)
+    return NormalisationStats(
+        speech_mean=speech.mean(axis=0).astype(np.float32),
+        speech_std=np.maximum(speech.std(axis=0), std_floor).astype(np.float32),
+        motion_mean=motion.mean(axis=0).astype(np.float32),
+        motion_std=np.maximum(motion.std(axis=0), std_floor).astype(np.float32),
+    )
+
+
+def fit_word_pca(corpus: str | Path, encoder: TextEncoder, dim: int = WORD_DIM,
+                 pause: float = DEFAULT_PAUSE) -> WordPCA:
+    """A WordPCA fitted on the word vectors of the corpus's TRAIN split, each utterance encoded
+    alone as the featurizer does."""
+    utterances = []
+    for recording in read_corpus(corpus, "train"):
+        words = recording.read_words() or []
+        utterances += [[words[i].word for i in utterance] for utterance in split_utterances(words, pause)]
+    if not utterances:
+        raise ValueError(f"the train split of {corpus} has no transcribed words to fit a word PCA on")
+    return WordPCA.fit(np.concatenate(encoder.encode_utterances(utterances)), dim)
+
+
+def featurizer_key(featurizer: SpeechFeaturizer) -> str:
+    """A hash of everything that changes the featurizer's output."""
+    digest = hashlib.sha256()
+    manifest = getattr(featurizer.text_encoder, "manifest", None)
+    digest.update(json.dumps({"rate": featurizer.rate, "fps": featurizer.fps, "pause": featurizer.pause,
+                              "encoder": manifest}, sort_keys=True, default=str).encode())
+    if featurizer.pca is not None:
+        for array in (featurizer.pca.mean, featurizer.pca.components):
+            digest.update(np.ascontiguousarray(array, dtype=np.float64).tobytes())
+    return digest.hexdigest()[:16]
+
+
+def recording_features(recording: Recording, featurizer: SpeechFeaturizer,
+                       key: str | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(features [T, 59] float32, mode [T] int64, mode_time [T] float32), from the cache when fresh."""
+    key = key or featurizer_key(featurizer)
+    cache = recording.audio_path.with_suffix(".features.npz")
+    if cache.is_file():
+        with np.load(cache, allow_pickle=False) as data:
+            if str(data["key"]) == key:
+                return data["features"], data["mode"], data["mode_time"]
+    computed = featurizer.compute(recording.read_audio(featurizer.rate), recording.read_words())
+    features = computed.features.astype(np.float32)
+    mode = computed.mode.astype(np.int64)
+    mode_time = computed.mode_time.astype(np.float32)
+    np.savez(cache, key=np.array(key), features=features, mode=mode, mode_time=mode_time)
+    return features, mode, mode_time
+
+
+def motion_sixd(bvh: BVH, fps: int = FPS) -> np.ndarray:
+    """6D local rotations of every joint [F, J*6] float32 at `fps`."""
+    if bvh.fps != fps:
+        bvh = resample_bvh(bvh, fps)
+    rotations = bvh.rotations()  # [F, J, 3, 3]
+    return matrix_to_sixd(rotations).reshape(len(rotations), -1).astype(np.float32)
+
+
+def window_starts(num_frames: int, length: int, hop: int) -> list[int]:
+    """Starts every `hop` frames, plus one flush with the end so the tail is not lost."""
+    if num_frames < length:
+        return []
+    starts = list(range(0, num_frames - length + 1, hop))
+    if starts[-1] != num_frames - length:
+        starts.append(num_frames - length)
+    return starts
+
+
+def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturizer,
+                     length: int = DEFAULT_LENGTH, hop: int = DEFAULT_HOP,
+                     progress: bool = True) -> TrainingWindows:
+    """Every window of a split. A recording shorter than one window gives none."""
+    key = featurizer_key(featurizer)
+    recordings = read_corpus(corpus, split)
+    if not recordings:
+        raise FileNotFoundError(f"no recordings in the {split} split of {corpus}")
+    speech, mode, mode_time, motion, ids, starts = [], [], [], [], [], []
+    skeleton = None
+    for recording in tqdm(recordings, desc=f"windows {split}", unit="rec", disable=not progress):
+        features, modes, times = recording_features(recording, featurizer, key)
+        bvh = recording.read_motion()
+        if skeleton is None:
+            skeleton = bvh.skeleton
+        elif bvh.skeleton.names != skeleton.names:
+            raise ValueError(f"{recording.motion_path}: its skeleton differs from the first recording's")
+        sixd = motion_sixd(bvh, featurizer.fps)
+        frames = min(len(features), len(sixd))  # a GENEA BVH may end a frame before its audio
+        for start in window_starts(frames, length, hop):
+            stop = start + length
+            speech.append(features[start:stop])
+            mode.append(modes[start:stop])
+            mode_time.append(times[start:stop])
+            motion.append(sixd[start:stop])
+            ids.append(recording.id)
+            starts.append(start)
+    joints = skeleton.num_joints
+    return TrainingWindows(
+        speech=np.stack(speech) if speech else np.zeros((0, length, SPEECH_DIM), np.float32),
+        mode=np.stack(mode) if mode else np.zeros((0, length), np.int64),
+        mode_time=np.stack(mode_time) if mode_time else np.zeros((0, length), np.float32),
+        motion=np.stack(motion) if motion else np.zeros((0, length, joints * 6), np.float32),
+        joint_names=skeleton.names, parents=skeleton.parents.astype(np.int64), fps=featurizer.fps,
+        recording_ids=tuple(ids), starts=np.array(starts, dtype=np.int64),
+    )

@@ -1,0 +1,94 @@
+import json
+from pathlib import Path
+
+import numpy as np
+import soundfile as sf
+
+from bodyformer.constants import AUDIO_RATE, FPS
+from bodyformer.data.gesture_clips import LICENCE, Motion, joint_speed
+from bodyformer.data.genea_reader import read_corpus
+from bodyformer.motion.bvh import read_bvh
+
+
+def _recordings(corpus: Path):
+    return [r for split in ("train", "val", "test") for r in read_corpus(corpus, split)]
+
+
+def test_layout_and_summary(corpus):
+    summary = json.loads((corpus / "corpus.json").read_text())
+    assert summary["licence"] == LICENCE and summary["seed"] == 0
+    assert all(summary["recordings"][s] >= 1 for s in ("train", "val", "test"))
+    assert sum(summary["hours"].values()) >= 0.02
+    labels = json.loads((corpus / "labels.json").read_text())
+    assert len(labels["recordings"]) == len(_recordings(corpus))
+    assert labels["gestures"], "the small corpus places gestures"
+    for gesture in labels["gestures"]:
+        assert {"class", "phrase", "held_out", "phrase_start", "phrase_end", "stroke_start", "stroke_end",
+                "clip"} <= set(gesture)
+        assert gesture["stroke_start"] < gesture["stroke_end"]
+        assert -0.31 <= gesture["stroke_start"] - gesture["phrase_start"] <= 0.21
+        if gesture["split"] == "train":
+            assert not gesture["held_out"]
+
+
+def test_words_lie_in_audio_with_energy_and_silent_gaps(corpus):
+    for recording in _recordings(corpus):
+        audio, rate = sf.read(recording.audio_path, dtype="float32")
+        assert rate == AUDIO_RATE and audio.ndim == 1
+        words = recording.read_words()
+        assert words and words[-1].end <= len(audio) / rate
+        loud = [np.sqrt(np.mean(audio[int(w.start * rate):int(w.end * rate)] ** 2)) for w in words]
+        assert min(loud) > 1e-3 and np.median(loud) > 0.02
+        for before, after in zip(words, words[1:]):
+            if after.start - before.end > 0.3:
+                gap = audio[int((before.end + 0.03) * rate):int((after.start - 0.03) * rate)]
+                assert np.abs(gap).max() < 5e-3, (before, after)
+
+
+def test_bvh_is_20_fps_and_as_long_as_the_audio(corpus, clips_dir):
+    source = read_bvh(next(clips_dir.glob("*.bvh")))
+    for recording in _recordings(corpus):
+        bvh = recording.read_motion()
+        assert bvh.fps == FPS
+        assert bvh.skeleton.names == source.skeleton.names
+        samples = sf.info(recording.audio_path).frames
+        assert samples == bvh.num_frames * (AUDIO_RATE // FPS)
+
+
+def test_strokes_move_more_than_neutral_speech(corpus):
+    labels = json.loads((corpus / "labels.json").read_text())
+    compared = 0
+    for recording in _recordings(corpus):
+        bvh = recording.read_motion()
+        speed = joint_speed(bvh.skeleton, Motion(bvh.rotations(), bvh.translations()), FPS)
+        gestures = [g for g in labels["gestures"] if g["recording"] == recording.id]
+        busy = np.zeros(len(speed), bool)  # frames near any gesture clip
+        for g in gestures:
+            busy[max(int(g["clip_start"] * FPS) - FPS, 0):int(g["clip_end"] * FPS) + FPS] = True
+        speaking = np.zeros(len(speed), bool)
+        for word in recording.read_words():
+            speaking[int(word.start * FPS):int(word.end * FPS) + 1] = True
+        neutral = speaking & ~busy
+        for g in gestures:
+            near = neutral.copy()
+            near[:max(int(g["stroke_start"] * FPS) - 10 * FPS, 0)] = False
+            near[int(g["stroke_end"] * FPS) + 10 * FPS:] = False
+            if near.sum() < FPS:
+                continue
+            stroke = speed[int(g["stroke_start"] * FPS):int(g["stroke_end"] * FPS)]
+            assert stroke.mean() > 2 * speed[near].mean(), g
+            compared += 1
+    assert compared >= 1
+
+
+def test_same_seed_gives_identical_files(corpus, build_small, tmp_path):
+    again = build_small(tmp_path / "again")
+    files = sorted(p.relative_to(corpus) for p in corpus.rglob("*") if p.suffix in {".wav", ".bvh", ".tsv"})
+    assert files == sorted(p.relative_to(again) for p in again.rglob("*") if p.suffix in {".wav", ".bvh", ".tsv"})
+    for name in files + [Path("labels.json")]:
+        assert (corpus / name).read_bytes() == (again / name).read_bytes(), name
+
+
+def test_another_seed_differs(corpus, build_small, tmp_path):
+    other = build_small(tmp_path / "other", seed=1)
+    assert (other / "labels.json").read_bytes() != (corpus / "labels.json").read_bytes()

@@ -1,0 +1,70 @@
+import hashlib
+
+import numpy as np
+import pytest
+
+from bodyformer.constants import SPEECH_DIM
+from bodyformer.data.genea_reader import read_corpus
+from bodyformer.data.windows import (NormalisationStats, TrainingWindows, featurizer_key, fit_word_pca,
+                                     normalisation_stats, training_windows, window_starts)
+from bodyformer.speech.features import SpeechFeaturizer
+
+
+class HashEncoder:
+    """A stand-in for MiniLM: a fixed pseudo-random vector per lower-cased word."""
+
+    manifest = {"name": "hash-encoder"}
+
+    def encode_utterances(self, utterances):
+        return [self.encode_utterance(words) for words in utterances]
+
+    def encode_utterance(self, words):
+        seeds = [int(hashlib.sha256(w.lower().encode()).hexdigest()[:8], 16) for w in words]
+        return np.array([np.random.default_rng(s).normal(size=384) for s in seeds], dtype=np.float32)
+
+
+@pytest.fixture(scope="module")
+def featurizer(corpus):
+    encoder = HashEncoder()
+    return SpeechFeaturizer(encoder, fit_word_pca(corpus, encoder))
+
+
+def test_window_starts_cover_the_tail():
+    assert window_starts(299, 300, 150) == []
+    assert window_starts(300, 300, 150) == [0]
+    assert window_starts(700, 300, 150) == [0, 150, 300, 400]
+
+
+def test_windows_shapes_and_cache(corpus, featurizer, tmp_path):
+    windows = training_windows(corpus, "train", featurizer, length=200, hop=100, progress=False)
+    n, joints = len(windows), len(windows.joint_names)
+    assert n >= 2 and windows.speech.shape == (n, 200, SPEECH_DIM) and windows.speech.dtype == np.float32
+    assert windows.motion.shape == (n, 200, joints * 6) and windows.motion.dtype == np.float32
+    assert windows.mode.shape == windows.mode_time.shape == (n, 200)
+    assert windows.mode_time.dtype == np.float32 and windows.fps == 20
+    assert set(np.unique(windows.mode)) <= {0, 1, 2} and len(windows.recording_ids) == n
+    assert np.any(windows.speech[..., 27:] != 0)  # word vectors reach the frames
+    for recording in read_corpus(corpus, "train"):
+        assert recording.audio_path.with_suffix(".features.npz").is_file()
+    again = training_windows(corpus, "train", featurizer, length=200, hop=100, progress=False)
+    assert np.array_equal(again.speech, windows.speech)
+
+    windows.save(tmp_path / "w.npz")
+    loaded = TrainingWindows.load(tmp_path / "w.npz")
+    assert loaded.joint_names == windows.joint_names and np.array_equal(loaded.motion, windows.motion)
+    assert loaded.recording_ids == windows.recording_ids
+
+    stats = normalisation_stats(windows)
+    assert stats.speech_std.shape == (SPEECH_DIM,) and stats.motion_std.min() >= 1e-2
+    stats.save(tmp_path / "s.npz")
+    assert np.array_equal(NormalisationStats.load(tmp_path / "s.npz").motion_mean, stats.motion_mean)
+
+
+def test_stale_cache_is_recomputed(corpus, featurizer):
+    recording = read_corpus(corpus, "val")[0]
+    training_windows(corpus, "val", featurizer, length=200, hop=100, progress=False)
+    cache = recording.audio_path.with_suffix(".features.npz")
+    other = SpeechFeaturizer(featurizer.text_encoder, featurizer.pca, pause=0.8)
+    training_windows(corpus, "val", other, length=200, hop=100, progress=False)
+    with np.load(cache) as data:
+        assert str(data["key"]) == featurizer_key(other)
