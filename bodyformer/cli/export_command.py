@@ -1,0 +1,45 @@
+"""`bodyformer export --checkpoint RUN/best.pt --out model_store/NAME/VERSION [--corpus DIR]`.
+
+Writes a complete model version directory: ONNX graphs, prior, normalisation, word PCA, reference
+skeleton, manifest and model card. The word PCA and skeleton come from the training corpus
+(`<corpus>/word_pca.npz`, the first BVH of its train split) unless given one by one.
+"""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--checkpoint", type=Path, required=True, help="a training checkpoint (best.pt)")
+    parser.add_argument("--out", type=Path, required=True, help="version directory: model_store/NAME/VERSION")
+    parser.add_argument("--name", help="model name (default: the folder above --out)")
+    parser.add_argument("--corpus", type=Path, help="the training corpus: its word_pca.npz and a skeleton BVH")
+    parser.add_argument("--word-pca", type=Path, help="word PCA .npz (default <corpus>/word_pca.npz)")
+    parser.add_argument("--skeleton", type=Path, help="a BVH with the model's joints (default: from --corpus)")
+    parser.add_argument("--seed-frames", type=int, help="window overlap in frames (default: a tenth of the window)")
+    parser.add_argument("--training-data", default="", help="what the model was trained on, for the manifest")
+
+
+def run(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from bodyformer.export.version_dir import ModelFacts, write_version_dir
+    from bodyformer.motion.bvh import read_bvh
+    from bodyformer.train.checkpoint import load_model
+
+    model, state = load_model(args.checkpoint)
+    word_pca = args.word_pca or (args.corpus / "word_pca.npz" if args.corpus else None)
+    skeleton = args.skeleton or (min(args.corpus.glob("train/*.bvh"), default=None) if args.corpus else None)
+    if word_pca is None or skeleton is None:
+        raise SystemExit("bodyformer export: give --corpus, or both --word-pca and --skeleton")
+    facts = ModelFacts(
+        name=args.name or args.out.resolve().parent.name,
+        normalisation={k: np.asarray(v) for k, v in state["normalisation"].items()},
+        word_pca=word_pca, skeleton=read_bvh(skeleton), joint_names=tuple(state["joint_names"]),
+        training_data=args.training_data or (f"corpus {args.corpus}" if args.corpus else ""),
+        evaluation={"best_val": state.get("best_val")}, seed_frames=args.seed_frames)
+    manifest = write_version_dir(model, facts, args.out)
+    print(f"wrote {args.out}: {manifest.name} v{manifest.version}, {manifest.num_joints} joints, "
+          f"window {manifest.window_frames} frames")
+    return 0

@@ -1,0 +1,48 @@
+"""`bodyformer generate AUDIO [--words FILE] [--model NAME|DIR] [-n N] -o OUT`: one file per sample
+(OUT_0.bvh, OUT_1.bvh, ...)."""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("audio", type=Path, help="WAV, FLAC, OGG or MP3 file")
+    parser.add_argument("--words", type=Path, help="word timings: JSON, TextGrid or TSV")
+    parser.add_argument("--model", default="default", help="model name in --store (highest version) or a directory")
+    parser.add_argument("--store", type=Path, default=Path("model_store"), help="model store (default model_store)")
+    parser.add_argument("-n", "--num-samples", type=int, default=1)
+    parser.add_argument("--seed", type=int, default=0, help="sample i uses seed + i")
+    parser.add_argument("--temperature", type=float, default=1.0, help="scales the prior's standard deviation")
+    parser.add_argument("--format", choices=("bvh", "json"), default="bvh")
+    parser.add_argument("--threads", type=int, default=1, help="onnxruntime intra-op threads")
+    parser.add_argument("-o", "--out", type=Path, required=True, help="output stem: OUT_0.bvh ...")
+
+
+def run(args: argparse.Namespace) -> int:
+    import json
+
+    from bodyformer.runtime.model import GestureModel
+    from bodyformer.runtime.output import to_bvh, to_json_frames
+    from bodyformer.runtime.store import resolve_model
+    from bodyformer.speech.audio import decode_audio
+    from bodyformer.speech.words import parse_words
+
+    model = GestureModel(resolve_model(args.model, args.store), args.threads)
+    model.load()
+    m = model.manifest
+    audio = decode_audio(args.audio.read_bytes(), m.audio_rate, None)
+    words = parse_words(args.words.read_bytes(), args.words.name) if args.words else None
+    generation = model.generate(model.features(audio, words), args.num_samples, args.seed, args.temperature)
+    stem = args.out.with_suffix("") if args.out.suffix in (".bvh", ".json") else args.out
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    for i, rotations in enumerate(generation.rotations):
+        path = stem.parent / f"{stem.name}_{i}.{args.format}"
+        if args.format == "bvh":
+            path.write_text(to_bvh(model.skeleton, rotations, m.fps))
+        else:
+            path.write_text(json.dumps({"model": m.name, "version": m.version, "fps": m.fps, "seed": generation.seeds[i],
+                                        "joints": list(m.joint_names), "parents": list(m.parents),
+                                        "frames": to_json_frames(rotations)}))
+        print(path)
+    return 0

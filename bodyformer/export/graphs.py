@@ -1,0 +1,107 @@
+"""The two inference graphs as torch modules that export cleanly to ONNX.
+
+`EncoderGraph` runs the speech encoder once per window and returns every decoder layer's
+cross-attention keys and values, so the per-step graph never projects the memory again.
+
+`DecoderStepGraph` is one decoder step against a preallocated self-attention cache of fixed length
+(the model's window). It reads the cache but does not write it: it returns only the new frame's keys
+and values, and the runtime stores them at index `step` in place. That keeps each step free of
+the whole-cache copies a concatenated (or scattered) cache costs in ONNX, where a graph cannot
+update its input. Slots at or after `step` are masked out, so what they hold does not matter.
+
+The math is BodyFormer.decode_step's; the parity test holds the two together.
+"""
+from __future__ import annotations
+
+import math
+
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+
+from bodyformer.nn.model import BodyFormer, DecoderLayer
+
+
+class EncoderGraph(nn.Module):
+    def __init__(self, model: BodyFormer):
+        super().__init__()
+        self.model = model
+
+    def forward(self, speech: torch.Tensor, mode: torch.Tensor, mode_time: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        """speech [B,T,59] (normalised), mode [B,T] int64, mode_time [B,T] -> per decoder layer
+        cross keys [B,H,dh,T] and values [B,H,T,dh]: one tensor each, so a step reads them uncopied."""
+        memory = self.model.encode(speech, mode, mode_time)  # [B,T,d]
+        out = []
+        for layer in self.model.decoder:
+            k, v = layer.cross_attn.project_kv(memory)  # [B,H,T,dh] each
+            out += [k.transpose(-1, -2).contiguous(), v]
+        return tuple(out)
+
+
+class _StepLayer(nn.Module):
+    """A DecoderLayer's step with its q/k/v projections fused into one matmul."""
+
+    def __init__(self, layer: DecoderLayer, n_heads: int):
+        super().__init__()
+        attn = layer.self_attn
+        self.n_heads = n_heads
+        self.ln_self, self.ln_cross, self.ln_ff, self.ff = layer.ln_self, layer.ln_cross, layer.ln_ff, layer.ff
+        self.qkv = nn.Linear(attn.q.in_features, 3 * attn.q.out_features)
+        with torch.no_grad():
+            self.qkv.weight.copy_(torch.cat([attn.q.weight, attn.k.weight, attn.v.weight]))
+            self.qkv.bias.copy_(torch.cat([attn.q.bias, attn.k.bias, attn.v.bias]))
+        self.self_out = attn.out
+        self.cross_q, self.cross_out = layer.cross_attn.q, layer.cross_attn.out
+
+    def forward(self, x: torch.Tensor, cache_kt: torch.Tensor, cache_v: torch.Tensor, cache_bias: torch.Tensor,
+                cross_kt: torch.Tensor, cross_v: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        N, D = x.shape
+        H = self.n_heads
+        scale = 1.0 / math.sqrt(D // H)
+        q, k, v = self.qkv(self.ln_self(x)).view(N, 3, H, 1, D // H).unbind(1)  # each [N,H,1,dh]
+        # scores against the cache and against the new frame itself, softmaxed together
+        cached = (q @ cache_kt) * scale + cache_bias  # [N,H,1,dh] @ [N,H,dh,W] -> [N,H,1,W]
+        own = (q * k).sum(-1, keepdim=True) * scale  # [N,H,1,1]
+        p = F.softmax(torch.cat([cached, own], dim=-1), dim=-1)  # [N,H,1,W+1]
+        W = cache_v.shape[2]
+        y = p[..., :W] @ cache_v + p[..., W:] * v  # [N,H,1,dh]
+        x = x + self.self_out(y.reshape(N, D))
+        qc = self.cross_q(self.ln_cross(x)).view(N, H, 1, D // H)  # [N,H,1,dh]
+        # cross keys/values have batch 1 (one utterance shared by all samples): matmul broadcasts
+        pc = F.softmax((qc @ cross_kt) * scale, dim=-1)  # [N,H,1,T]
+        x = x + self.cross_out((pc @ cross_v).reshape(N, D))
+        x = x + self.ff(self.ln_ff(x))
+        return x, k.transpose(-1, -2), v  # [N,d], [N,H,dh,1], [N,H,1,dh]
+
+
+class DecoderStepGraph(nn.Module):
+    def __init__(self, model: BodyFormer):
+        super().__init__()
+        self.model = model
+        self.layers = nn.ModuleList([_StepLayer(layer, model.config.n_heads) for layer in model.decoder])
+
+    def forward(self, prev_pose: torch.Tensor, step: torch.Tensor, mode: torch.Tensor, mode_time: torch.Tensor,
+                eta: torch.Tensor, *caches: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        """prev_pose [N,6J] (normalised; ignored at step 0, which uses the start pose), step [1] int64
+        (frame index in the window), mode [N] int64 and mode_time [N] of that frame, eta [N,d], then
+        per layer (see runtime.sessions.cache_names) cross keys [1,H,dh,T] and values [1,H,T,dh], then per layer
+        cached self keys [N,H,dh,W] and values [N,H,W,dh] (slots < step filled)
+        -> pose [N,6J], then per layer the new frame's keys [N,H,dh,1] and values [N,H,1,dh]."""
+        N, _ = prev_pose.shape
+        L = len(self.layers)
+        cross, cached = caches[:2 * L], caches[2 * L:]
+        W = cached[1].shape[2]
+        m = self.model
+        position = step.to(torch.float32).expand(N)  # [N]
+        # the learned start pose lives in the graph, so callers need not know it
+        prev_pose = torch.where(step == 0, m.start_pose, prev_pose)  # [N,6J]
+        x = m.motion_embed(m.motion_proj(prev_pose.unsqueeze(1)), position.unsqueeze(1), mode.unsqueeze(1),
+                           mode_time.unsqueeze(1))  # [N,1,d]
+        x = (x + eta.unsqueeze(1)).squeeze(1)  # [N,d]
+        slots = torch.arange(W, device=step.device)  # [W]
+        cache_bias = torch.where(slots < step, 0.0, float("-inf")).to(x.dtype)  # [W]: hide unwritten slots
+        new = []
+        for i, layer in enumerate(self.layers):
+            x, k, v = layer(x, cached[2 * i], cached[2 * i + 1], cache_bias, cross[2 * i], cross[2 * i + 1])
+            new += [k, v]
+        return (m.pose_out(m.ln_decoder(x)), *new)

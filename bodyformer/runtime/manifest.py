@@ -1,0 +1,129 @@
+"""The model version directory's manifest (`model.json`), read and checked in one place.
+
+Export writes it with `ModelManifest.save`, the runtime and the service read it with
+`ModelManifest.load`, so the two cannot drift apart.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field, fields
+from pathlib import Path
+
+MANIFEST_FILE = "model.json"
+# Everything a version directory holds besides the manifest and the graphs it names.
+REQUIRED_FILES = ("prior.npz", "normalisation.npz", "word_pca.npz", "skeleton.bvh", "MODEL_CARD.md")
+
+
+class ModelFileError(Exception):
+    """A model file is missing or does not hold what the manifest promises."""
+
+    def __init__(self, path: str | Path, reason: str) -> None:
+        super().__init__(f"{path}: {reason}")
+        self.path = str(path)
+        self.reason = reason
+
+
+@dataclass(frozen=True)
+class TensorSpec:
+    """One named graph input or output; a string in `shape` is a dynamic axis."""
+
+    name: str
+    dtype: str  # numpy dtype name: "float32", "int64"
+    shape: tuple[int | str, ...]
+
+    @classmethod
+    def from_dict(cls, values: dict) -> "TensorSpec":
+        return cls(name=values["name"], dtype=values["dtype"], shape=tuple(values["shape"]))
+
+
+@dataclass(frozen=True)
+class GraphSpec:
+    file: str
+    inputs: tuple[TensorSpec, ...]
+    outputs: tuple[TensorSpec, ...]
+
+    @classmethod
+    def from_dict(cls, values: dict) -> "GraphSpec":
+        return cls(file=values["file"],
+                   inputs=tuple(TensorSpec.from_dict(v) for v in values["inputs"]),
+                   outputs=tuple(TensorSpec.from_dict(v) for v in values["outputs"]))
+
+
+_OPTIONAL = {"training_data", "licence", "evaluation", "created"}
+
+
+@dataclass(frozen=True)
+class ModelManifest:
+    name: str
+    version: int
+    fps: int
+    audio_rate: int
+    feature_layout: dict[str, list[int]]  # {"mel": [0, 27], "words": [27, 59]}
+    joint_names: tuple[str, ...]
+    parents: tuple[int, ...]
+    window_frames: int  # the decoder's cache length: one window decodes at most this many frames
+    seed_frames: int  # frames carried from one window into the next as a teacher-forced prefix
+    latent_dim: int  # size of eta
+    text_encoder: str  # relative to the model store
+    pause_seconds: float  # the pause that splits utterances when computing speaking modes
+    graphs: dict[str, GraphSpec]  # "encoder", "decoder_step"
+    decoder: dict[str, int]  # {"layers", "heads", "head_dim", "pose_dim"}: the cache's shape
+    config: dict  # the network's BodyFormerConfig as a dict: sizes for FLOP counts and the model card
+    training_data: str = ""
+    licence: str = ""
+    evaluation: dict = field(default_factory=dict)
+    created: str = ""
+
+    @property
+    def num_joints(self) -> int:
+        return len(self.joint_names)
+
+    @classmethod
+    def load(cls, directory: str | Path) -> "ModelManifest":
+        """Read `directory/model.json` and check that the files it names are there."""
+        directory = Path(directory)
+        path = directory / MANIFEST_FILE
+        try:
+            values = json.loads(path.read_text())
+        except FileNotFoundError:
+            raise ModelFileError(path, "no manifest") from None
+        except (OSError, ValueError) as error:
+            raise ModelFileError(path, f"unreadable manifest: {error}") from None
+        known = {f.name for f in fields(cls)}
+        missing = [f.name for f in fields(cls) if f.name not in values and f.name not in _OPTIONAL]
+        if missing:
+            raise ModelFileError(path, f"manifest lacks {missing}")
+        try:
+            manifest = cls(**{
+                **{k: v for k, v in values.items() if k in known},
+                "joint_names": tuple(values["joint_names"]),
+                "parents": tuple(int(p) for p in values["parents"]),
+                "graphs": {k: GraphSpec.from_dict(v) for k, v in values["graphs"].items()},
+            })
+        except (KeyError, TypeError, ValueError) as error:
+            raise ModelFileError(path, f"malformed manifest: {error!r}") from None
+        manifest._check(directory)
+        return manifest
+
+    def _check(self, directory: Path) -> None:
+        path = directory / MANIFEST_FILE
+        if len(self.parents) != len(self.joint_names):
+            raise ModelFileError(path, "joint_names and parents differ in length")
+        if str(self.version) != directory.name:
+            raise ModelFileError(path, f"version {self.version} is not the directory name {directory.name!r}")
+        if not 0 <= self.seed_frames < self.window_frames:
+            raise ModelFileError(path, f"seed_frames {self.seed_frames} not in [0, window_frames)")
+        for graph in ("encoder", "decoder_step"):
+            if graph not in self.graphs:
+                raise ModelFileError(path, f"no {graph!r} graph")
+        for name in [g.file for g in self.graphs.values()] + list(REQUIRED_FILES):
+            if not (directory / name).is_file():
+                raise ModelFileError(directory / name, "missing")
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    def save(self, directory: str | Path) -> Path:
+        path = Path(directory) / MANIFEST_FILE
+        path.write_text(json.dumps(self.to_dict(), indent=2) + "\n")
+        return path

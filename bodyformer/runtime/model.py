@@ -1,0 +1,185 @@
+"""GestureModel: one model version directory served with onnxruntime (never torch).
+
+Lifecycle as in KServe: `load()` opens the sessions, `ready`, `unload()`. A request is
+features (preprocess) -> generate (predict) -> output.to_bvh / to_json_frames (postprocess).
+
+Generation: the N samples run as one batch. Sample i draws its noise eta from
+`numpy.random.default_rng(seed + i)` scaled by `temperature`, so a seed fixes its motion byte for
+byte whatever N is. Audio longer than the window is decoded in windows that overlap by
+`seed_frames`: each window re-encodes its own speech; the first half of the overlap is fed to the
+decoder as the previous window's poses (teacher forcing), so it continues the motion instead of
+starting over, and over the second half the output fades linearly from the previous window's poses
+to the new window's, so the small jump where the decoder takes over is spread out.
+eta stays the same across a sample's windows.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterator
+
+import numpy as np
+
+from bodyformer.motion.bvh import BVH, read_bvh
+from bodyformer.runtime.manifest import ModelFileError, ModelManifest
+from bodyformer.runtime.output import sixd_to_rotations
+from bodyformer.runtime.sessions import StepDecoder, create_session
+from bodyformer.speech.features import SpeechFeatures, SpeechFeaturizer
+from bodyformer.speech.pca import WordPCA
+from bodyformer.speech.words import Word
+
+
+@dataclass(frozen=True)
+class Generation:
+    rotations: np.ndarray  # [N, T, J, 3, 3] float32 local joint rotations
+    seeds: tuple[int, ...]  # sample i used seed + i
+    fps: int
+
+
+@dataclass(frozen=True)
+class MotionChunk:
+    start_frame: int
+    rotations: np.ndarray  # [N, t, J, 3, 3] float32
+
+
+def _load_npz(path: Path, keys: tuple[str, ...]) -> dict[str, np.ndarray]:
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            return {key: data[key].astype(np.float32) for key in keys}
+    except (OSError, ValueError, KeyError) as error:
+        raise ModelFileError(path, f"unreadable or lacks {keys}: {error}") from None
+
+
+def window_starts(num_frames: int, window: int, seed_frames: int) -> list[int]:
+    """First frame of each decoding window: windows of `window` frames, each overlapping the one
+    before by `seed_frames`, until one reaches the end."""
+    starts, hop = [0], window - seed_frames
+    while starts[-1] + window < num_frames:
+        starts.append(starts[-1] + hop)
+    return starts
+
+
+class GestureModel:
+    def __init__(self, directory: str | Path, threads: int = 1) -> None:
+        self.directory = Path(directory)
+        self.threads = threads
+        self.manifest = ModelManifest.load(self.directory)
+        self._encoder = self._decoder = None
+        self._featurizer: SpeechFeaturizer | None = None
+
+    @property
+    def ready(self) -> bool:
+        return self._decoder is not None
+
+    def load(self, profile_prefix: str | None = None) -> None:
+        """Open both sessions and read the small arrays. `profile_prefix` turns on onnxruntime
+        profiling of the decoder step (for `bodyformer bench --profile`)."""
+        m, d = self.manifest, self.directory
+        prior = _load_npz(d / "prior.npz", ("mu", "logvar"))
+        self._prior_mu, self._prior_std = prior["mu"], np.exp(0.5 * prior["logvar"])
+        self._norm = _load_npz(d / "normalisation.npz", ("speech_mean", "speech_std", "motion_mean", "motion_std"))
+        try:
+            self.skeleton: BVH = read_bvh(d / "skeleton.bvh")
+        except ValueError as error:
+            raise ModelFileError(d / "skeleton.bvh", str(error)) from None
+        if self.skeleton.skeleton.names != m.joint_names:
+            raise ModelFileError(d / "skeleton.bvh", "its joints are not the manifest's joint_names")
+        self._encoder = create_session(d / m.graphs["encoder"].file, self.threads)
+        self._decoder = create_session(d / m.graphs["decoder_step"].file, self.threads, profile_prefix)
+
+    def unload(self) -> None:
+        self._encoder = self._decoder = self._featurizer = None
+
+    def end_profiling(self) -> str:
+        """Stop decoder profiling; returns the trace file."""
+        return self._require()[1].end_profiling()
+
+    def _require(self):
+        if self._decoder is None:
+            raise RuntimeError(f"model {self.manifest.name}/{self.manifest.version} is not loaded")
+        return self._encoder, self._decoder
+
+    # --- preprocess ---------------------------------------------------------------------------------
+
+    def featurizer(self) -> SpeechFeaturizer:
+        """The model's featurizer; the shared text encoder is opened on first use, since requests
+        without words never need it."""
+        if self._featurizer is None:
+            from bodyformer.speech.text_encoder import TextEncoder  # onnxruntime + tokenizers
+
+            m = self.manifest
+            encoder_dir = self.directory.parent.parent / m.text_encoder
+            encoder = TextEncoder.load(encoder_dir, self.threads) if encoder_dir.is_dir() else None
+            self._featurizer = SpeechFeaturizer(encoder, WordPCA.load(self.directory / "word_pca.npz"),
+                                                m.audio_rate, m.fps, m.pause_seconds)
+        return self._featurizer
+
+    def features(self, audio: np.ndarray, words: list[Word] | None = None) -> SpeechFeatures:
+        """Speech features of mono float32 audio at manifest.audio_rate (+ word timings)."""
+        return self.featurizer().compute(audio, words)
+
+    # --- predict ------------------------------------------------------------------------------------
+
+    def normalised_speech(self, features: SpeechFeatures) -> np.ndarray:
+        """[T,59] float32: the features as the network sees them."""
+        n = self._norm
+        return ((features.features - n["speech_mean"]) / n["speech_std"]).astype(np.float32)
+
+    def sample_eta(self, num_samples: int, seed: int, temperature: float) -> np.ndarray:
+        """[N, d]: sample i from its own generator seeded seed + i."""
+        noise = np.stack([np.random.default_rng(seed + i).standard_normal(len(self._prior_mu))
+                          for i in range(num_samples)])
+        return (self._prior_mu + np.float32(temperature) * self._prior_std * noise).astype(np.float32)
+
+    def generate_stream(self, features: SpeechFeatures, num_samples: int = 1, seed: int = 0,
+                        temperature: float = 1.0, chunk_frames: int = 20) -> Iterator[MotionChunk]:
+        """Decode and yield MotionChunks of at most `chunk_frames` frames as they are made."""
+        encoder, session = self._require()
+        m = self.manifest
+        T = len(features.features)
+        if T == 0:
+            raise ValueError("no frames to generate: the audio is shorter than one frame")
+        if num_samples < 1 or chunk_frames < 1:
+            raise ValueError("num_samples and chunk_frames must be at least 1")
+        speech = self.normalised_speech(features)[None]  # [1,T,59]
+        mode = features.mode.astype(np.int64)[None]  # [1,T]
+        mode_time = features.mode_time.astype(np.float32)[None]
+        eta = self.sample_eta(num_samples, seed, temperature)
+        g = m.decoder
+        decoder = StepDecoder(session, num_samples, g["layers"], g["heads"], g["head_dim"], m.window_frames,
+                              g["pose_dim"], m.latent_dim)
+        poses = np.zeros((num_samples, T, g["pose_dim"]), np.float32)  # normalised, the decoder's own space
+        forced, blend = m.seed_frames - m.seed_frames // 2, m.seed_frames // 2
+        starts = window_starts(T, m.window_frames, m.seed_frames)
+        emitted = 0
+        for w, start in enumerate(starts):
+            stop = min(start + m.window_frames, T)
+            final = stop if w == len(starts) - 1 else stop - blend  # the rest waits for the crossfade
+            decoder.start(encoder.run(None, {"speech": speech[:, start:stop], "mode": mode[:, start:stop],
+                                             "mode_time": mode_time[:, start:stop]}), eta)
+            for frame in range(start, stop):
+                pose = decoder.step(int(mode[0, frame]), float(mode_time[0, frame]))
+                k = frame - start
+                if w > 0 and k < forced:  # a seed frame: feed the pose already sent
+                    decoder.force(poses[:, frame])
+                    continue
+                if w > 0 and k < m.seed_frames:  # fade from the previous window's frames to this one's
+                    a = (k - forced + 1) / (blend + 1)
+                    poses[:, frame] = (1 - a) * poses[:, frame] + a * pose
+                else:
+                    poses[:, frame] = pose
+                if frame < final and (frame + 1 - emitted == chunk_frames or frame + 1 == final):
+                    yield self._chunk(poses, emitted, frame + 1)
+                    emitted = frame + 1
+
+    def _chunk(self, poses: np.ndarray, start: int, stop: int) -> MotionChunk:
+        sixd = poses[:, start:stop] * self._norm["motion_std"] + self._norm["motion_mean"]  # [N,t,6J]
+        return MotionChunk(start, sixd_to_rotations(sixd))
+
+    def generate(self, features: SpeechFeatures, num_samples: int = 1, seed: int = 0,
+                 temperature: float = 1.0) -> Generation:
+        """N whole sequences: rotations [N, T, J, 3, 3]."""
+        chunks = [c.rotations for c in self.generate_stream(features, num_samples, seed, temperature,
+                                                            chunk_frames=self.manifest.window_frames)]
+        return Generation(np.concatenate(chunks, axis=1), tuple(seed + i for i in range(num_samples)),
+                          self.manifest.fps)

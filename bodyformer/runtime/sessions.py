@@ -1,0 +1,105 @@
+"""onnxruntime plumbing: session options, and a decoder stepper whose buffers are bound once.
+
+A decoder step is small (a few hundred microseconds of arithmetic), so what surrounds it dominates:
+creating OrtValues, allocating outputs, copying the cache. `StepDecoder` allocates every input and
+output as a numpy array, binds each once (on CPU an OrtValue made from a numpy array shares its
+memory), and per step only writes a few numbers in place and stores the new keys/values in the
+preallocated cache at the step's index.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import onnxruntime as ort
+
+
+def create_session(path: str | Path, threads: int = 1, profile_prefix: str | None = None) -> ort.InferenceSession:
+    """A CPU session with every graph optimisation on, `threads` intra-op threads and no inter-op pool
+    (the graphs are chains: parallel branches would only add scheduling)."""
+    options = ort.SessionOptions()
+    options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+    options.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+    options.intra_op_num_threads = threads
+    options.inter_op_num_threads = 1
+    if profile_prefix is not None:
+        options.enable_profiling = True
+        options.profile_file_prefix = profile_prefix
+    return ort.InferenceSession(str(path), sess_options=options, providers=["CPUExecutionProvider"])
+
+
+def _bind(binding: ort.IOBinding, name: str, array: np.ndarray, output: bool = False) -> None:
+    value = ort.OrtValue.ortvalue_from_numpy(array)
+    (binding.bind_ortvalue_output if output else binding.bind_ortvalue_input)(name, value)
+
+
+def cache_names(layers: int) -> tuple[list[str], list[str], list[str]]:
+    """The step graph's per-layer tensor names (as export.graphs writes them): cross keys/values,
+    cached self keys/values, the new frame's self keys/values. Keys are stored transposed."""
+    cross = [f"cross_{kv}.{i}" for i in range(layers) for kv in "kv"]
+    cached = [f"self_{kv}.{i}" for i in range(layers) for kv in "kv"]
+    new = [f"new_{kv}.{i}" for i in range(layers) for kv in "kv"]
+    return cross, cached, new
+
+
+class StepDecoder:
+    """decoder_step.onnx run frame by frame for one batch of N samples over windows of at most W frames.
+
+    Call `start(cross, eta)` at the beginning of each window, then `step(mode, mode_time)` once per
+    frame; `force(pose)` replaces the pose fed to the next step (teacher forcing of seed frames)."""
+
+    def __init__(self, session: ort.InferenceSession, num_samples: int, layers: int, heads: int,
+                 head_dim: int, window: int, pose_dim: int, latent_dim: int) -> None:
+        N = num_samples
+        self._session = session
+        self.window = window
+        self._cross_names, cached_names, new_names = cache_names(layers)
+        self.prev_pose = np.zeros((N, pose_dim), np.float32)
+        self._step = np.zeros(1, np.int64)
+        self._mode = np.zeros(N, np.int64)
+        self._mode_time = np.zeros(N, np.float32)
+        self._eta = np.zeros((N, latent_dim), np.float32)
+        # per layer: keys [N,H,dh,W] (transposed), values [N,H,W,dh]; the new frame's [N,H,dh,1], [N,H,1,dh]
+        self._cache = [np.zeros((N, heads, head_dim, window) if i % 2 == 0 else (N, heads, window, head_dim),
+                                np.float32) for i in range(2 * layers)]
+        self._new = [np.zeros((N, heads, head_dim, 1) if i % 2 == 0 else (N, heads, 1, head_dim), np.float32)
+                     for i in range(2 * layers)]
+        self._pose = np.zeros((N, pose_dim), np.float32)
+        self._cross: list[np.ndarray] = []  # kept alive: the binding reads their memory
+        self._binding = session.io_binding()
+        for name, array in (("prev_pose", self.prev_pose), ("step", self._step), ("mode", self._mode),
+                            ("mode_time", self._mode_time), ("eta", self._eta), *zip(cached_names, self._cache)):
+            _bind(self._binding, name, array)
+        for name, array in (("pose", self._pose), *zip(new_names, self._new)):
+            _bind(self._binding, name, array, output=True)
+        self.position = 0
+
+    def start(self, cross: list[np.ndarray], eta: np.ndarray) -> None:
+        """Begin a window: the encoder's outputs (per layer cross keys [1,H,dh,T], values [1,H,T,dh])
+        and eta [N,d]. The old cache stays in memory but is masked, so nothing is cleared."""
+        self._cross = [np.ascontiguousarray(a, dtype=np.float32) for a in cross]
+        for name, array in zip(self._cross_names, self._cross):
+            _bind(self._binding, name, array)
+        self._eta[...] = eta
+        self.position = 0
+
+    def step(self, mode: int, mode_time: float) -> np.ndarray:
+        """Decode the frame at the current position (with that frame's mode and mode time); returns
+        its normalised poses [N,6J] (a buffer the next step overwrites) and feeds them to the next step."""
+        t = self.position
+        if t >= self.window:
+            raise ValueError(f"window of {self.window} frames is full")
+        self._step[0] = t
+        self._mode[:] = mode
+        self._mode_time[:] = mode_time
+        self._session.run_with_iobinding(self._binding)
+        for i in range(0, len(self._cache), 2):
+            self._cache[i][..., t] = self._new[i][..., 0]  # keys [N,H,dh,W]
+            self._cache[i + 1][..., t, :] = self._new[i + 1][..., 0, :]  # values [N,H,W,dh]
+        self.prev_pose[...] = self._pose
+        self.position = t + 1
+        return self._pose
+
+    def force(self, pose: np.ndarray) -> None:
+        """Feed `pose` [N,6J] or [6J] to the next step instead of the one just decoded."""
+        self.prev_pose[...] = pose

@@ -1,0 +1,32 @@
+import shutil
+
+import numpy as np
+import torch
+
+from bodyformer.cli import main
+from bodyformer.constants import SPEECH_DIM, WORD_DIM
+from bodyformer.export.version_dir import FIXTURE_SKELETON, random_model
+from bodyformer.motion.bvh import read_bvh
+from bodyformer.runtime.manifest import ModelManifest
+from bodyformer.speech.pca import WordPCA
+from bodyformer.train.checkpoint import save_checkpoint
+
+
+def test_export_command_writes_a_loadable_version(tmp_path):
+    model = random_model()
+    joints = read_bvh(FIXTURE_SKELETON).skeleton
+    P = model.config.pose_dim
+    save_checkpoint(tmp_path / "best.pt", {
+        "model_config": model.config.to_dict(), "model": model.state_dict(), "best_val": 0.5,
+        "normalisation": {"speech_mean": torch.zeros(SPEECH_DIM), "speech_std": torch.ones(SPEECH_DIM),
+                          "motion_mean": torch.zeros(P), "motion_std": torch.ones(P)},  # as the trainer saves them
+        "joint_names": list(joints.names), "parents": joints.parents.tolist(), "fps": 20})
+    corpus = tmp_path / "corpus"
+    (corpus / "train").mkdir(parents=True)
+    shutil.copy(FIXTURE_SKELETON, corpus / "train" / "a.bvh")
+    WordPCA.fit(np.random.default_rng(0).standard_normal((100, 384)), WORD_DIM).save(corpus / "word_pca.npz")
+    out = tmp_path / "store" / "demo" / "2"
+    assert main(["export", "--checkpoint", str(tmp_path / "best.pt"), "--out", str(out), "--corpus", str(corpus)]) == 0
+    manifest = ModelManifest.load(out)
+    assert (manifest.name, manifest.version, manifest.joint_names) == ("demo", 2, joints.names)
+    assert read_bvh(out / "skeleton.bvh").num_frames == 1

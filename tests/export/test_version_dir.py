@@ -1,0 +1,54 @@
+import json
+import subprocess
+import sys
+
+import numpy as np
+
+from bodyformer.export.version_dir import export_random_model
+from bodyformer.runtime.manifest import REQUIRED_FILES, ModelManifest
+
+
+def test_version_directory_is_complete(tmp_path):
+    directory = tmp_path / "store" / "random" / "4"
+    manifest = export_random_model(directory)
+    assert manifest.version == 4 and manifest.name == "random"
+    for name in REQUIRED_FILES + ("model.json", "encoder.onnx", "decoder_step.onnx"):
+        assert (directory / name).is_file(), name
+    values = json.loads((directory / "model.json").read_text())
+    for key in ("name", "version", "fps", "audio_rate", "feature_layout", "joint_names", "window_frames",
+                "seed_frames", "latent_dim", "text_encoder", "pause_seconds", "training_data", "licence",
+                "evaluation", "graphs", "created", "parents"):
+        assert key in values, key
+    step = values["graphs"]["decoder_step"]
+    inputs = {spec["name"]: spec for spec in step["inputs"]}
+    assert inputs["prev_pose"]["shape"] == ["samples", 6 * manifest.num_joints]
+    assert inputs["step"]["dtype"] == "int64"
+    assert inputs["self_k.0"]["shape"][-1] == manifest.window_frames
+    assert [o["name"] for o in values["graphs"]["encoder"]["outputs"]][:2] == ["cross_k.0", "cross_v.0"]
+    assert "## Licence" in (directory / "MODEL_CARD.md").read_text()
+    with np.load(directory / "prior.npz", allow_pickle=False) as prior:
+        assert prior["mu"].shape == (manifest.latent_dim,)
+    assert ModelManifest.load(directory) == manifest
+
+
+def test_exported_directory_loads_and_generates_without_torch(tmp_path):
+    directory = tmp_path / "store" / "random" / "1"
+    export_random_model(directory)
+    script = f"""
+import sys
+sys.modules["torch"] = None  # any import of torch now fails
+import numpy as np
+from bodyformer.runtime.model import GestureModel
+from bodyformer.runtime.output import to_bvh
+from bodyformer.speech.features import SpeechFeatures
+model = GestureModel({str(directory)!r})
+model.load()
+T = 45
+features = SpeechFeatures(np.zeros((T, 59), np.float32), np.zeros(T, np.int8), np.arange(T, dtype=np.float32), 20, False, ())
+rotations = model.generate(features, 2, seed=1).rotations
+to_bvh(model.skeleton, rotations[0], 20)
+print(rotations.shape)
+"""
+    result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert "(2, 45," in result.stdout
