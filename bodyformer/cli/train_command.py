@@ -6,7 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
-CONFIG_NAMES = ("tiny", "small", "paper")
+CONFIG_NAMES = ("tiny", "small", "medium", "paper")
 DEFAULT_TEXT_ENCODER = Path("model_store/text-encoders/all-minilm-l6-v2")
 
 

@@ -54,11 +54,15 @@ class BodyFormerConfig:
 # paper: d = 512 (sec. 3.2); the paper gives no depth, 5 + 5 layers of 8 heads is our choice.
 PAPER = BodyFormerConfig(d_model=512, n_heads=8, n_encoder_layers=5, n_decoder_layers=5,
                          d_ff=2048, posterior_ff=1024, dropout=0.1)
-# small: trains on a 2-core CPU in about an hour on the ~2 h demo corpus.
-SMALL = BodyFormerConfig(d_model=256, n_heads=4, n_encoder_layers=3, n_decoder_layers=3,
-                         d_ff=1024, posterior_ff=512, dropout=0.1)
+# medium: d = 256, 3 + 3 layers; about 2,000 frames/s of training on 2 quiet CPU cores,
+# too slow for an hour's training on this project's shared 2-core machine.
+MEDIUM = BodyFormerConfig(d_model=256, n_heads=4, n_encoder_layers=3, n_decoder_layers=3,
+                          d_ff=1024, posterior_ff=512, dropout=0.1)
+# small: the default model; sized to train on a 2-core CPU in about an hour on the demo corpus.
+SMALL = BodyFormerConfig(d_model=128, n_heads=4, n_encoder_layers=2, n_decoder_layers=2,
+                         d_ff=512, posterior_ff=256, dropout=0.1)
 # tiny: for tests only.
 TINY = BodyFormerConfig(d_model=32, n_heads=2, n_encoder_layers=1, n_decoder_layers=1,
                         d_ff=64, posterior_ff=64, dropout=0.0, window=32)
 
-MODEL_CONFIGS = {"paper": PAPER, "small": SMALL, "tiny": TINY}
+MODEL_CONFIGS = {"paper": PAPER, "medium": MEDIUM, "small": SMALL, "tiny": TINY}

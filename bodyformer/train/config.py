@@ -56,5 +56,6 @@ TRAIN_CONFIGS = {
     "paper": TrainConfig(batch_size=32, epochs_pretrain=50, epochs=1500, lr_pretrain=1e-4, lr=1e-5,
                          warmup_fraction=400 / 1500),
     "small": TrainConfig(),
+    "medium": TrainConfig(),
     "tiny": TrainConfig(batch_size=4, epochs_pretrain=1, epochs=2, lr_pretrain=1e-3, lr=1e-3, log_every=1),
 }
