@@ -37,7 +37,7 @@ def test_leading_dimensions(chain):
 
 
 def test_agrees_with_bvhio(fixtures_dir):
-    bvhio = pytest.importorskip("bvhio")
+    import bvhio
     path = fixtures_dir / "dataset-1_byebye_angry_001.bvh"
     positions = read_bvh(path).positions()
     root = bvhio.readAsHierarchy(str(path))

@@ -76,7 +76,6 @@ def speech_16k() -> np.ndarray:
 
 @pytest.fixture
 def encoder_dir() -> Path:
-    """The exported MiniLM encoder; tests that need it skip where it has not been exported."""
-    if not (ENCODER_DIR / "encoder.json").is_file():
-        pytest.skip(f"no text encoder at {ENCODER_DIR}")
+    """The exported MiniLM encoder, committed under model_store/text-encoders/."""
+    assert (ENCODER_DIR / "encoder.json").is_file(), f"no text encoder at {ENCODER_DIR}"
     return ENCODER_DIR

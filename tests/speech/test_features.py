@@ -1,7 +1,7 @@
 """SpeechFeaturizer: layout, word vectors on word frames only, modes, and the real text encoder.
 
 Most tests use the stand-in encoder and PCA from conftest.py (fixtures `encoder`, `pca`); the
-last one loads the exported MiniLM encoder (skipped where it has not been exported).
+last one loads the exported MiniLM encoder (committed under model_store/text-encoders/).
 """
 from __future__ import annotations
 

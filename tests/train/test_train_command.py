@@ -3,12 +3,10 @@ from __future__ import annotations
 
 import csv
 import json
-import shutil
 from pathlib import Path
 
 import pytest
 
-torch = pytest.importorskip("torch")
 
 from bodyformer.cli import main  # noqa: E402
 from bodyformer.train.checkpoint import load_checkpoint, load_model  # noqa: E402
@@ -52,8 +50,6 @@ def test_ablation_switches_reach_the_configs(windows_dir, tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(shutil.which("espeak-ng") is None or not (TEXT_ENCODER / "model.onnx").exists(),
-                    reason="needs espeak-ng and the exported text encoder")
 def test_train_from_a_built_corpus(tmp_path):
     from bodyformer.data.corpus_builder import CorpusConfig, build_corpus
 

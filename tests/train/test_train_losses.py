@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-torch = pytest.importorskip("torch")
+import torch
 
 from torch.distributions import Normal, kl_divergence  # noqa: E402
 

@@ -1,9 +1,8 @@
 """A tiny model must be able to memorise a tiny batch through the phase-2 objective."""
 from __future__ import annotations
 
-import pytest
 
-torch = pytest.importorskip("torch")
+import torch
 
 from bodyformer.nn import MODEL_CONFIGS, BodyFormer  # noqa: E402
 from bodyformer.train.config import TRAIN_CONFIGS  # noqa: E402

@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-torch = pytest.importorskip("torch")
+import torch
 
 from bodyformer.nn import MODEL_CONFIGS  # noqa: E402
 from bodyformer.train.checkpoint import load_checkpoint, load_model  # noqa: E402

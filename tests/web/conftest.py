@@ -7,7 +7,6 @@ The page's static files are built by `cd web && npm ci && npm run build` into se
 from __future__ import annotations
 
 import os
-import shutil
 import sys
 from pathlib import Path
 
