@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 # pytest's arguments, e.g. `make test PYTEST_ARGS="tests/motion -x"`
 PYTEST_ARGS ?=
 
-.PHONY: serve test venv venv-train system-deps clean
+.PHONY: serve test venv venv-train system-deps deploy-tools render clean
 
 # Serving dependencies only: the service never needs torch.
 $(BIN)/bodyformer: pyproject.toml
@@ -32,7 +32,15 @@ system-deps:
 serve: venv
 	$(BIN)/bodyformer serve
 
-test: venv-train system-deps
+# helm (built with go install), hadolint and kubernetes-validate for the chart and Dockerfile checks
+deploy-tools: venv-train
+	bash deploy/install-tools.sh
+
+# deploy/manifests/ from the Helm chart, for users without Helm
+render:
+	bash deploy/render.sh
+
+test: venv-train system-deps deploy-tools
 	$(BIN)/pytest $(PYTEST_ARGS)
 
 clean:

@@ -13,6 +13,7 @@ import torch
 from bodyformer.constants import AUDIO_RATE, FPS, N_MELS, SPEECH_DIM, WORD_DIM
 from bodyformer.export.onnx_export import export_graphs
 from bodyformer.motion.bvh import BVH, read_bvh, write_bvh
+from bodyformer.motion.rotations import matrix_to_sixd
 from bodyformer.nn.config import TINY, BodyFormerConfig
 from bodyformer.nn.model import BodyFormer
 from bodyformer.runtime.manifest import ModelManifest
@@ -22,7 +23,9 @@ from bodyformer.speech.pca import WordPCA
 DEFAULT_TEXT_ENCODER = "text-encoders/all-minilm-l6-v2"
 DEMO_LICENCE = "CC BY-NC 4.0 (motion: Bandai Namco Research Motion Dataset)"
 # the fixture skeleton export_random_model uses unless given one (Bandai Namco, CC BY-NC 4.0)
-FIXTURE_SKELETON = Path(__file__).resolve().parents[2] / "tests" / "fixtures" / "bvh" / "dataset-1_byebye_angry_001.bvh"
+REPOSITORY = Path(__file__).resolve().parents[2]
+FIXTURE_SKELETON = REPOSITORY / "tests" / "fixtures" / "bvh" / "dataset-1_byebye_angry_001.bvh"
+SHARED_TEXT_ENCODERS = REPOSITORY / "model_store" / "text-encoders"  # committed once, shared by every model
 
 
 @dataclass(frozen=True)
@@ -132,13 +135,17 @@ def export_random_model(directory: str | Path, config: BodyFormerConfig = TINY, 
     directory.mkdir(parents=True, exist_ok=True)
     pca_path = directory.parent / f".{name}-word_pca.npz"
     WordPCA.fit(np.random.default_rng(seed).standard_normal((4 * WORD_DIM, 384)), WORD_DIM).save(pca_path)
-    rest_sixd = np.tile([1.0, 0, 0, 0, 1, 0], len(joint_names))  # identity rotations as the mean pose
+    # the clip's first pose as the mean, so a random model's skeleton stands instead of lying flat
+    rest_sixd = matrix_to_sixd(source.rotations()[0]).reshape(-1)
     facts = ModelFacts(
         name=name, word_pca=pca_path, skeleton=source, joint_names=joint_names,
         normalisation={"speech_mean": np.zeros(SPEECH_DIM), "speech_std": np.ones(SPEECH_DIM),
                        "motion_mean": rest_sixd, "motion_std": np.full(6 * len(joint_names), 0.2)},
         training_data="none: random weights for tests", licence="test model, not for use",
         seed_frames=max(2, config.window // 4))
+    shared = directory.parent.parent / "text-encoders"
+    if not shared.exists():  # requests with words need the store's shared text encoder
+        shared.symlink_to(SHARED_TEXT_ENCODERS, target_is_directory=True)
     try:
         return write_version_dir(model, facts, directory)
     finally:

@@ -84,6 +84,7 @@ class GestureModel:
             raise ModelFileError(d / "skeleton.bvh", str(error)) from None
         if self.skeleton.skeleton.names != m.joint_names:
             raise ModelFileError(d / "skeleton.bvh", "its joints are not the manifest's joint_names")
+        self._featurizer = self._open_featurizer()
         self._encoder = create_session(d / m.graphs["encoder"].file, self.threads)
         self._decoder = create_session(d / m.graphs["decoder_step"].file, self.threads, profile_prefix)
 
@@ -101,22 +102,28 @@ class GestureModel:
 
     # --- preprocess ---------------------------------------------------------------------------------
 
-    def featurizer(self) -> SpeechFeaturizer:
-        """The model's featurizer; the shared text encoder is opened on first use, since requests
-        without words never need it."""
-        if self._featurizer is None:
-            from bodyformer.speech.text_encoder import TextEncoder  # onnxruntime + tokenizers
+    def _open_featurizer(self) -> SpeechFeaturizer:
+        from bodyformer.speech.text_encoder import TextEncoder  # onnxruntime + tokenizers
 
-            m = self.manifest
-            encoder_dir = self.directory.parent.parent / m.text_encoder
-            encoder = TextEncoder.load(encoder_dir, self.threads) if encoder_dir.is_dir() else None
-            self._featurizer = SpeechFeaturizer(encoder, WordPCA.load(self.directory / "word_pca.npz"),
-                                                m.audio_rate, m.fps, m.pause_seconds)
+        m = self.manifest
+        encoder_dir = self.directory.parent.parent / m.text_encoder
+        if not (encoder_dir / "model.onnx").is_file():
+            raise ModelFileError(encoder_dir, f"the text encoder '{m.text_encoder}' named by the manifest is missing "
+                                              "from the model store")
+        featurizer = SpeechFeaturizer(TextEncoder.load(encoder_dir, self.threads),
+                                      WordPCA.load(self.directory / "word_pca.npz"), m.audio_rate, m.fps,
+                                      m.pause_seconds)
+        featurizer.compute(np.zeros(m.audio_rate // 2, np.float32), [Word("warm", 0.1, 0.3)])  # librosa's lazy imports
+        return featurizer
+
+    def _require_featurizer(self) -> SpeechFeaturizer:
+        if self._featurizer is None:
+            raise RuntimeError(f"model {self.manifest.name}/{self.manifest.version} is not loaded")
         return self._featurizer
 
     def features(self, audio: np.ndarray, words: list[Word] | None = None) -> SpeechFeatures:
         """Speech features of mono float32 audio at manifest.audio_rate (+ word timings)."""
-        return self.featurizer().compute(audio, words)
+        return self._require_featurizer().compute(audio, words)
 
     # --- predict ------------------------------------------------------------------------------------
 

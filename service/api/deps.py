@@ -30,7 +30,7 @@ def require_admin(request: Request) -> None:
     """Repository control needs `Authorization: Bearer <admin token>`; without a configured
     token it is disabled altogether, so an unconfigured server cannot be reloaded by anyone."""
     token = get_settings(request).admin_token
-    if token is None:
+    if token is None or not token.get_secret_value():  # an empty token would match an empty header
         raise Forbidden("repository control is disabled: start the server with --admin-token "
                         "(or BODYFORMER_ADMIN_TOKEN) to enable it")
     scheme, _, given = request.headers.get("authorization", "").partition(" ")
