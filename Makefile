@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 # pytest's arguments, e.g. `make test PYTEST_ARGS="tests/motion -x"`
 PYTEST_ARGS ?=
 
-.PHONY: serve test venv venv-train system-deps deploy-tools render clean
+.PHONY: serve test venv venv-train system-deps deploy-tools render load-test clean
 
 # Serving dependencies only: the service never needs torch.
 $(BIN)/bodyformer: pyproject.toml
@@ -32,9 +32,14 @@ system-deps:
 serve: venv
 	$(BIN)/bodyformer serve
 
-# helm (built with go install), hadolint and kubernetes-validate for the chart and Dockerfile checks
+# helm and ghz (built with go install), hadolint and kubernetes-validate: chart, Dockerfile and load checks
 deploy-tools: venv-train
 	bash deploy/install-tools.sh
+	bash bench/load/install-ghz.sh >/dev/null
+
+# The full load test: REST (locust) and gRPC (ghz) against the real server; prints the table.
+load-test: venv-train system-deps deploy-tools
+	$(BIN)/python bench/load/run_load_test.py
 
 # deploy/manifests/ from the Helm chart, for users without Helm
 render:

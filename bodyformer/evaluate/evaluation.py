@@ -1,0 +1,144 @@
+"""Run every generator over a test split and collect the figures the report shows."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from bodyformer.constants import FPS
+from bodyformer.evaluate.corpus import Recording
+from bodyformer.evaluate.diversity import diversity
+from bodyformer.evaluate.fgd import FGD
+from bodyformer.evaluate.generators import MotionGenerator
+from bodyformer.evaluate.maje import maje
+from bodyformer.evaluate.semantic import NONE, GestureClassifier, Segment
+from bodyformer.evaluate.velocity import ModeVelocity, summed_velocity_norm, velocity_per_mode
+
+GROUND_TRUTH = "Ground truth"
+SEARCH_BEFORE_S = 0.5  # a stroke may start this long before its phrase (anticipation)
+SEARCH_AFTER_S = 1.5  # ... or this long after the phrase ends
+NEUTRAL_GAP_S = 1.0  # rest segments for the `none` class keep this far from any stroke
+
+
+@dataclass(frozen=True)
+class SemanticScore:
+    accuracy_trained: float  # on phrasings seen in training; nan without such gestures
+    accuracy_held_out: float
+    onset_error_ms: float  # mean |detected onset - phrase start| where an onset was found
+    detected: float  # fraction of (gesture, sample) pairs where any stroke started
+    count_trained: int
+    count_held_out: int
+
+
+@dataclass
+class SystemResult:
+    """The figures of one system (the model, a baseline, an ablation or the ground truth)."""
+
+    name: str
+    maje_mm: float
+    fgd: float
+    velocity: ModeVelocity
+    diversity_mm: float  # nan for the ground truth (one sample)
+    semantic: SemanticScore
+    samples: dict[str, np.ndarray] = field(repr=False, default_factory=dict)  # id -> [N, T, J, 3]
+
+
+def train_classifier(train: list[Recording], seed: int = 0) -> GestureClassifier:
+    """Fit the gesture classifier on the train split's strokes and on rest segments between them."""
+    rng = np.random.default_rng(seed)
+    segments: list[Segment] = []
+    for recording in train:
+        positions = recording.ground_truth_positions
+        busy = np.zeros(recording.num_frames, dtype=bool)
+        for label in recording.gestures:
+            start, end = _frames(label.stroke_span, recording.num_frames)
+            segments.append(Segment(positions, start, end, label.gesture))
+            gap = int(NEUTRAL_GAP_S * FPS)
+            busy[max(start - gap, 0):end + gap] = True
+        segments.extend(_rest_segments(positions, busy, rng))
+    if not any(s.label != NONE for s in segments):
+        raise ValueError("the train split has no labelled gestures to learn from")
+    return GestureClassifier.fit(segments, seed=seed)
+
+
+def _rest_segments(positions: np.ndarray, busy: np.ndarray, rng: np.random.Generator,
+                   length: int = 2 * FPS, per_recording: int = 2) -> list[Segment]:
+    starts = [s for s in range(0, len(busy) - length) if not busy[s:s + length].any()]
+    chosen = rng.choice(starts, size=min(per_recording, len(starts)), replace=False) if starts else []
+    return [Segment(positions, int(s), int(s) + length, NONE) for s in chosen]
+
+
+def _frames(span: tuple[float, float], total: int) -> tuple[int, int]:
+    start = min(max(int(round(span[0] * FPS)), 0), total - 2)
+    return start, min(max(int(round(span[1] * FPS)), start + 2), total)
+
+
+def semantic_score(classifier: GestureClassifier, test: list[Recording],
+                   samples: dict[str, np.ndarray]) -> SemanticScore:
+    """Label what each sample does around each trigger phrase of the test split."""
+    hits: dict[bool, list[bool]] = {False: [], True: []}
+    onset_errors, detections = [], []
+    for recording in test:
+        for label in recording.gestures:
+            phrase_start, phrase_end = label.phrase_span
+            lo = int((phrase_start - SEARCH_BEFORE_S) * FPS)
+            hi = int((phrase_end + SEARCH_AFTER_S) * FPS)
+            for positions in samples[recording.id]:
+                found = classifier.detect(positions, lo, hi)
+                hits[label.held_out].append(found.label == label.gesture)
+                detections.append(found.onset is not None)
+                if found.onset is not None:
+                    onset_errors.append(abs(found.onset / FPS - phrase_start) * 1000.0)
+    return SemanticScore(
+        accuracy_trained=_mean(hits[False]), accuracy_held_out=_mean(hits[True]),
+        onset_error_ms=_mean(onset_errors), detected=_mean(detections),
+        count_trained=len(hits[False]), count_held_out=len(hits[True]))
+
+
+def ground_truth_segment_accuracy(classifier: GestureClassifier, test: list[Recording]) -> float:
+    """The classifier's accuracy on the test split's true stroke spans (its own sanity figure)."""
+    right = []
+    for recording in test:
+        positions = recording.ground_truth_positions
+        for label in recording.gestures:
+            start, end = _frames(label.stroke_span, recording.num_frames)
+            right.append(classifier.classify(positions, start, end) == label.gesture)
+    return _mean(right)
+
+
+def _mean(values: list) -> float:
+    return float(np.mean(values)) if len(values) else float("nan")
+
+
+def evaluate_system(name: str, generate: MotionGenerator, test: list[Recording], fgd: FGD,
+                    classifier: GestureClassifier, num_samples: int, seed: int) -> SystemResult:
+    """Sample `num_samples` motions per test recording and score them against the ground truth."""
+    samples = {}
+    for recording in test:
+        rotations = generate(recording, num_samples, seed)
+        if rotations.shape[:2] != (num_samples, recording.num_frames):
+            raise ValueError(f"{name} gave {rotations.shape[:2]} for {recording.id}, "
+                             f"expected ({num_samples}, {recording.num_frames})")
+        samples[recording.id] = recording.positions(rotations)  # [N, T, J, 3]
+    return score(name, samples, test, fgd, classifier)
+
+
+def score(name: str, samples: dict[str, np.ndarray], test: list[Recording], fgd: FGD,
+          classifier: GestureClassifier) -> SystemResult:
+    """All figures of one system from its positions [N, T, J, 3] per test recording."""
+    truth = {r.id: r.ground_truth_positions for r in test}
+    many = next(iter(samples.values())).shape[0] > 1
+    return SystemResult(
+        name=name,
+        maje_mm=float(np.mean([maje(samples[r.id], truth[r.id]) for r in test])),
+        fgd=fgd.distance(list(truth.values()), [s for r in test for s in samples[r.id]]),
+        velocity=velocity_per_mode([summed_velocity_norm(samples[r.id]) for r in test], [r.mode for r in test]),
+        diversity_mm=float(np.mean([diversity(samples[r.id]) for r in test])) if many else float("nan"),
+        semantic=semantic_score(classifier, test, samples),
+        samples=samples)
+
+
+def ground_truth_result(test: list[Recording], fgd: FGD, classifier: GestureClassifier) -> SystemResult:
+    """The ground truth scored like a system: MAJE 0 and FGD 0 by construction; its velocity,
+    semantic detection and onset error are the references for the others."""
+    return score(GROUND_TRUTH, {r.id: r.ground_truth_positions[None] for r in test}, test, fgd, classifier)

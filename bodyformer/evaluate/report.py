@@ -1,0 +1,108 @@
+"""The evaluation report: markdown tables in the paper's formats and PNG plots."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only; the evaluator runs on headless machines
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from bodyformer.constants import FPS, MODE_NAMES  # noqa: E402
+from bodyformer.evaluate.corpus import Recording  # noqa: E402
+from bodyformer.evaluate.evaluation import SystemResult  # noqa: E402
+
+REPORT_FILE = "REPORT.md"
+VELOCITY_PLOT = "velocity_per_mode.png"
+TRAJECTORY_PLOT = "trajectories.png"
+TRAJECTORY_JOINTS = ("Hand_R", "Hand_L")  # the demo corpus's gestures are made with the hands
+_UP = 1  # Y is up in the demo corpus's skeleton
+
+
+def _number(value: float, digits: int = 2) -> str:
+    return "n/a" if value is None or math.isnan(value) else f"{value:.{digits}f}"
+
+
+def _percent(value: float) -> str:
+    return "n/a" if math.isnan(value) else f"{100 * value:.1f}%"
+
+
+def write_report(out_dir: Path, systems: list[SystemResult], truth: SystemResult,
+                 test: list[Recording], sanity: dict[str, float], notes: list[str]) -> Path:
+    """Write REPORT.md and its plots into out_dir; `systems` come first as the model then others."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    plot_velocity(truth, systems, out_dir / VELOCITY_PLOT)
+    plot_trajectories(truth, systems[0], test, out_dir / TRAJECTORY_PLOT)
+    lines = ["# BodyFormer evaluation", "", *notes, ""]
+    lines += ["## MAJE, FGD and diversity (paper tables 1-2)", "",
+              "| system | MAJE (mm) | FGD | diversity (mm) |", "| --- | --- | --- | --- |"]
+    for s in [truth, *systems]:
+        lines.append(f"| {s.name} | {_number(s.maje_mm)} | {_number(s.fgd)} | {_number(s.diversity_mm)} |")
+    lines += ["", "## Summed velocity norm per speaking mode (paper table 3)", "",
+              "Mean ± standard deviation over frames of the sum over joints of each joint's "
+              f"displacement per frame (cm per frame at {FPS} fps).", "",
+              "| system | " + " | ".join(MODE_NAMES) + " |", "| --- |" + " --- |" * len(MODE_NAMES)]
+    for s in [truth, *systems]:
+        cells = [f"{_number(m)} ± {_number(d)}" for m, d in zip(s.velocity.mean, s.velocity.std)]
+        lines.append(f"| {s.name} | " + " | ".join(cells) + " |")
+    lines += ["", f"![velocity per mode]({VELOCITY_PLOT})", "",
+              "## Semantic gesture accuracy (not measured in the paper)", "",
+              "Around each trigger phrase of the test split, the first stroke onset (summed joint "
+              "speed) is found and the stroke that follows is classified; accuracy counts "
+              "(gesture, sample) pairs whose class is the placed gesture's.", "",
+              "| system | accuracy, trained phrasings | accuracy, held-out phrasings | stroke found | "
+              "onset error (ms) |", "| --- | --- | --- | --- | --- |"]
+    for s in [truth, *systems]:
+        m = s.semantic
+        lines.append(f"| {s.name} | {_percent(m.accuracy_trained)} (n={m.count_trained}) | "
+                     f"{_percent(m.accuracy_held_out)} (n={m.count_held_out}) | {_percent(m.detected)} | "
+                     f"{_number(m.onset_error_ms, 0)} |")
+    lines += ["", "## Sanity checks of the measures", "", "| check | value |", "| --- | --- |"]
+    lines += [f"| {key} | {_number(value, 3)} |" for key, value in sanity.items()]
+    lines += ["", f"![joint trajectories]({TRAJECTORY_PLOT})", ""]
+    path = out_dir / REPORT_FILE
+    path.write_text("\n".join(lines))
+    return path
+
+
+def plot_velocity(truth: SystemResult, systems: list[SystemResult], path: Path) -> None:
+    """Grouped bars: one group per mode, one bar (with a std whisker) per system."""
+    everyone = [truth, *systems]
+    width = 0.8 / len(everyone)
+    fig, ax = plt.subplots(figsize=(1.5 + 1.2 * len(everyone), 4))
+    x = np.arange(len(MODE_NAMES))
+    for i, s in enumerate(everyone):
+        ax.bar(x + (i - (len(everyone) - 1) / 2) * width, np.nan_to_num(s.velocity.mean), width,
+               yerr=np.nan_to_num(s.velocity.std), capsize=3, label=s.name)
+    ax.set_xticks(x, MODE_NAMES)
+    ax.set_ylabel(f"summed velocity norm (cm/frame, {FPS} fps)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def plot_trajectories(truth: SystemResult, model: SystemResult, test: list[Recording], path: Path) -> None:
+    """Hand heights of the model's N samples against the ground truth, trigger phrases shaded."""
+    recording = next((r for r in test if r.gestures), test[0])
+    joints = [recording.skeleton.names.index(n) for n in TRAJECTORY_JOINTS if n in recording.skeleton.names]
+    joints = joints or [recording.skeleton.num_joints - 1]
+    seconds = np.arange(recording.num_frames) / FPS
+    fig, axes = plt.subplots(len(joints), 1, figsize=(10, 2.5 * len(joints)), sharex=True, squeeze=False)
+    for ax, joint in zip(axes[:, 0], joints):
+        for k, sample in enumerate(model.samples[recording.id]):
+            ax.plot(seconds, sample[:, joint, _UP], lw=0.8, alpha=0.7, label=f"{model.name} {k}")
+        ax.plot(seconds, truth.samples[recording.id][0, :, joint, _UP], "k", lw=1.6, label="ground truth")
+        for label in recording.gestures:
+            ax.axvspan(*label.phrase_span, color="orange", alpha=0.2)
+            ax.text(label.phrase_span[0], ax.get_ylim()[1], label.gesture, fontsize=7, va="top")
+        ax.set_ylabel(f"{recording.skeleton.names[joint]} height (cm)")
+    axes[0, 0].set_title(f"{recording.id}: shaded = trigger phrases")
+    axes[0, 0].legend(fontsize=7, ncol=4, loc="lower right")
+    axes[-1, 0].set_xlabel("seconds")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

@@ -1,0 +1,37 @@
+"""Stream gestures over gRPC: `.venv/bin/python examples/grpc_client.py examples/speech.wav examples/speech_words.json`.
+
+Prints the stream's header, then one line per chunk of frames as the server decodes them.
+"""
+from __future__ import annotations
+
+import json
+import sys
+
+import grpc
+
+from service.protos import load
+
+gesture_pb2, gesture_pb2_grpc = load()  # stubs generated from proto/bodyformer/v1/gesture.proto
+
+
+def main(audio_path: str, words_path: str, target: str = "localhost:50051") -> None:
+    words = [gesture_pb2.Word(**w) for w in json.load(open(words_path))]
+    request = gesture_pb2.GenerateRequest(model="default", audio=open(audio_path, "rb").read(),
+                                          words=words, num_samples=2, seed=7)
+    with grpc.insecure_channel(target) as channel:
+        stub = gesture_pb2_grpc.GestureServiceStub(channel)
+        for message in stub.GenerateStream(request, timeout=60):
+            kind = message.WhichOneof("event")
+            if kind == "header":
+                print(f"{message.header.model} v{message.header.version}: {len(message.header.joints)} joints, "
+                      f"{message.header.total_frames} frames at {message.header.fps:g} fps")
+            elif kind == "chunk":
+                frames = message.chunk.frames
+                print(f"sample {message.chunk.sample}: frames {frames[0].index}-{frames[-1].index} "
+                      f"({frames[0].time:.2f}-{frames[-1].time:.2f} s)")
+            else:
+                print(f"done: {message.status}".strip())
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:])

@@ -1,0 +1,50 @@
+import numpy as np
+import pytest
+
+from bodyformer.cli import main
+from bodyformer.evaluate.corpus import load_split
+from bodyformer.evaluate.pipeline import EvaluationConfig, run_evaluation
+from bodyformer.evaluate.report import TRAJECTORY_PLOT, VELOCITY_PLOT
+
+
+def noisy_truth(recording, num_samples, seed):
+    """A fake model: the recording's own motion, each sample's joints turned by a fixed small angle."""
+    from bodyformer.motion.rotations import euler_to_matrix
+
+    rng = np.random.default_rng(seed)
+    turn = euler_to_matrix(rng.normal(scale=0.05, size=(num_samples, 1, recording.skeleton.num_joints, 3)))
+    return recording.rotations[None] @ turn  # [N, T, J, 3, 3]
+
+
+def test_the_corpus_reader_finds_motion_modes_and_gestures(tiny_corpus):
+    test = load_split(tiny_corpus, "test")
+    assert len(test) == 3 and test[0].num_frames == 240
+    assert [g.held_out for g in test[0].gestures] == [False, False, True]
+    assert set(np.unique(test[0].mode)) >= {0, 1}
+
+
+def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
+    config = EvaluationConfig(corpus=tiny_corpus, out=tmp_path / "report", num_samples=3,
+                              fgd_stem=tmp_path / "ae", fgd_epochs=3)
+    report = run_evaluation(config, ("Fake", noisy_truth), log=lambda *_: None)
+    text = report.read_text()
+    for heading in ("MAJE", "Summed velocity norm", "Semantic gesture accuracy", "Unmatch", "Mean pose"):
+        assert heading in text
+    assert (tmp_path / "report" / VELOCITY_PLOT).stat().st_size > 0
+    assert (tmp_path / "report" / TRAJECTORY_PLOT).stat().st_size > 0
+    assert (tmp_path / "ae.pt").exists()  # trained on demand and cached
+
+
+def test_the_cli_writes_the_report_with_ablations(tiny_corpus, tmp_path, monkeypatch):
+    import bodyformer.cli.evaluate_command as command
+
+    monkeypatch.setattr(command, "model_generator", lambda path, args: noisy_truth)
+    out = tmp_path / "cli"
+    assert main(["evaluate", "--model", "m", "--corpus", str(tiny_corpus), "--out", str(out),
+                 "--num-samples", "2", "--ablation", "w/o M=x", "--fgd", str(tmp_path / "ae")]) == 0
+    assert "| w/o M |" in (out / "REPORT.md").read_text()
+
+
+def test_a_malformed_ablation_is_a_usage_error(capsys):
+    with pytest.raises(SystemExit):
+        main(["evaluate", "--model", "m", "--corpus", "c", "--out", "o", "--ablation", "nopath"])
