@@ -16,7 +16,7 @@ from pathlib import Path
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
-from fastapi.responses import JSONResponse
+from fastapi.responses import JSONResponse, RedirectResponse
 from fastapi.staticfiles import StaticFiles
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.types import ASGIApp, Receive, Scope, Send
@@ -47,8 +47,9 @@ def create_app(settings: Settings, model_factory=None) -> FastAPI:
     app.state.settings, app.state.dataplane, app.state.grpc_port = settings, dataplane, None
     for router in (generate.router, models.router, health.router, repository.router, metrics.router):
         app.include_router(router)
-    # the try-it page (built from web/); a mount at "/" catches every path, so it comes last
-    app.mount("/", StaticFiles(directory=STATIC_DIR, html=True), name="web")
+    # the try-it page (built from web/) under /ui, so that no API path falls through to it
+    app.mount("/ui", StaticFiles(directory=STATIC_DIR, html=True), name="web")
+    app.add_api_route("/", lambda: RedirectResponse("/ui/"), include_in_schema=False)
 
     app.add_exception_handler(ServiceError, _service_error)
     app.add_exception_handler(RequestValidationError, _validation_error)

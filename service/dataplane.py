@@ -27,6 +27,7 @@ from typing import Any, Literal, TypeVar
 
 import numpy as np
 
+from bodyformer.constants import MODE_NAMES
 from bodyformer.motion.rotations import matrix_to_quaternion
 from bodyformer.speech.audio import AudioError, decode_audio, resample
 from bodyformer.speech.words import Word, WordTimingError, parse_words, validate_words
@@ -104,6 +105,8 @@ class MotionHeader:
     seeds: list[int]
     total_frames: int
     audio_seconds: float
+    modes: list[str]  # per frame: NS, SS or LS
+    words: list[dict]  # the word timings the features used: {word, start, end}
 
 
 @dataclass(frozen=True)
@@ -343,7 +346,9 @@ class DataPlane:
             model=ctx.model, version=manifest.version, fps=float(manifest.fps),  # the store's name for it
             joints=list(manifest.joint_names), parents=list(manifest.parents),
             has_words=bool(features.has_words), seeds=[seed + i for i in range(request.num_samples)],
-            total_frames=int(len(features.features)), audio_seconds=seconds)
+            total_frames=int(len(features.features)), audio_seconds=seconds,
+            modes=[MODE_NAMES[m] for m in features.mode],
+            words=[{"word": w.word, "start": w.start, "end": w.end} for w in features.words])
         return features, header
 
     def _decode(self, request: GenerateRequest, rate: int) -> np.ndarray:

@@ -19,6 +19,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--skeleton", type=Path, help="a BVH with the model's joints (default: from --corpus)")
     parser.add_argument("--seed-frames", type=int, help="window overlap in frames (default: a tenth of the window)")
     parser.add_argument("--training-data", default="", help="what the model was trained on, for the manifest")
+    parser.add_argument("--licence", default=None,
+                        help="the licence the training data puts on the model (default: the demo corpus's CC BY-NC 4.0)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -38,7 +40,8 @@ def run(args: argparse.Namespace) -> int:
         normalisation={k: np.asarray(v) for k, v in state["normalisation"].items()},
         word_pca=word_pca, skeleton=read_bvh(skeleton), joint_names=tuple(state["joint_names"]),
         training_data=args.training_data or (f"corpus {args.corpus}" if args.corpus else ""),
-        evaluation={"best_val": state.get("best_val")}, seed_frames=args.seed_frames)
+        evaluation={"best_val": state.get("best_val")}, seed_frames=args.seed_frames,
+        **({"licence": args.licence} if args.licence else {}))
     manifest = write_version_dir(model, facts, args.out)
     print(f"wrote {args.out}: {manifest.name} v{manifest.version}, {manifest.num_joints} joints, "
           f"window {manifest.window_frames} frames")

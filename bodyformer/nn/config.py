@@ -1,7 +1,9 @@
 """The BodyFormer architecture's one config, and the shipped sizes."""
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields, replace
+from dataclasses import dataclass
+
+from bodyformer.dictconfig import DictConfig
 
 from bodyformer.constants import FPS, SPEECH_DIM
 
@@ -9,7 +11,7 @@ NUM_MODES = 3  # NS, SS, LS (constants.MODE_*)
 
 
 @dataclass(frozen=True)
-class BodyFormerConfig:
+class BodyFormerConfig(DictConfig):
     speech_dim: int = SPEECH_DIM  # 27 log-mel + 32 word-PCA columns a frame
     pose_dim: int = 6 * 15  # 6J: the 6D local rotation of every joint; set from the data
     d_model: int = 256  # also the size of the latent eta, which is added to embedded poses
@@ -35,20 +37,6 @@ class BodyFormerConfig:
     @property
     def num_joints(self) -> int:
         return self.pose_dim // 6
-
-    def to_dict(self) -> dict:
-        return asdict(self)
-
-    @classmethod
-    def from_dict(cls, values: dict) -> "BodyFormerConfig":
-        known = {f.name for f in fields(cls)}
-        unknown = set(values) - known
-        if unknown:
-            raise ValueError(f"unknown BodyFormerConfig fields: {sorted(unknown)}")
-        return cls(**values)
-
-    def with_(self, **changes) -> "BodyFormerConfig":
-        return replace(self, **changes)
 
 
 # paper: d = 512 (sec. 3.2); the paper gives no depth, 5 + 5 layers of 8 heads is our choice.

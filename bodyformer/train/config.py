@@ -1,11 +1,13 @@
 """Training hyper-parameters (sec. 3.4-3.5 and 4.1 of the paper) and the shipped schedules."""
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields, replace
+from dataclasses import dataclass
+
+from bodyformer.dictconfig import DictConfig
 
 
 @dataclass(frozen=True)
-class TrainConfig:
+class TrainConfig(DictConfig):
     batch_size: int = 16
     epochs_pretrain: int = 8  # phase 1, intra-modal pre-training (paper: 50)
     epochs: int = 40  # phase 2, cross-modal learning (paper: 1500)
@@ -36,20 +38,6 @@ class TrainConfig:
     val_fraction: float = 0.1  # windows held out by clip id when the corpus has no validation split
     seed: int = 1337
     log_every: int = 10  # steps between log.jsonl records
-
-    def to_dict(self) -> dict:
-        return asdict(self)
-
-    @classmethod
-    def from_dict(cls, values: dict) -> "TrainConfig":
-        known = {f.name for f in fields(cls)}
-        unknown = set(values) - known
-        if unknown:
-            raise ValueError(f"unknown TrainConfig fields: {sorted(unknown)}")
-        return cls(**values)
-
-    def with_(self, **changes) -> "TrainConfig":
-        return replace(self, **changes)
 
 
 TRAIN_CONFIGS = {

@@ -97,6 +97,12 @@ class Sample(BaseModel):
     frames: list[list[list[float]]] = Field(description="[frame][joint] -> quaternion [w, x, y, z]")
 
 
+class WordOut(BaseModel):
+    word: str
+    start: float
+    end: float
+
+
 class GenerateOut(BaseModel):
     model_config = ConfigDict(protected_namespaces=())
 
@@ -106,4 +112,6 @@ class GenerateOut(BaseModel):
     joints: list[str]
     parents: list[int]
     has_words: bool = Field(description="false when the request carried no word timings")
+    modes: list[str] = Field(description="speaking mode of each frame: NS, SS or LS (from words or voice activity)")
+    words: list[WordOut] = Field(description="the word timings used, in seconds")
     samples: list[Sample]

@@ -10,10 +10,7 @@ not run under pytest 9.)
 
 `test_api` runs every operation with all of schemathesis' checks: no answer is a 5xx
 (not_a_server_error), and status codes, content types, headers and bodies are as documented.
-Three checks are left out, for findings reported to the lead (remove each exclusion once fixed):
-- allow_header_conformance, unsupported_method: an undeclared method on a route falls through
-  to the StaticFiles mount at "/": OPTIONS on POST /v1/models/{model}/generate answers 405 with
-  `Allow: GET, HEAD`, and GET on POST /v2/repository/index answers 404, not 405;
+One check is left out (remove the exclusion once fixed):
 - positive_data_acceptance: the path parameters `model` / `name` are plain strings in the
   schema, while the server rejects names outside [A-Za-z0-9][A-Za-z0-9_.-]* with 400.
 """
@@ -23,10 +20,9 @@ from pathlib import Path
 
 import pytest
 
-schemathesis = pytest.importorskip("schemathesis")
+import schemathesis
 from hypothesis import HealthCheck, settings  # noqa: E402  (schemathesis brings hypothesis)
-from schemathesis.specs.openapi.checks import (allow_header_conformance, positive_data_acceptance,  # noqa: E402
-                                               unsupported_method)
+from schemathesis.specs.openapi.checks import positive_data_acceptance  # noqa: E402
 
 from service.app import create_app  # noqa: E402
 from servicekit import settings_for  # noqa: E402
@@ -47,7 +43,7 @@ def test_schema_is_the_served_one(server):
     assert server.rest.get("/openapi.json").json() == OPENAPI
 
 
-EXCLUDED = [allow_header_conformance, unsupported_method, positive_data_acceptance]
+EXCLUDED = [positive_data_acceptance]
 
 
 @schema.parametrize()

@@ -47,7 +47,7 @@ def _export(store: Path) -> None:
 
 @pytest.fixture(scope="session")
 def web_server(tmp_path_factory):
-    """The real service (create_app over a one-model store), with the page at `/`."""
+    """The real service (create_app over a one-model store), with the page at `/ui/` (`/` redirects there)."""
     if not (STATIC / "index.html").exists():
         pytest.fail("service/static/index.html is missing: run `cd web && npm ci && npm run build`")
     from servicekit import LiveServer, settings_for
@@ -56,10 +56,6 @@ def web_server(tmp_path_factory):
     _export(store)
     live = LiveServer(settings_for(store))
     live.wait_ready()
-    if live.rest.get("/").status_code == 404:
-        # Until create_app mounts the page itself, mount it here, exactly as the service should.
-        from fastapi.staticfiles import StaticFiles
-        live.app.mount("/", StaticFiles(directory=STATIC, html=True), name="web")
     yield live
     live.stop()
 

@@ -94,7 +94,7 @@ def _encode_json(motion: Motion) -> tuple[bytes, str, None]:
     header = motion.header
     quaternions = motion.quaternions.round(_JSON_DECIMALS)
     body = {"model": header.model, "version": header.version, "fps": header.fps, "joints": header.joints,
-            "parents": header.parents, "has_words": header.has_words,
+            "parents": header.parents, "has_words": header.has_words, "modes": header.modes, "words": header.words,
             "samples": [{"seed": seed, "frames": quaternions[i].tolist()} for i, seed in enumerate(header.seeds)]}
     return json.dumps(body, separators=(",", ":")).encode(), "application/json", None
 

@@ -1,0 +1,5 @@
+import sys
+
+from bodyformer.cli import main
+
+sys.exit(main())

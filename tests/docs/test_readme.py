@@ -1,0 +1,71 @@
+"""The README's quick-start commands, run as written against `bodyformer serve` on the repository's
+own model store (the default model), with only the ports changed to free ones."""
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from bodyformer.motion import read_bvh
+
+ROOT = Path(__file__).resolve().parents[2]
+README = ROOT / "README.md"
+sys.path.insert(0, str(ROOT / "tests" / "deploy"))
+from deploykit import VENV_BIN, free_port, stop, tool, wait_http  # noqa: E402
+
+
+def shell_blocks(section: str) -> list[str]:
+    """The ```sh blocks under the README heading `section` (down to the next heading of its level)."""
+    text = README.read_text()
+    start = text.index(f"\n## {section}\n")
+    end = text.find("\n## ", start + 1)
+    return re.findall(r"```sh\n(.*?)```", text[start:end if end > 0 else None], re.S)
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    http, grpc = free_port(), free_port()
+    env = {**os.environ, "PATH": f"{VENV_BIN}:{os.environ['PATH']}"}
+    proc = subprocess.Popen([str(VENV_BIN / "bodyformer"), "serve", "--host", "127.0.0.1", "--port", str(http),
+                             "--grpc-host", "127.0.0.1", "--grpc-port", str(grpc)],
+                            cwd=ROOT, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    status = wait_http(f"http://127.0.0.1:{http}/v2/health/ready", proc, seconds=240)
+    assert status == 200, f"the default model in model_store/ did not get ready ({status})"
+    yield http, grpc, env
+    stop(proc)
+
+
+def run_block(block: str, http: int, grpc: int, env: dict, cwd: Path) -> str:
+    script = block.replace("localhost:8000", f"localhost:{http}").replace("localhost:50051", f"localhost:{grpc}")
+    script = script.replace("examples/", f"{ROOT}/examples/").replace(".venv/bin/", f"{VENV_BIN}/")
+    result = subprocess.run(["bash", "-euo", "pipefail", "-c", script], cwd=cwd, env=env,
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, f"{script}\n--- stdout\n{result.stdout[-2000:]}\n--- stderr\n{result.stderr[-2000:]}"
+    return result.stdout
+
+
+def test_quick_start_curl_gives_a_bvh_and_json(server, tmp_path):
+    http, grpc, env = server
+    curl_block, grpcurl_block, python_block = shell_blocks("Quick start")
+    out = run_block(curl_block, http, grpc, env, tmp_path)
+    bvh = read_bvh(tmp_path / "gesture.bvh")
+    assert bvh.fps == 20 and bvh.num_frames == pytest.approx(7.38 * 20, abs=2)  # examples/speech.wav is 7.38 s
+    assert '"models"' in out
+    import json
+    answer = json.loads((tmp_path / "gestures.json").read_text())
+    assert len(answer["samples"]) == 3 and answer["has_words"]
+
+
+def test_quick_start_grpcurl_and_python_client(server, tmp_path):
+    http, grpc, env = server
+    tool("grpcurl")  # installed by deploy/install-tools.sh
+    _, grpcurl_block, python_block = shell_blocks("Quick start")
+    listing = run_block(grpcurl_block, http, grpc, env, tmp_path)
+    assert "bodyformer.v1.GestureService" in listing and '"joints"' in listing
+    streamed = run_block(python_block, http, grpc, env, tmp_path)
+    assert streamed.splitlines()[-1].startswith("done")
+    assert "sample 1: frames" in streamed
