@@ -1,6 +1,8 @@
 import json
+import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 
@@ -35,8 +37,12 @@ def test_exported_directory_loads_and_generates_without_torch(tmp_path):
     directory = tmp_path / "store" / "random" / "1"
     export_random_model(directory)
     script = f"""
-import sys
-sys.modules["torch"] = None  # any import of torch now fails
+import importlib
+try:
+    importlib.import_module("torch")
+    raise SystemExit("torch is importable: the blocker did not load")
+except ModuleNotFoundError:
+    pass
 import numpy as np
 from bodyformer.runtime.model import GestureModel
 from bodyformer.runtime.output import to_bvh
@@ -49,6 +55,8 @@ rotations = model.generate(features, 2, seed=1).rotations
 to_bvh(model.skeleton, rotations[0], 20)
 print(rotations.shape)
 """
-    result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    no_torch = Path(__file__).resolve().parents[1] / "fixtures" / "notorch"  # its sitecustomize.py blocks torch
+    result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120,
+                            env={**os.environ, "PYTHONPATH": str(no_torch)})
     assert result.returncode == 0, result.stderr
     assert "(2, 45," in result.stdout

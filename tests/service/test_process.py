@@ -5,6 +5,7 @@ from __future__ import annotations
 import io
 import json
 import os
+from pathlib import Path
 import signal
 import subprocess
 import sys
@@ -20,15 +21,10 @@ from grpc_health.v1 import health_pb2, health_pb2_grpc
 
 from servicekit import free_port, multipart
 
-# torch made unimportable before anything else runs, as if it were not installed: a finder
-# that refuses it. (`sys.modules["torch"] = None` would break scipy, which probes sys.modules.)
+# torch made unimportable before anything else runs, as if it were not installed
+NO_TORCH = Path(__file__).resolve().parents[1] / "fixtures" / "notorch"  # its sitecustomize.py blocks torch
 SERVE = """
 import sys
-class NoTorch:
-    def find_spec(self, name, path=None, target=None):
-        if name == "torch" or name.startswith("torch."):
-            raise ModuleNotFoundError(f"No module named {name!r} (blocked by the test)", name=name)
-sys.meta_path.insert(0, NoTorch())
 from bodyformer.cli import main
 code = main(sys.argv[1:])
 assert not [m for m in sys.modules if m == "torch" or m.startswith("torch.")]
@@ -39,7 +35,8 @@ sys.exit(code)
 @pytest.fixture()
 def process(model_store):
     port, grpc_port = free_port(), free_port()
-    env = {**os.environ, "BODYFORMER_SHUTDOWN_GRACE_SECONDS": "20", "BODYFORMER_MAX_NUM_SAMPLES": "4"}
+    env = {**os.environ, "BODYFORMER_SHUTDOWN_GRACE_SECONDS": "20", "BODYFORMER_MAX_NUM_SAMPLES": "4",
+           "PYTHONPATH": str(NO_TORCH)}
     proc = subprocess.Popen(
         [sys.executable, "-c", SERVE, "serve", "--host", "127.0.0.1", "--port", str(port), "--grpc-host", "127.0.0.1",
          "--grpc-port", str(grpc_port), "--model-store", str(model_store)],
