@@ -4,17 +4,15 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-DEFAULT_TEXT_ENCODER = Path("model_store/text-encoders/all-minilm-l6-v2")
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", required=True, type=Path,
-                        help="an exported model version directory (model.json) or a training checkpoint (.pt)")
+                        help="an exported model version directory (model.json); export a checkpoint "
+                             "first with `bodyformer export`, so the figures are the served model's")
     parser.add_argument("--corpus", required=True, type=Path, help="corpus root with train/ and test/ splits")
     parser.add_argument("--out", required=True, type=Path, help="report directory (REPORT.md and PNGs)")
     parser.add_argument("--num-samples", type=int, default=4, help="samples per test recording")
-    parser.add_argument("--ablation", action="append", default=[], metavar="NAME=PATH", type=parse_ablation,
-                        help="another model to evaluate beside the main one (repeatable)")
+    parser.add_argument("--ablation", action="append", default=[], metavar="NAME=DIR", type=parse_ablation,
+                        help="another exported model to evaluate beside the main one (repeatable)")
     parser.add_argument("--name", default="BodyFormer", help="the main model's name in the tables")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--split", default="test")
@@ -25,10 +23,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "(default: the one kept with the evaluation code)")
     parser.add_argument("--threads", type=int, default=1,
                         help="torch CPU threads (more than the free cores slows small models down a lot)")
-    parser.add_argument("--text-encoder", type=Path, default=DEFAULT_TEXT_ENCODER,
-                        help="text encoder directory, for checkpoints (a model directory names its own)")
-    parser.add_argument("--word-pca", type=Path, default=None,
-                        help="word PCA .npz, for checkpoints (default: <corpus>/word_pca.npz)")
 
 
 def parse_ablation(text: str) -> tuple[str, Path]:
@@ -38,19 +32,14 @@ def parse_ablation(text: str) -> tuple[str, Path]:
     return name, Path(path)
 
 
-def model_generator(path: Path, args: argparse.Namespace):
-    """A MotionGenerator for a model directory (onnxruntime) or a checkpoint file (torch)."""
-    from bodyformer.evaluate.generators import checkpoint_generator, runtime_generator
+def model_generator(path: Path, temperature: float):
+    """A MotionGenerator sampling an exported model directory with the runtime (onnxruntime)."""
+    from bodyformer.evaluate.generators import runtime_generator
 
-    if path.is_dir():
-        return runtime_generator(path, args.temperature)
-    from bodyformer.speech.features import SpeechFeaturizer
-    from bodyformer.speech.pca import WordPCA
-    from bodyformer.speech.text_encoder import TextEncoder
-
-    featurizer = SpeechFeaturizer(TextEncoder.load(args.text_encoder),
-                                  WordPCA.load(args.word_pca or args.corpus / "word_pca.npz"))
-    return checkpoint_generator(path, lambda r: featurizer.compute(r.audio, r.words), args.temperature)
+    if not (path / "model.json").is_file():
+        raise SystemExit(f"bodyformer evaluate: {path} is not a model version directory (no model.json); "
+                         "export a checkpoint with `bodyformer export --checkpoint RUN/best.pt --out DIR` first")
+    return runtime_generator(path, temperature)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -63,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
     ablations = dict(args.ablation)
     config = EvaluationConfig(corpus=args.corpus, out=args.out, num_samples=args.num_samples, seed=args.seed,
                               split=args.split, limit=args.limit, fgd_stem=args.fgd or DEFAULT_STEM)
-    report = run_evaluation(config, (args.name, model_generator(args.model, args)),
-                            {name: model_generator(path, args) for name, path in ablations.items()})
+    report = run_evaluation(config, (args.name, model_generator(args.model, args.temperature)),
+                            {name: model_generator(path, args.temperature) for name, path in ablations.items()})
     print(f"wrote {report}")
     return 0

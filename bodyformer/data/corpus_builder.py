@@ -27,6 +27,7 @@ from bodyformer.data.espeak import Espeak, Utterance, Voice
 from bodyformer.data.gesture_clips import LICENCE, ClipLibrary, GestureClip, Motion, load_clips
 from bodyformer.data.idle import idle_motion
 from bodyformer.motion.bvh import BVH, write_bvh
+from bodyformer.motion.skeleton import Skeleton, sub_skeleton
 from bodyformer.speech.words import Word, write_words_tsv
 
 SPLITS = ("train", "val", "test")
@@ -184,7 +185,7 @@ class RecordingBuilder:
         folder = self.config.out / plan.split
         sf.write(folder / f"{plan.id}.wav", audio, AUDIO_RATE, subtype="PCM_16")
         write_words_tsv(words, folder / f"{plan.id}.tsv")
-        skeleton = self.library.skeleton
+        skeleton, motion = root_at_first_child(self.library.skeleton, motion)
         write_bvh(BVH.from_rotations(skeleton, motion.rotations, motion.translations[:, 0], FPS,
                                      motion.translations), folder / f"{plan.id}.bvh")
         return {
@@ -315,3 +316,16 @@ def _init_worker(library: ClipLibrary, config: CorpusConfig) -> None:
 
 def _build_in_worker(plan: RecordingPlan) -> dict:
     return _worker.build(plan)
+
+
+def root_at_first_child(skeleton: Skeleton, motion: Motion) -> tuple[Skeleton, Motion]:
+    """Fold the Bandai clips' `joint_Root` (at the world origin, 4.5 m from the body) into its one
+    child, Hips, and drop it. Left in, its rotation (which turns each clip to face forward) would
+    be a model output whose smallest error swings the whole body through a 4.5 m lever arm."""
+    (child,) = skeleton.children(0)
+    rotations, translations = motion.rotations.copy(), motion.translations.copy()
+    root_r, root_t = motion.rotations[:, 0], motion.translations[:, 0]  # position channels replace offsets
+    rotations[:, child] = root_r @ motion.rotations[:, child]
+    translations[:, child] = root_t + np.einsum("fij,fj->fi", root_r, motion.translations[:, child])
+    kept = [name for j, name in enumerate(skeleton.names) if j != 0]
+    return sub_skeleton(skeleton, kept), Motion(rotations[:, 1:], translations[:, 1:])

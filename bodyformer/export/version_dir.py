@@ -89,6 +89,9 @@ def write_version_dir(model: BodyFormer, facts: ModelFacts, directory: str | Pat
     if not directory.name.isdigit():
         raise ValueError(f"{directory}: a version directory's name is its integer version")
     directory.mkdir(parents=True, exist_ok=True)
+    shared = directory.parent.parent / "text-encoders"
+    if not shared.exists():  # a store outside this repository's: link the shared text encoder in
+        shared.symlink_to(SHARED_TEXT_ENCODERS, target_is_directory=True)
     c = model.config
     model = model.eval()
     graphs = export_graphs(model, directory)
@@ -143,9 +146,6 @@ def export_random_model(directory: str | Path, config: BodyFormerConfig = TINY, 
                        "motion_mean": rest_sixd, "motion_std": np.full(6 * len(joint_names), 0.2)},
         training_data="none: random weights for tests", licence="test model, not for use",
         seed_frames=max(2, config.window // 4))
-    shared = directory.parent.parent / "text-encoders"
-    if not shared.exists():  # requests with words need the store's shared text encoder
-        shared.symlink_to(SHARED_TEXT_ENCODERS, target_is_directory=True)
     try:
         return write_version_dir(model, facts, directory)
     finally:

@@ -92,3 +92,20 @@ def test_same_seed_gives_identical_files(corpus, build_small, tmp_path):
 def test_another_seed_differs(corpus, build_small, tmp_path):
     other = build_small(tmp_path / "other", seed=1)
     assert (other / "labels.json").read_bytes() != (corpus / "labels.json").read_bytes()
+
+
+def test_root_folded_into_hips_keeps_every_joint_position():
+    from bodyformer.data.corpus_builder import root_at_first_child
+    from bodyformer.data.gesture_clips import Motion
+    from bodyformer.motion import forward_kinematics, read_bvh
+    from bodyformer.motion.rotations import axis_rotation
+
+    clip = read_bvh(Path(__file__).resolve().parents[1] / "fixtures" / "bvh" / "dataset-1_byebye_angry_001.bvh")
+    motion = Motion(clip.rotations(), clip.translations())
+    motion.rotations[:, 0] = axis_rotation(0.3, 1) @ motion.rotations[:, 0]  # a turned, moved world root
+    motion.translations[:, 0] += [10.0, 0.0, 5.0]
+    before = forward_kinematics(clip.skeleton, motion.rotations, motion.translations[:, 0], motion.translations)
+    skeleton, folded = root_at_first_child(clip.skeleton, motion)
+    after = forward_kinematics(skeleton, folded.rotations, folded.translations[:, 0], folded.translations)
+    assert skeleton.names[0] == "Hips" and skeleton.num_joints == clip.skeleton.num_joints - 1
+    np.testing.assert_allclose(after, before[:, 1:], atol=1e-6)
