@@ -17,7 +17,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", default="default", help="model name in --store or a version directory")
     parser.add_argument("--store", type=Path, default=Path("model_store"))
     parser.add_argument("--checkpoint", type=Path, help="the model's checkpoint, for the torch baseline")
-    parser.add_argument("--random", choices=("tiny", "small", "paper"),
+    parser.add_argument("--random", choices=("tiny", "small", "medium", "paper"),
                         help="bench random weights of this size instead of --model")
     parser.add_argument("--threads", type=int, default=1, help="onnxruntime intra-op threads")
     parser.add_argument("--repeats", type=int, default=3)
