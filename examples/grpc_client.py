@@ -1,4 +1,4 @@
-"""Stream gestures over gRPC: `.venv/bin/python examples/grpc_client.py examples/speech.wav examples/speech_words.json`.
+"""Stream gestures over gRPC: `.venv/bin/python examples/grpc_client.py AUDIO WORDS_JSON [HOST:PORT]`.
 
 Prints the stream's header, then one line per chunk of frames as the server decodes them.
 """
@@ -30,7 +30,8 @@ def main(audio_path: str, words_path: str, target: str = "localhost:50051") -> N
                 print(f"sample {message.chunk.sample}: frames {frames[0].index}-{frames[-1].index} "
                       f"({frames[0].time:.2f}-{frames[-1].time:.2f} s)")
             else:
-                print(f"done: {message.status}".strip())
+                status = message.status
+                print(f"done: code {status.code}, {status.frames} frames in {status.compute_seconds:.2f} s")
 
 
 if __name__ == "__main__":
