@@ -50,7 +50,7 @@ def test_bvh_is_20_fps_and_as_long_as_the_audio(corpus, clips_dir):
     for recording in _recordings(corpus):
         bvh = recording.read_motion()
         assert bvh.fps == FPS
-        assert bvh.skeleton.names == source.skeleton.names
+        assert bvh.skeleton.names == source.skeleton.names[1:]  # rooted at Hips: joint_Root folded in
         samples = sf.info(recording.audio_path).frames
         assert samples == bvh.num_frames * (AUDIO_RATE // FPS)
 
