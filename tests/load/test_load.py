@@ -18,7 +18,7 @@ import pytest
 
 # locust runs in its own process: never import it here (gevent would monkey-patch pytest's process)
 if importlib.util.find_spec("locust") is None or importlib.util.find_spec("psutil") is None:
-    pytest.skip("needs locust and psutil (pip install locust psutil)", allow_module_level=True)
+    pytest.fail("needs locust and psutil, which `make test` installs (the test extra)", pytrace=False)
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "bench" / "load"))
@@ -65,7 +65,7 @@ def ghz(out) -> str:
                                    text=True, timeout=300)
         found = load.find_ghz() if installed.returncode == 0 else None
     if not found:
-        pytest.skip("no ghz (bash bench/load/install-ghz.sh needs Go)")
+        pytest.fail("no ghz: `make test` builds it with bench/load/install-ghz.sh, which needs Go", pytrace=False)
     return found
 
 
