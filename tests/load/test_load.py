@@ -4,7 +4,7 @@ gRPC, the thresholds of bench/load/run_load_test.py (`make load-test` is the ful
 One server (tiny random model, max_concurrent_generations=4, 2 inference threads) for the
 module; the tests run in order and the memory check comes last. gRPC needs ghz: found in
 bench/load/bin/ or on PATH, else installed by bench/load/install-ghz.sh when Go is there,
-else those tests skip. About 45 s in all.
+else those tests fail. About 45 s in all.
 """
 from __future__ import annotations
 
