@@ -69,7 +69,7 @@ def test_with_a_model_version_directory(tmp_path, speech_dir, encoder_dir, capsy
     (version / "model.json").write_text(json.dumps({
         "name": "demo", "version": 1, "fps": 20, "audio_rate": 16_000, "feature_layout": {},
         "joint_names": ["Hips"], "parents": [-1], "window_frames": 100, "seed_frames": 10, "latent_dim": 8,
-        "text_encoder": "text-encoders/minilm", "pause_seconds": 0.5, "decoder": {},
+        "text_encoder": "text-encoders/minilm", "pause_seconds": 0.5, "decoder": {}, "config": {},
         "graphs": {"encoder": {"file": "encoder.onnx", **graph},
                    "decoder_step": {"file": "decoder_step.onnx", **graph}},
     }))

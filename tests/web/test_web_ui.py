@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+from pathlib import Path
 
 import numpy as np
 from PIL import Image
@@ -11,7 +12,8 @@ from PIL import Image
 from bodyformer.motion import forward_kinematics, read_bvh
 from bodyformer.motion.rotations import quaternion_to_matrix
 
-from conftest import ROOT, SPEECH
+ROOT = Path(__file__).resolve().parents[2]
+SPEECH = ROOT / "tests" / "fixtures" / "speech"
 
 N = 3
 SEED = 11
@@ -50,7 +52,7 @@ def test_samples_play_in_sync_and_download(page, web_server, tmp_path):
     assert page.locator("#labels > div").count() == N
     assert page.locator("#labels > div").all_inner_texts() == [f"seed {SEED + i}" for i in range(N)]
     assert page.locator("#downloads li").count() == N
-    assert "modes computed here" in page.inner_text("#timeline-note")
+    assert "as the service computed them" in page.inner_text("#timeline-note")
 
     # Every skeleton moves: each one's strip of the canvas changes between two frames.
     seek(page, 0.0)

@@ -200,10 +200,14 @@ function show(answer, key, rig) {
   const words = answer.words || (page.request.words && page.words && page.words.list) || [];
   let segments = [];
   let note = "";
-  if (Array.isArray(answer.modes)) segments = segmentsFromFrames(answer.modes, answer.fps);
-  else if (words.length) segments = speakingModes(words, duration);
-  else note = answer.has_words ? "" : "no word timings: the service took modes from voice activity (not in the answer)";
-  if (!answer.modes && words.length) note = "modes computed here from the word timings (0.5 s pause splits utterances)";
+  if (Array.isArray(answer.modes)) {
+    segments = segmentsFromFrames(answer.modes, answer.fps);
+    note = answer.has_words ? "speaking modes from the word timings, as the service computed them"
+                            : "no word timings: the service took the modes from voice activity";
+  } else if (words.length) {
+    segments = speakingModes(words, duration);
+    note = "modes computed here from the word timings (0.5 s pause splits utterances)";
+  } else note = answer.has_words ? "" : "no word timings: the service took modes from voice activity (not in the answer)";
   $("timeline-note").textContent = note;
   timeline.set(words, segments, duration);
   downloads(answer, key);
