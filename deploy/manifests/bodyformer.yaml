@@ -170,10 +170,10 @@ spec:
           resources:
             limits:
               cpu: "2"
-              memory: 2Gi
+              memory: 1Gi
             requests:
               cpu: "2"
-              memory: 2Gi
+              memory: 1Gi
           securityContext:
             allowPrivilegeEscalation: false
             readOnlyRootFilesystem: true

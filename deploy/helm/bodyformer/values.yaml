@@ -82,15 +82,17 @@ probes:
     failureThreshold: 2
     timeoutSeconds: 3
 
-# PLACEHOLDERS, to be replaced by figures measured in the load tests (bench/): requests equal
-# to limits (Guaranteed QoS) so latency does not depend on the neighbours.
+# Sized from `make load-test` on the default model (2 inference threads x 1 onnxruntime thread
+# keep 2 cores busy; server RSS peaked at 414 MiB under 2x overload, so 1 GiB leaves room for a
+# second model version during a reload). Requests equal limits (Guaranteed QoS) so latency does
+# not depend on the neighbours. A larger model or more inference threads needs more of both.
 resources:
   requests:
     cpu: "2"
-    memory: 2Gi
+    memory: 1Gi
   limits:
     cpu: "2"
-    memory: 2Gi
+    memory: 1Gi
 
 autoscaling:
   enabled: true
