@@ -12,8 +12,9 @@ from PIL import Image
 from bodyformer.motion import forward_kinematics, read_bvh
 from bodyformer.motion.rotations import quaternion_to_matrix
 
+from servicekit import SPEECH  # tests/service, on sys.path through this folder's conftest.py
+
 ROOT = Path(__file__).resolve().parents[2]
-SPEECH = ROOT / "tests" / "fixtures" / "speech"
 
 N = 3
 SEED = 11
