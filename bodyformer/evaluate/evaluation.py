@@ -15,8 +15,9 @@ from bodyformer.evaluate.semantic import NONE, GestureClassifier, Segment
 from bodyformer.evaluate.velocity import ModeVelocity, summed_velocity_norm, velocity_per_mode
 
 GROUND_TRUTH = "Ground truth"
-SEARCH_BEFORE_S = 0.5  # a stroke may start this long before its phrase (anticipation)
-SEARCH_AFTER_S = 1.5  # ... or this long after the phrase ends
+# where a stroke may start, from its phrase's start: a little before (anticipation) or after (delay)
+SEARCH_BEFORE_S = 0.5
+SEARCH_AFTER_S = 1.0
 NEUTRAL_GAP_S = 1.0  # rest segments for the `none` class keep this far from any stroke
 
 
@@ -80,9 +81,9 @@ def semantic_score(classifier: GestureClassifier, test: list[Recording],
     onset_errors, detections = [], []
     for recording in test:
         for label in recording.gestures:
-            phrase_start, phrase_end = label.phrase_span
+            phrase_start = label.phrase_span[0]
             lo = int((phrase_start - SEARCH_BEFORE_S) * FPS)
-            hi = int((phrase_end + SEARCH_AFTER_S) * FPS)
+            hi = int((phrase_start + SEARCH_AFTER_S) * FPS)
             for positions in samples[recording.id]:
                 found = classifier.detect(positions, lo, hi)
                 hits[label.held_out].append(found.label == label.gesture)

@@ -50,9 +50,11 @@ def write_report(out_dir: Path, systems: list[SystemResult], truth: SystemResult
         lines.append(f"| {s.name} | " + " | ".join(cells) + " |")
     lines += ["", f"![velocity per mode]({VELOCITY_PLOT})", "",
               "## Semantic gesture accuracy (not measured in the paper)", "",
-              "Around each trigger phrase of the test split, the first stroke onset (summed joint "
-              "speed) is found and the stroke that follows is classified; accuracy counts "
-              "(gesture, sample) pairs whose class is the placed gesture's.", "",
+              "A classifier trained on the train split's true strokes (and rest segments) slides "
+              "over each sample from 0.5 s before to 1.0 s after each trigger phrase starts, trying "
+              "every gesture at its median length; the most confident gesture (probability 0.5 or "
+              "more) is the detection. Accuracy counts (gesture, sample) pairs whose detection is the "
+              "placed gesture; onset error is |stroke onset - phrase start|.", "",
               "| system | accuracy, trained phrasings | accuracy, held-out phrasings | stroke found | "
               "onset error (ms) |", "| --- | --- | --- | --- | --- |"]
     for s in [truth, *systems]:

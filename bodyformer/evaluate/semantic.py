@@ -1,8 +1,10 @@
 """Semantic gesture accuracy: does the model make the gesture its trigger phrase calls for?
 
 A classifier is trained on ground-truth gesture strokes (plus rest segments as `none`) of the
-train split; around each trigger phrase of the test split it finds where the generated motion
-starts moving (the stroke onset, from summed joint speed) and labels the stroke that follows.
+train split; around each trigger phrase of the test split it slides candidate strokes over the
+generated motion and keeps the most confident gesture: its class and its start (the onset).
+A speed threshold for the onset was tried first; idle sway crossed it before the stroke began, so
+even the ground truth scored 54%.
 """
 from __future__ import annotations
 
@@ -13,10 +15,13 @@ import torch
 
 from bodyformer.evaluate.velocity import summed_velocity_norm
 
+
 NONE = "none"  # the class of rest segments, and the label when no stroke starts
 SEGMENT_FRAMES = 16  # every segment is resampled to this many frames before classifying
-ONSET_FRACTION = 0.25  # onset: summed speed first reaches this fraction of a typical stroke peak
-STROKE_QUANTILES = (25, 50, 75)  # stroke lengths tried after an onset: gestures differ in length
+SEARCH_STEP = 2  # frames between the starts of candidate strokes
+MIN_CONFIDENCE = 0.5  # a gesture is detected where its class probability reaches this
+ONSET_FRACTION = 0.25  # inside the winning candidate the stroke starts where speed reaches this of its peak
+JITTER_FRACTION = 0.15  # training strokes are also shown with start and end moved by up to this much of their length
 
 
 @dataclass(frozen=True)
@@ -44,33 +49,34 @@ def segment_features(positions: np.ndarray, start: int, end: int) -> np.ndarray:
     clip = np.asarray(positions[start:end], dtype=np.float64)  # [t, J, 3]
     if clip.shape[0] < 2:
         raise ValueError(f"segment [{start}, {end}) has fewer than 2 frames")
-    clip = clip - clip[0].mean(axis=0)
-    source = np.linspace(0.0, 1.0, clip.shape[0])
-    target = np.linspace(0.0, 1.0, SEGMENT_FRAMES)
-    flat = clip.reshape(clip.shape[0], -1)  # [t, J*3]
-    resampled = np.stack([np.interp(target, source, column) for column in flat.T], axis=1)
+    clip = (clip - clip[0].mean(axis=0)).reshape(clip.shape[0], -1)  # [t, J*3]
+    index = np.linspace(0.0, clip.shape[0] - 1, SEGMENT_FRAMES)  # linear interpolation in time
+    below = np.minimum(index.astype(int), clip.shape[0] - 2)
+    weight = (index - below)[:, None]
+    resampled = clip[below] * (1.0 - weight) + clip[below + 1] * weight  # [SEGMENT_FRAMES, J*3]
     velocity = np.diff(resampled, axis=0) * (SEGMENT_FRAMES / clip.shape[0])  # per source frame
     return np.concatenate([resampled.ravel(), velocity.ravel()])
 
 
 class GestureClassifier:
-    """Multinomial logistic regression on `segment_features`, with stroke statistics."""
+    """Multinomial logistic regression on `segment_features`, with the strokes' lengths."""
 
     def __init__(self, classes: list[str], weight: np.ndarray, bias: np.ndarray,
-                 mean: np.ndarray, std: np.ndarray, stroke_frames: tuple[int, ...], onset_speed: float) -> None:
+                 mean: np.ndarray, std: np.ndarray, stroke_frames: dict[str, int]) -> None:
         self.classes = classes
         self.weight, self.bias = weight, bias  # [D, K], [K]
         self.mean, self.std = mean, std  # feature standardisation, [D]
-        self.stroke_frames = stroke_frames  # quartiles of the training strokes' lengths
-        self.onset_speed = onset_speed  # summed joint speed (unit per frame) that marks an onset
+        self.stroke_frames = stroke_frames  # each gesture class's median stroke length, frames
 
     @classmethod
     def fit(cls, segments: list[Segment], steps: int = 400, weight_decay: float = 1e-2,
             seed: int = 0) -> "GestureClassifier":
         torch.manual_seed(seed)
         classes = sorted({s.label for s in segments})
-        x = np.stack([segment_features(s.positions, s.start, s.end) for s in segments])
-        y = torch.tensor([classes.index(s.label) for s in segments])
+        # jittered copies: the detector's candidates rarely start exactly where a stroke does
+        shown = [*segments, *_jittered(segments, np.random.default_rng(seed))]
+        x = np.stack([segment_features(s.positions, s.start, s.end) for s in shown])
+        y = torch.tensor([classes.index(s.label) for s in shown])
         mean, std = x.mean(axis=0), x.std(axis=0) + 1e-6
         features = torch.tensor((x - mean) / std, dtype=torch.float32)
         linear = torch.nn.Linear(features.shape[1], len(classes))
@@ -80,43 +86,71 @@ class GestureClassifier:
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
-        strokes = [s for s in segments if s.label != NONE]
-        peaks = [summed_velocity_norm(s.positions[s.start:s.end]).max() for s in strokes]
+        medians = {name: int(np.median([s.end - s.start for s in segments if s.label == name]))
+                   for name in classes if name != NONE}
         return cls(classes, linear.weight.detach().numpy().T.astype(np.float64),
-                   linear.bias.detach().numpy().astype(np.float64), mean, std,
-                   stroke_frames=tuple(int(q) for q in np.percentile([s.end - s.start for s in strokes],
-                                                                      STROKE_QUANTILES)),
-                   onset_speed=float(ONSET_FRACTION * np.median(peaks)))
+                   linear.bias.detach().numpy().astype(np.float64), mean, std, stroke_frames=medians)
 
-    def _probabilities(self, features: np.ndarray) -> np.ndarray:
-        logits = ((features - self.mean) / self.std) @ self.weight + self.bias  # [M, K]
-        logits = logits - logits.max(axis=1, keepdims=True)
-        return np.exp(logits) / np.exp(logits).sum(axis=1, keepdims=True)
+    def _logits(self, features: np.ndarray) -> np.ndarray:
+        return ((features - self.mean) / self.std) @ self.weight + self.bias  # [M, K]
+
+    def _log_odds(self, features: np.ndarray) -> np.ndarray:
+        """log(p / (1 - p)) of every class, [M, K]: unlike p it does not saturate at 1, so the
+        candidate that fits a stroke best still stands out among candidates that all fit."""
+        logits = self._logits(features)
+        others = np.stack([np.logaddexp.reduce(np.delete(logits, k, axis=1), axis=1)
+                           for k in range(logits.shape[1])], axis=1)
+        return logits - others
 
     def predict(self, features: np.ndarray) -> list[str]:
         """Class names for feature rows [M, D]."""
-        return [self.classes[i] for i in self._probabilities(features).argmax(axis=1)]
+        return [self.classes[i] for i in self._logits(features).argmax(axis=1)]
 
     def classify(self, positions: np.ndarray, start: int, end: int) -> str:
         return self.predict(segment_features(positions, start, end)[None])[0]
 
     def detect(self, positions: np.ndarray, search_start: int, search_end: int) -> Detection:
-        """Find the first stroke onset in frames [search_start, search_end) and label it.
+        """The most confident gesture among candidate strokes that start in [search_start, search_end).
 
-        The onset is the first frame whose summed joint speed reaches `onset_speed`; the
-        stroke after it is tried at each of `stroke_frames` lengths (clipped to the sequence)
-        and the most confident label wins.
+        Each gesture class is tried at its own median stroke length: gestures differ in length (a
+        raise-up lasts 2 s, a wave 7 s), and a window classifies well only when it spans about one
+        stroke. Candidates start every SEARCH_STEP frames. The class with the highest log-odds wins
+        if its probability reaches MIN_CONFIDENCE. A linear classifier also likes candidates that
+        hold only part of the stroke, so the onset is found inside the winning candidate: its first
+        frame whose summed joint speed reaches ONSET_FRACTION of the candidate's peak. Where no
+        class is confident enough, nothing was gestured.
         """
-        speed = summed_velocity_norm(positions)  # [T-1], frame t: motion from t to t+1
-        search_start = max(search_start, 0)
-        moving = np.flatnonzero(speed[search_start:search_end] >= self.onset_speed)
-        if moving.size == 0:
+        total = positions.shape[0]
+        starts = range(max(search_start, 0), min(search_end, total - 2), SEARCH_STEP)
+        best: tuple[float, str, int, int] | None = None  # log-odds, class, start, end
+        for name, length in self.stroke_frames.items():
+            spans = [(start, min(start + length, total)) for start in starts]
+            if not spans:
+                break
+            log_odds = self._log_odds(np.stack([segment_features(positions, s, e) for s, e in spans]))
+            row = int(log_odds[:, self.classes.index(name)].argmax())
+            candidate = (float(log_odds[row, self.classes.index(name)]), name, *spans[row])
+            best = candidate if best is None or candidate[0] > best[0] else best
+        if best is None or best[0] < np.log(MIN_CONFIDENCE / (1.0 - MIN_CONFIDENCE)):
             return Detection(NONE, None)
-        onset = search_start + int(moving[0])
-        ends = sorted({min(onset + length, positions.shape[0]) for length in self.stroke_frames})
-        ends = [end for end in ends if end - onset >= 2]
-        if not ends:
-            return Detection(NONE, None)
-        probabilities = self._probabilities(np.stack([segment_features(positions, onset, e) for e in ends]))
-        _, best = np.unravel_index(probabilities.argmax(), probabilities.shape)
-        return Detection(self.classes[best], onset)
+        _, name, start, end = best
+        speed = summed_velocity_norm(positions[start:end])  # [end - start - 1]
+        onset = start + int(np.argmax(speed >= ONSET_FRACTION * speed.max()))
+        return Detection(name, onset)
+
+
+def _jittered(segments: list[Segment], rng: np.random.Generator, copies: int = 4) -> list[Segment]:
+    """Gesture strokes with start and end each moved by up to JITTER_FRACTION of the stroke's length,
+    kept inside the clip."""
+    out = []
+    for segment in segments:
+        if segment.label == NONE:
+            continue
+        total = segment.positions.shape[0]
+        reach = max(int(JITTER_FRACTION * (segment.end - segment.start)), 1)
+        for _ in range(copies):
+            start, end = np.array([segment.start, segment.end]) + rng.integers(-reach, reach + 1, size=2)
+            start = int(np.clip(start, 0, total - 2))
+            end = int(np.clip(end, start + 2, total))
+            out.append(Segment(segment.positions, start, end, segment.label))
+    return out

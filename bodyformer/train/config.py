@@ -43,7 +43,10 @@ class TrainConfig(DictConfig):
 TRAIN_CONFIGS = {
     "paper": TrainConfig(batch_size=32, epochs_pretrain=50, epochs=1500, lr_pretrain=1e-4, lr=1e-5,
                          warmup_fraction=400 / 1500),
-    "small": TrainConfig(),
+    # the default model: ~2 h of two shared CPU cores buys only a few thousand steps, so small
+    # batches and a high learning rate (pre-LN trains stably at 1e-3 for d = 128)
+    "small": TrainConfig(batch_size=8, epochs_pretrain=2, epochs=50, lr_pretrain=1e-3, lr=1e-3,
+                         warmup_fraction=0.1),
     "medium": TrainConfig(),
     "tiny": TrainConfig(batch_size=4, epochs_pretrain=1, epochs=2, lr_pretrain=1e-3, lr=1e-3, log_every=1),
 }

@@ -31,7 +31,7 @@ def test_classifier_separates_two_synthetic_gesture_classes():
     test = [s for s in segments(rng, 10) if s.label != NONE]
     predicted = [classifier.classify(s.positions, s.start, s.end) for s in test]
     assert predicted == [s.label for s in test]
-    assert classifier.stroke_frames == (20, 20, 20)
+    assert classifier.stroke_frames == {"raise": 20, "sweep": 20}
 
 
 def test_detect_finds_the_onset_and_the_class_and_nothing_in_still_motion():
