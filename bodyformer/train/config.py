@@ -29,9 +29,11 @@ class TrainConfig(DictConfig):
     kl_max: float = 3.0
     kl_cycle_epochs: int = 10
     spec_augment_max: float = 0.2  # zero up to this fraction of consecutive frames, audio and words apart
-    # frame-level dropout of the decoder's pose inputs, annealed during the phase-2 warmup
+    # frame-level dropout of the decoder's pose inputs, annealed over this fraction of phase 2's steps
+    # (the paper: over its warmup)
     motion_dropout_start: float = 1.0
     motion_dropout_end: float = 0.6
+    motion_dropout_fraction: float = 0.25
     # ablations "w/o P" and "w/o D.P"
     pretrain: bool = True
     pretrain_decoder: bool = True
@@ -43,10 +45,13 @@ class TrainConfig(DictConfig):
 TRAIN_CONFIGS = {
     "paper": TrainConfig(batch_size=32, epochs_pretrain=50, epochs=1500, lr_pretrain=1e-4, lr=1e-5,
                          warmup_fraction=400 / 1500),
-    # the default model: ~2 h of two shared CPU cores buys only a few thousand steps, so small
-    # batches and a high learning rate (pre-LN trains stably at 1e-3 for d = 128)
-    "small": TrainConfig(batch_size=8, epochs_pretrain=2, epochs=50, lr_pretrain=1e-3, lr=1e-3,
-                         warmup_fraction=0.1),
+    # the default model: an hour of a shared CPU core buys only a few thousand steps, so small
+    # batches and a high learning rate (pre-LN trains stably at 1e-3 for d = 128). A model whose
+    # pose-input dropout fell to 60% within 500 steps leant on its previous poses only: from speech
+    # alone it barely moved (MSE 0.94 against 0.15 teacher-forced) and free-running it stood still.
+    # The dropout is therefore annealed over most of the run.
+    "small": TrainConfig(batch_size=8, epochs_pretrain=2, epochs=44, lr_pretrain=1e-3, lr=1e-3,
+                         warmup_fraction=0.1, motion_dropout_fraction=0.6),
     "medium": TrainConfig(),
     "tiny": TrainConfig(batch_size=4, epochs_pretrain=1, epochs=2, lr_pretrain=1e-3, lr=1e-3, log_every=1),
 }

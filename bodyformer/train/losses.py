@@ -36,11 +36,11 @@ def kl_weight(epoch: float, low: float, high: float, cycle_epochs: int) -> float
     return low + (high - low) * ((epoch % cycle_epochs) / cycle_epochs)
 
 
-def motion_dropout(step: int, warmup_steps: int, start: float, end: float) -> float:
-    """Drop probability of decoder pose inputs: annealed linearly from start to end over the warmup."""
-    if warmup_steps <= 0:
+def motion_dropout(step: int, anneal_steps: int, start: float, end: float) -> float:
+    """Drop probability of decoder pose inputs: annealed linearly from start to end over anneal_steps."""
+    if anneal_steps <= 0:
         return end
-    return start + (end - start) * min(step / warmup_steps, 1.0)
+    return start + (end - start) * min(step / anneal_steps, 1.0)
 
 
 def warmup_cosine(step: int, warmup_steps: int, total_steps: int, min_fraction: float) -> float:

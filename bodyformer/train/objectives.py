@@ -74,7 +74,9 @@ class CrossModalObjective(nn.Module):
 @torch.no_grad()
 def validation_terms(model: BodyFormer, batch: Batch, config: TrainConfig) -> dict[str, torch.Tensor]:
     """The inference path, teacher-forced: eta at the prior mean, no augmentation, no input dropout.
-    `metric` (MSE + 0.3 L_m) picks the best checkpoint; `kl` is the posterior's, for the log."""
+    `metric` (MSE + 0.3 L_m) picks the best checkpoint; `kl` is the posterior's, for the log.
+    `speech_only_mse` drops every pose input: near the variance (1) it says the decoder leans on
+    its previous poses and will stand still when it runs on its own outputs."""
     speech, mode, mode_time, motion = batch["speech"], batch["mode"], batch["mode_time"], batch["motion"]
     B = speech.shape[0]
     eta = model.prior.mu.expand(B, -1)
@@ -83,4 +85,6 @@ def validation_terms(model: BodyFormer, batch: Batch, config: TrainConfig) -> di
     magnitude = magnitude_loss(pred, motion)
     mu, logvar = model.posterior_params(motion, mode, mode_time)
     kl = gaussian_kl(mu, logvar, model.prior.mu, model.prior.logvar).mean() / mu.shape[-1]
-    return {"metric": mse + config.magnitude_weight * magnitude, "mse": mse, "magnitude": magnitude, "kl": kl}
+    speech_only = model(speech, mode, mode_time, torch.zeros_like(motion), eta)
+    return {"metric": mse + config.magnitude_weight * magnitude, "mse": mse, "magnitude": magnitude, "kl": kl,
+            "speech_only_mse": F.mse_loss(speech_only, motion)}

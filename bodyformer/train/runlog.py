@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 
 EPOCH_COLUMNS = ("phase", "epoch", "split", "step", "lr", "loss", "msm", "mmm", "mse", "magnitude", "kl",
-                 "kl_weight", "motion_dropout", "metric", "frames_per_second", "seconds")
+                 "kl_weight", "motion_dropout", "metric", "speech_only_mse", "frames_per_second", "seconds")
 
 
 class RunLog:

@@ -136,7 +136,7 @@ class Trainer:
             loader.sampler.set_epoch(epoch)
             started = time.perf_counter()
             train, step, frames = self._train_epoch(phase, wrapped, optimizer, scheduler, loader, epoch, epochs,
-                                                    step, warmup)
+                                                    step, int(c.motion_dropout_fraction * total_steps))
             seconds = time.perf_counter() - started
             val = self._validate(phase, objective)
             self.log.epoch(phase=phase, epoch=epoch + 1, split="train", step=step, lr=scheduler.get_last_lr()[0],
@@ -159,7 +159,7 @@ class Trainer:
 
     # --- one epoch ----------------------------------------------------------------------------------
 
-    def _train_epoch(self, phase, wrapped, optimizer, scheduler, loader, epoch, epochs, step, warmup):
+    def _train_epoch(self, phase, wrapped, optimizer, scheduler, loader, epoch, epochs, step, anneal_steps):
         c = self.config
         self.model.train()
         sums: dict[str, float] = defaultdict(float)
@@ -171,7 +171,7 @@ class Trainer:
             extra = {}
             if phase == CROSSMODAL:
                 extra = {"kl_weight": kl_weight(epoch + i / len(loader), c.kl_min, c.kl_max, c.kl_cycle_epochs),
-                         "motion_dropout": motion_dropout(step, warmup, c.motion_dropout_start,
+                         "motion_dropout": motion_dropout(step, anneal_steps, c.motion_dropout_start,
                                                           c.motion_dropout_end)}
             terms = wrapped(batch, **extra)
             optimizer.zero_grad(set_to_none=True)

@@ -38,6 +38,7 @@ def test_both_phases_log_and_checkpoint(windows, tmp_path):
     rows = list(csv.DictReader((tmp_path / "epochs.csv").open()))
     assert [(r["phase"], r["split"]) for r in rows] == [("pretrain", "train"), ("pretrain", "val")] + \
         [("crossmodal", "train"), ("crossmodal", "val")] * 2
+    assert float(rows[-1]["speech_only_mse"]) > 0.0  # the check for a decoder that only copies poses
     state = load_checkpoint(tmp_path / "last.pt")
     assert state["phase"] == "crossmodal" and state["epoch"] == 2 and state["joint_names"] == ["j0", "j1", "j2"]
     assert state["normalisation"]["motion_std"].shape == (18,)
