@@ -52,11 +52,18 @@ def sanity_figures(fgd: FGD, classifier, train: list[Recording], test: list[Reco
     rng = np.random.default_rng(seed)
     real_test = [r.ground_truth_positions for r in test]
     noisy = [p + rng.normal(scale=NOISE_CM, size=p.shape) for p in real_test]
-    return {
+    figures = {
         "FGD, real train vs real test motion": fgd.distance([r.ground_truth_positions for r in train], real_test),
         f"FGD, real test motion vs the same + {NOISE_CM:g} cm white noise": fgd.distance(real_test, noisy),
         "classifier accuracy on the test split's true stroke spans": ground_truth_segment_accuracy(classifier, test),
     }
+    if len(real_test) >= 2:
+        # real motion against the real motion of other recordings: about the floor a generator can
+        # reach at this test size (Unmatch sits below it only because it reuses the test motion)
+        half = len(real_test) // 2
+        figures["FGD, one half of the test recordings vs the other half"] = fgd.distance(real_test[:half],
+                                                                                       real_test[half:])
+    return figures
 
 
 def run_evaluation(config: EvaluationConfig, model: tuple[str, MotionGenerator],
