@@ -44,14 +44,11 @@ class TrainConfig(DictConfig):
 
 TRAIN_CONFIGS = {
     "paper": TrainConfig(batch_size=32, epochs_pretrain=50, epochs=1500, lr_pretrain=1e-4, lr=1e-5,
-                         warmup_fraction=400 / 1500),
-    # the default model: an hour of a shared CPU core buys only a few thousand steps, so small
-    # batches and a high learning rate (pre-LN trains stably at 1e-3 for d = 128). A model whose
-    # pose-input dropout fell to 60% within 500 steps leant on its previous poses only: from speech
-    # alone it barely moved (MSE 0.94 against 0.15 teacher-forced) and free-running it stood still.
-    # The dropout is therefore annealed over most of the run.
-    "small": TrainConfig(batch_size=8, epochs_pretrain=2, epochs=44, lr_pretrain=1e-3, lr=1e-3,
-                         warmup_fraction=0.1, motion_dropout_fraction=0.6),
+                         warmup_fraction=400 / 1500, motion_dropout_fraction=400 / 1500),
+    # the default model's schedule (demo v1). A trial with batch 8, lr 1e-3 and the dropout annealed
+    # over 60% of 44 epochs reached a teacher-forced validation loss of 0.18 by epoch 31 (v1: 0.53),
+    # but leant on its previous poses alone and stood still when run on its own outputs (MODEL_CARD.md).
+    "small": TrainConfig(),
     "medium": TrainConfig(),
     "tiny": TrainConfig(batch_size=4, epochs_pretrain=1, epochs=2, lr_pretrain=1e-3, lr=1e-3, log_every=1),
 }
