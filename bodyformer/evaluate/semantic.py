@@ -15,13 +15,12 @@ import torch
 
 from bodyformer.evaluate.velocity import summed_velocity_norm
 
-
 NONE = "none"  # the class of rest segments, and the label when no stroke starts
 SEGMENT_FRAMES = 16  # every segment is resampled to this many frames before classifying
 SEARCH_STEP = 2  # frames between the starts of candidate strokes
 MIN_CONFIDENCE = 0.5  # a gesture is detected where its class probability reaches this
-ONSET_FRACTION = 0.25  # inside the winning candidate the stroke starts where speed reaches this of its peak
-JITTER_FRACTION = 0.15  # training strokes are also shown with start and end moved by up to this much of their length
+ONSET_FRACTION = 0.25  # in the winning candidate, the stroke starts where speed reaches this of its peak
+JITTER_FRACTION = 0.15  # training strokes are also shown with ends moved by up to this of their length
 
 
 @dataclass(frozen=True)
@@ -37,7 +36,7 @@ class Segment:
 @dataclass(frozen=True)
 class Detection:
     label: str
-    onset: int | None  # frame where the stroke starts; None when nothing moved
+    onset: int | None  # frame where the stroke starts; None when no gesture was detected
 
 
 def segment_features(positions: np.ndarray, start: int, end: int) -> np.ndarray:
