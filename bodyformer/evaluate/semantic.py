@@ -121,16 +121,17 @@ class GestureClassifier:
         """
         total = positions.shape[0]
         starts = range(max(search_start, 0), min(search_end, total - 2), SEARCH_STEP)
-        best: tuple[float, str, int, int] | None = None  # log-odds, class, start, end
+        if not starts:
+            return Detection(NONE, None)
+        candidates = []  # (log-odds, class, start, end): each class's best candidate
         for name, length in self.stroke_frames.items():
             spans = [(start, min(start + length, total)) for start in starts]
-            if not spans:
-                break
-            log_odds = self._log_odds(np.stack([segment_features(positions, s, e) for s, e in spans]))
-            row = int(log_odds[:, self.classes.index(name)].argmax())
-            candidate = (float(log_odds[row, self.classes.index(name)]), name, *spans[row])
-            best = candidate if best is None or candidate[0] > best[0] else best
-        if best is None or best[0] < np.log(MIN_CONFIDENCE / (1.0 - MIN_CONFIDENCE)):
+            column = self._log_odds(np.stack([segment_features(positions, s, e) for s, e in spans]))[
+                :, self.classes.index(name)]
+            row = int(column.argmax())
+            candidates.append((float(column[row]), name, *spans[row]))
+        best = max(candidates, key=lambda candidate: candidate[0])
+        if best[0] < np.log(MIN_CONFIDENCE / (1.0 - MIN_CONFIDENCE)):
             return Detection(NONE, None)
         _, name, start, end = best
         speed = summed_velocity_norm(positions[start:end])  # [end - start - 1]
