@@ -52,9 +52,11 @@ class _StepLayer(nn.Module):
             self.qkv.bias.copy_(torch.cat([attn.q.bias, attn.k.bias, attn.v.bias]))
         self.self_out = attn.out
         self.cross_q, self.cross_out = layer.cross_attn.q, layer.cross_attn.out
+        self.cross_bias = layer.cross_bias
 
-    def forward(self, x: torch.Tensor, cache_kt: torch.Tensor, cache_v: torch.Tensor, cache_bias: torch.Tensor,
-                cross_kt: torch.Tensor, cross_v: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    def forward(self, x: torch.Tensor, position: torch.Tensor, cache_kt: torch.Tensor, cache_v: torch.Tensor,
+                cache_bias: torch.Tensor, cross_kt: torch.Tensor,
+                cross_v: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         N, D = x.shape
         H = self.n_heads
         scale = 1.0 / math.sqrt(D // H)
@@ -68,7 +70,9 @@ class _StepLayer(nn.Module):
         x = x + self.self_out(y.reshape(N, D))
         qc = self.cross_q(self.ln_cross(x)).view(N, H, 1, D // H)  # [N,H,1,dh]
         # cross keys/values have batch 1 (one utterance shared by all samples): matmul broadcasts
-        pc = F.softmax((qc @ cross_kt) * scale, dim=-1)  # [N,H,1,T]
+        scores = (qc @ cross_kt) * scale  # [N,H,1,T]
+        alignment = self.cross_bias(position, cross_kt.shape[-1])  # [H,1,T] or None
+        pc = F.softmax(scores if alignment is None else scores + alignment, dim=-1)
         x = x + self.cross_out((pc @ cross_v).reshape(N, D))
         x = x + self.ff(self.ln_ff(x))
         return x, k.transpose(-1, -2), v  # [N,d], [N,H,dh,1], [N,H,1,dh]
@@ -102,6 +106,7 @@ class DecoderStepGraph(nn.Module):
         cache_bias = torch.where(slots < step, 0.0, float("-inf")).to(x.dtype)  # [W]: hide unwritten slots
         new = []
         for i, layer in enumerate(self.layers):
-            x, k, v = layer(x, cached[2 * i], cached[2 * i + 1], cache_bias, cross[2 * i], cross[2 * i + 1])
+            x, k, v = layer(x, position[:1], cached[2 * i], cached[2 * i + 1], cache_bias, cross[2 * i],
+                            cross[2 * i + 1])
             new += [k, v]
         return (m.pose_out(m.ln_decoder(x)), *new)

@@ -2,6 +2,7 @@
 from bodyformer.nn.config import MODEL_CONFIGS, NUM_MODES, BodyFormerConfig
 from bodyformer.nn.model import (
     MAB,
+    AlignmentBias,
     BodyFormer,
     EmbeddingLayer,
     GlobalPositionalEmbedding,
@@ -13,7 +14,7 @@ from bodyformer.nn.model import (
 )
 
 __all__ = [
-    "MODEL_CONFIGS", "NUM_MODES", "BodyFormerConfig", "BodyFormer", "MAB", "EmbeddingLayer",
+    "MODEL_CONFIGS", "NUM_MODES", "BodyFormerConfig", "BodyFormer", "MAB", "AlignmentBias", "EmbeddingLayer",
     "GlobalPositionalEmbedding", "LearnablePrior", "ModePositionalEmbedding", "MultiHeadAttention",
     "ProjectionNet", "SetTransformerPosterior",
 ]

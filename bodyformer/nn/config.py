@@ -25,6 +25,9 @@ class BodyFormerConfig(DictConfig):
     use_mpe: bool = True  # ablation "w/o M": GPE only
     use_audio: bool = True  # ablation "w/o Audio": log-mel columns 0:27 zeroed at the input
     use_words: bool = True  # ablation "w/o Word": word columns 27:59 zeroed at the input
+    # not in the paper: a learned locality bias on cross-attention (model.AlignmentBias), without
+    # which the short CPU schedules never learned to use the speech
+    alignment_bias: bool = False
 
     def __post_init__(self) -> None:
         if self.d_model % self.n_heads:
@@ -45,12 +48,12 @@ PAPER = BodyFormerConfig(d_model=512, n_heads=8, n_encoder_layers=5, n_decoder_l
 # medium: d = 256, 3 + 3 layers; about 2,000 frames/s of training on 2 quiet CPU cores,
 # too slow for an hour's training on this project's shared 2-core machine.
 MEDIUM = BodyFormerConfig(d_model=256, n_heads=4, n_encoder_layers=3, n_decoder_layers=3,
-                          d_ff=1024, posterior_ff=512, dropout=0.1)
+                          d_ff=1024, posterior_ff=512, dropout=0.1, alignment_bias=True)
 # small: the default model; sized to train on a 2-core CPU in about an hour on the demo corpus.
 SMALL = BodyFormerConfig(d_model=128, n_heads=4, n_encoder_layers=2, n_decoder_layers=2,
-                         d_ff=512, posterior_ff=256, dropout=0.1)
+                         d_ff=512, posterior_ff=256, dropout=0.1, alignment_bias=True)
 # tiny: for tests only.
 TINY = BodyFormerConfig(d_model=32, n_heads=2, n_encoder_layers=1, n_decoder_layers=1,
-                        d_ff=64, posterior_ff=64, dropout=0.0, window=32)
+                        d_ff=64, posterior_ff=64, dropout=0.0, window=32, alignment_bias=True)
 
 MODEL_CONFIGS = {"paper": PAPER, "medium": MEDIUM, "small": SMALL, "tiny": TINY}

@@ -7,6 +7,11 @@ keys/values: the path `export` turns into an ONNX step graph.
 
 Layers are pre-LayerNorm with a final LayerNorm per stack: the paper says "vanilla transformer", but
 pre-LN trains without the long warmup post-LN needs, which matters for the short CPU schedules here.
+
+`AlignmentBias` (config.alignment_bias, off in the paper config) is not in the paper: within the short
+CPU schedules, plain cross-attention never learned to find the speech frame of the pose it predicts,
+and the decoder ignored speech (MODEL_CARD.md of demo v1). The bias starts each head near its own
+frame; its length scales are learned.
 """
 from __future__ import annotations
 
@@ -39,17 +44,20 @@ class MultiHeadAttention(nn.Module):
         """Keys and values of `source` [B,S,d], each [B,H,S,dh]: computed once and cached."""
         return self._heads(self.k(source)), self._heads(self.v(source))
 
-    def attend(self, query: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: bool = False) -> torch.Tensor:
+    def attend(self, query: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: bool = False,
+               bias: torch.Tensor | None = None) -> torch.Tensor:
+        """bias [H,T,S], added to the attention scores, or None."""
         B, T, D = query.shape
         q = self._heads(self.q(query))  # [B,H,T,dh]
-        y = F.scaled_dot_product_attention(q, k, v, dropout_p=self.dropout if self.training else 0.0,
+        y = F.scaled_dot_product_attention(q, k, v, attn_mask=bias, dropout_p=self.dropout if self.training else 0.0,
                                            is_causal=causal)  # [B,H,T,dh]
         y = y.transpose(1, 2).reshape(B, T, D)  # [B,T,d]
         return self.out(y)
 
-    def forward(self, query: torch.Tensor, source: torch.Tensor, causal: bool = False) -> torch.Tensor:
+    def forward(self, query: torch.Tensor, source: torch.Tensor, causal: bool = False,
+                bias: torch.Tensor | None = None) -> torch.Tensor:
         k, v = self.project_kv(source)
-        return self.attend(query, k, v, causal)
+        return self.attend(query, k, v, causal, bias)
 
 
 class FeedForward(nn.Module):
@@ -121,6 +129,21 @@ class EmbeddingLayer(nn.Module):
         return self.norm(h)
 
 
+class AlignmentBias(nn.Module):
+    """Cross-attention score bias -|t - s| / tau_h between decoder frame t and speech frame s, one
+    learnable length scale tau_h per head, initialised from 4 to 32 frames (0.2 to 1.6 s)."""
+
+    def __init__(self, config: BodyFormerConfig):
+        super().__init__()
+        self.log_tau = nn.Parameter(torch.linspace(math.log(4.0), math.log(32.0), config.n_heads))  # [H]
+
+    def forward(self, query_time: torch.Tensor, memory_frames: int) -> torch.Tensor:
+        """query_time [T] float (frame indices in the window), memory_frames S -> bias [H,T,S]."""
+        source_time = torch.arange(memory_frames, device=query_time.device, dtype=query_time.dtype)  # [S]
+        distance = (query_time.unsqueeze(-1) - source_time).abs()  # [T,S]
+        return -distance / self.log_tau.exp()[:, None, None]  # [H,T,S]
+
+
 class EncoderLayer(nn.Module):
     def __init__(self, config: BodyFormerConfig):
         super().__init__()
@@ -143,28 +166,36 @@ class DecoderLayer(nn.Module):
         self.self_attn = MultiHeadAttention(config)
         self.ln_cross = nn.LayerNorm(config.d_model)
         self.cross_attn = MultiHeadAttention(config)
+        self.alignment = AlignmentBias(config) if config.alignment_bias else None
         self.ln_ff = nn.LayerNorm(config.d_model)
         self.ff = FeedForward(config, config.d_ff)
         self.drop = nn.Dropout(config.dropout)
+
+    def cross_bias(self, query_time: torch.Tensor, memory_frames: int) -> torch.Tensor | None:
+        """The cross-attention score bias [H,T,S] for frames `query_time` [T], or None without one."""
+        return None if self.alignment is None else self.alignment(query_time, memory_frames)
 
     def forward(self, x: torch.Tensor, memory: torch.Tensor | None, cross_attention: bool = True) -> torch.Tensor:
         h = self.ln_self(x)
         x = x + self.drop(self.self_attn(h, h, causal=True))  # frame t sees inputs <= t only
         if cross_attention:  # off during intra-modal pre-training: the data flow bypasses the block
-            x = x + self.drop(self.cross_attn(self.ln_cross(x), memory))
+            query_time = torch.arange(x.shape[1], device=x.device, dtype=x.dtype)  # [T]
+            bias = self.cross_bias(query_time, memory.shape[1])
+            x = x + self.drop(self.cross_attn(self.ln_cross(x), memory, bias=bias))
         return x + self.ff(self.ln_ff(x))
 
-    def step(self, x: torch.Tensor, self_k: torch.Tensor, self_v: torch.Tensor, cross_k: torch.Tensor,
-             cross_v: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """One new frame x [B,1,d] given the cached self-attention keys/values [B,H,t,dh] of the
-        frames before it and the cross-attention keys/values [B,H,T,dh]; returns the layer output and
-        the keys/values extended to [B,H,t+1,dh]."""
+    def step(self, x: torch.Tensor, position: torch.Tensor, self_k: torch.Tensor, self_v: torch.Tensor,
+             cross_k: torch.Tensor, cross_v: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """One new frame x [B,1,d] at frame index `position` [1] (float), given the cached
+        self-attention keys/values [B,H,t,dh] of the frames before it and the cross-attention
+        keys/values [B,H,T,dh]; returns the layer output and the keys/values extended to [B,H,t+1,dh]."""
         h = self.ln_self(x)
         k_new, v_new = self.self_attn.project_kv(h)  # [B,H,1,dh]
         self_k = torch.cat([self_k, k_new], dim=2)  # [B,H,t+1,dh]
         self_v = torch.cat([self_v, v_new], dim=2)
         x = x + self.self_attn.attend(h, self_k, self_v)  # the newest frame may see every cached one
-        x = x + self.cross_attn.attend(self.ln_cross(x), cross_k, cross_v)
+        bias = self.cross_bias(position, cross_k.shape[2])  # [H,1,T] or None
+        x = x + self.cross_attn.attend(self.ln_cross(x), cross_k, cross_v, bias=bias)
         return x + self.ff(self.ln_ff(x)), self_k, self_v
 
 
@@ -307,14 +338,14 @@ class BodyFormer(nn.Module):
                     mode_time: torch.Tensor, eta: torch.Tensor, cross_kv: torch.Tensor,
                     self_kv: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """One decoder step. prev_pose [B,6J] (the start pose at position 0), position [B] float (the
-        frame index t in the window), mode [B] int and mode_time [B] of frame t, eta [B,d],
+        frame index t in the window, the same in every row), mode [B] int and mode_time [B] of frame t, eta [B,d],
         cross_kv [L,2,B,H,T,dh], self_kv [L,2,B,H,t,dh] -> pose t [B,6J], self_kv [L,2,B,H,t+1,dh]."""
         x = self.motion_embed(self.motion_proj(prev_pose.unsqueeze(1)), position.unsqueeze(1),
                               mode.unsqueeze(1), mode_time.unsqueeze(1))  # [B,1,d]
         x = x + eta.unsqueeze(1)
         caches = []
         for i, layer in enumerate(self.decoder):
-            x, k, v = layer.step(x, self_kv[i, 0], self_kv[i, 1], cross_kv[i, 0], cross_kv[i, 1])
+            x, k, v = layer.step(x, position[:1], self_kv[i, 0], self_kv[i, 1], cross_kv[i, 0], cross_kv[i, 1])
             caches.append(torch.stack([k, v]))  # [2,B,H,t+1,dh]
         pose = self.pose_out(self.ln_decoder(x)).squeeze(1)  # [B,6J]
         return pose, torch.stack(caches)  # [L,2,B,H,t+1,dh]

@@ -1,5 +1,6 @@
 """The exported graphs reproduce torch's kv-cache sampling over a whole 300-frame window."""
 import numpy as np
+import pytest
 import torch
 
 from bodyformer.export.version_dir import export_random_model, random_model
@@ -8,13 +9,13 @@ from bodyformer.runtime.model import GestureModel
 from bodyformer.runtime.output import sixd_to_rotations
 from bodyformer.speech.features import SpeechFeatures
 
-CONFIG = TINY.with_(window=300)
 
-
-def test_300_steps_agree_with_torch(tmp_path):
+@pytest.mark.parametrize("alignment_bias", [True, False], ids=["alignment-bias", "paper-cross-attention"])
+def test_300_steps_agree_with_torch(tmp_path, alignment_bias):
+    config = TINY.with_(window=300, alignment_bias=alignment_bias)
     directory = tmp_path / "random" / "1"
-    export_random_model(directory, CONFIG, seed=3)
-    torch_model = random_model(CONFIG, seed=3)
+    export_random_model(directory, config, seed=3)
+    torch_model = random_model(config, seed=3)
     runtime = GestureModel(directory)
     runtime.load()
     T, N = 300, 2

@@ -7,6 +7,7 @@ import torch
 
 from bodyformer.nn import (  # noqa: E402
     MAB,
+    AlignmentBias,
     MODEL_CONFIGS,
     BodyFormer,
     BodyFormerConfig,
@@ -23,9 +24,9 @@ torch.set_num_threads(1)
 B, T, J = 3, 12, 4
 
 
-@pytest.fixture
-def config() -> BodyFormerConfig:
-    return MODEL_CONFIGS["tiny"].with_(pose_dim=6 * J, n_decoder_layers=2)
+@pytest.fixture(params=[True, False], ids=["alignment-bias", "paper-cross-attention"])
+def config(request) -> BodyFormerConfig:
+    return MODEL_CONFIGS["tiny"].with_(pose_dim=6 * J, n_decoder_layers=2, alignment_bias=request.param)
 
 
 @pytest.fixture
@@ -89,6 +90,14 @@ def test_mpe_uses_one_frequency_set_per_mode(config):
     out = mpe(torch.tensor([[0, 1, 2]]), t)
     assert not torch.allclose(out[0, 0], out[0, 1])
     assert torch.allclose(out[0, 0], out[0, 2])  # modes 0 and 2 still share their initial frequencies
+
+
+def test_alignment_bias_is_zero_on_the_own_frame_and_falls_with_distance(config):
+    bias = AlignmentBias(config)(torch.tensor([0.0, 5.0]), 9)  # [H,2,9]
+    assert bias.shape == (config.n_heads, 2, 9)
+    assert torch.all(bias[:, 1, 5] == 0)
+    assert torch.all(bias[:, 1, :5].diff(dim=-1) > 0) and torch.all(bias[:, 1, 5:].diff(dim=-1) < 0)
+    assert torch.all(bias[0] <= bias[-1])  # the first head is the most local
 
 
 def test_shift_puts_start_pose_first(model, inputs):
