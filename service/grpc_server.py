@@ -6,6 +6,7 @@ from __future__ import annotations
 import asyncio
 import contextvars
 import logging
+from collections.abc import Awaitable, Callable
 from dataclasses import asdict
 
 import grpc
@@ -162,6 +163,19 @@ async def _fail(ctx: RequestContext, context: grpc.aio.ServicerContext, error: B
     await context.abort(code, service_error.detail, trailing_metadata=trailing)
 
 
+class ReadinessHealthServicer(health_aio.HealthServicer):
+    """grpc.health.v1.Health whose Check reads the readiness at call time, so it agrees with the REST
+    ready path at every moment; Watch streams the pushed updates, which follow a loop hop behind."""
+
+    def __init__(self, refresh: Callable[[], Awaitable[None]]) -> None:
+        super().__init__()
+        self._refresh = refresh
+
+    async def Check(self, request: health_pb2.HealthCheckRequest, context) -> health_pb2.HealthCheckResponse:
+        await self._refresh()
+        return await super().Check(request, context)
+
+
 class GrpcServer:
     """grpc.aio server with GestureService, Health and reflection; health follows readiness."""
 
@@ -174,7 +188,7 @@ class GrpcServer:
             ("grpc.max_send_message_length", settings.grpc_max_send_bytes),
         ])
         pb_grpc.add_GestureServiceServicer_to_server(GestureServicer(dataplane), self.server)
-        self.health = health_aio.HealthServicer()
+        self.health = ReadinessHealthServicer(self._update_health)
         health_pb2_grpc.add_HealthServicer_to_server(self.health, self.server)
         reflection.enable_server_reflection(
             (SERVICE_NAME, health_pb2.DESCRIPTOR.services_by_name["Health"].full_name, reflection.SERVICE_NAME),

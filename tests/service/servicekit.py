@@ -94,15 +94,6 @@ class LiveServer:
             assert time.monotonic() < deadline, self.rest.get("/v2/health/ready").text
             time.sleep(0.05)
 
-    def wait_health(self, status: int, service: str = "", timeout: float = 10) -> None:
-        """Until gRPC health for `service` says `status` (it follows readiness asynchronously)."""
-        from grpc_health.v1 import health_pb2, health_pb2_grpc
-        stub = health_pb2_grpc.HealthStub(self.channel)
-        deadline = time.monotonic() + timeout
-        while stub.Check(health_pb2.HealthCheckRequest(service=service)).status != status:
-            assert time.monotonic() < deadline, f"gRPC health never became {status}"
-            time.sleep(0.02)
-
     def stop(self) -> None:
         self.channel.close()
         self.rest.close()

@@ -52,12 +52,13 @@ def test_health_follows_unload_and_load(store_copy, make_server, speech):
     assert live.rest.get(f"/v2/models/{MODEL}/ready").json()["ready"] is False
     generate = live.rest.post("/v1/models/default/generate", **multipart(speech))
     assert generate.status_code == 503 and generate.json()["error"] == "model_not_ready"
-    live.wait_health(health_pb2.HealthCheckResponse.NOT_SERVING)
+    # gRPC health agrees with the REST ready path at once, not a loop hop later
+    assert grpc_health(live) == health_pb2.HealthCheckResponse.NOT_SERVING
     loaded = live.rest.post(f"/v2/repository/models/{MODEL}/load", headers=ADMIN)
     assert loaded.status_code == 200 and loaded.json()["ready"] is True
     assert live.rest.get("/v2/health/ready").status_code == 200
     assert live.rest.get(f"/v2/models/{MODEL}@1/ready").status_code == 200
-    live.wait_health(health_pb2.HealthCheckResponse.SERVING)
+    assert grpc_health(live) == health_pb2.HealthCheckResponse.SERVING
     assert live.rest.post("/v1/models/default/generate", **multipart(speech)).status_code == 200
 
 
