@@ -42,18 +42,24 @@ def runtime_generator(model_dir: Path, temperature: float = 1.0) -> MotionGenera
     return generate
 
 
-def unmatched_generator(recordings: list[Recording]) -> MotionGenerator:
+def unmatched_generator(recordings: list[Recording], pool: list[Recording] | None = None) -> MotionGenerator:
     """The paper's Unmatch baseline: real motion of other recordings, paired with this speech.
 
-    Sample k of recording i is the ground truth of recording i + 1 + k (cyclically).
+    Without `pool`, sample k of recording i is the ground truth of recording i + 1 + k (cyclically),
+    as in the paper; its motion is then the evaluated split's own, reordered. With a pool (the train
+    split), sample k of recording i is pool recording i * N + k (cyclically): real motion from
+    outside the evaluated split, as a generator's is.
     """
-    if len(recordings) < 2:
+    if pool is None and len(recordings) < 2:
         raise ValueError("the unmatched baseline needs at least two recordings")
     order = {r.id: i for i, r in enumerate(recordings)}
 
     def generate(recording: Recording, num_samples: int, seed: int) -> np.ndarray:
         i = order[recording.id]
-        others = [recordings[(i + 1 + k) % len(recordings)] for k in range(num_samples)]
+        if pool is None:
+            others = [recordings[(i + 1 + k) % len(recordings)] for k in range(num_samples)]
+        else:
+            others = [pool[(i * num_samples + k) % len(pool)] for k in range(num_samples)]
         return np.stack([fit_length(o.rotations, recording.num_frames) for o in others])
 
     return generate

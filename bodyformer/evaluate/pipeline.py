@@ -76,7 +76,8 @@ def run_evaluation(config: EvaluationConfig, model: tuple[str, MotionGenerator],
     classifier = train_classifier(train, config.seed)
     truth = ground_truth_result(test, fgd, classifier)
     generators = {model[0]: model[1], **(ablations or {}),
-                  "Unmatch": unmatched_generator(test), "Mean pose": mean_pose_generator(train)}
+                  "Unmatch": unmatched_generator(test), "Unmatch, train motion": unmatched_generator(test, train),
+                  "Mean pose": mean_pose_generator(train)}
     systems = []
     for name, generate in generators.items():
         log(f"evaluating {name}")
@@ -88,6 +89,8 @@ def run_evaluation(config: EvaluationConfig, model: tuple[str, MotionGenerator],
              "translations (the model makes no root motion). The demo skeleton is in centimetres; "
              "MAJE and diversity are reported in millimetres.",
              "Unmatch: the real motion of other test recordings paired with this speech (the paper's "
-             "baseline). Mean pose: the train split's mean pose, held still."]
+             "baseline); its FGD is low because it is the test motion itself, reordered. Unmatch, train "
+             "motion: real train-split motion paired with this speech, the FGD a generator reaches by "
+             "replaying real motion it has seen. Mean pose: the train split's mean pose, held still."]
     return write_report(config.out, systems, truth, test, sanity_figures(fgd, classifier, train, test, config.seed),
                         notes)

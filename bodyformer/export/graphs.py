@@ -3,11 +3,13 @@
 `EncoderGraph` runs the speech encoder once per window and returns every decoder layer's
 cross-attention keys and values, so the per-step graph never projects the memory again.
 
-`DecoderStepGraph` is one decoder step against a preallocated self-attention cache of fixed length
-(the model's window). It reads the cache but does not write it: it returns only the new frame's keys
-and values, and the runtime stores them at index `step` in place. That keeps each step free of
-the whole-cache copies a concatenated (or scattered) cache costs in ONNX, where a graph cannot
-update its input. Slots at or after `step` are masked out, so what they hold does not matter.
+`DecoderStepGraph` is one decoder step against a preallocated self-attention cache. It reads the
+cache but does not write it: it returns only the new frame's keys and values, and the runtime stores
+them at index `step` in place. That keeps each step free of the whole-cache copies a concatenated (or
+scattered) cache costs in ONNX, where a graph cannot update its input. Slots at or after `step` are
+masked out, so what they hold does not matter. The cache's length is a dynamic axis of at most the
+window: the runtime grows it in blocks as the window fills, so a step attends over about the frames
+made so far rather than the whole window.
 
 The math is BodyFormer.decode_step's; the parity test holds the two together.
 """
@@ -62,14 +64,15 @@ class _StepLayer(nn.Module):
         scale = 1.0 / math.sqrt(D // H)
         q, k, v = self.qkv(self.ln_self(x)).view(N, 3, H, 1, D // H).unbind(1)  # each [N,H,1,dh]
         # scores against the cache and against the new frame itself, softmaxed together
-        cached = (q @ cache_kt) * scale + cache_bias  # [N,H,1,dh] @ [N,H,dh,W] -> [N,H,1,W]
+        cached = (q @ cache_kt) * scale + cache_bias  # [N,H,1,dh] @ [N,H,dh,C] -> [N,H,1,C]
         own = (q * k).sum(-1, keepdim=True) * scale  # [N,H,1,1]
-        p = F.softmax(torch.cat([cached, own], dim=-1), dim=-1)  # [N,H,1,W+1]
-        W = cache_v.shape[2]
-        y = p[..., :W] @ cache_v + p[..., W:] * v  # [N,H,1,dh]
+        p = F.softmax(torch.cat([cached, own], dim=-1), dim=-1)  # [N,H,1,C+1]
+        y = p[..., :-1] @ cache_v + p[..., -1:] * v  # [N,H,1,dh]
         x = x + self.self_out(y.reshape(N, D))
         qc = self.cross_q(self.ln_cross(x)).view(N, H, 1, D // H)  # [N,H,1,dh]
-        # cross keys/values have batch 1 (one utterance shared by all samples): matmul broadcasts
+        # cross keys/values have batch 1 (one utterance shared by all samples): matmul broadcasts. The
+        # samples are not folded into one matmul's rows: onnxruntime sums a 1-row product in another
+        # order, and a sample's motion must not depend on how many were asked for
         scores = (qc @ cross_kt) * scale  # [N,H,1,T]
         alignment = self.cross_bias(position, cross_kt.shape[-1])  # [H,1,T] or None
         pc = F.softmax(scores if alignment is None else scores + alignment, dim=-1)
@@ -89,12 +92,12 @@ class DecoderStepGraph(nn.Module):
         """prev_pose [N,6J] (normalised; ignored at step 0, which uses the start pose), step [1] int64
         (frame index in the window), mode [N] int64 and mode_time [N] of that frame, eta [N,d], then
         per layer (see runtime.sessions.cache_names) cross keys [1,H,dh,T] and values [1,H,T,dh], then per layer
-        cached self keys [N,H,dh,W] and values [N,H,W,dh] (slots < step filled)
+        cached self keys [N,H,dh,C] and values [N,H,C,dh], C <= window (slots < step filled)
         -> pose [N,6J], then per layer the new frame's keys [N,H,dh,1] and values [N,H,1,dh]."""
         N, _ = prev_pose.shape
         L = len(self.layers)
         cross, cached = caches[:2 * L], caches[2 * L:]
-        W = cached[1].shape[2]
+        C = cached[1].shape[2]
         m = self.model
         position = step.to(torch.float32).expand(N)  # [N]
         # the learned start pose lives in the graph, so callers need not know it
@@ -102,8 +105,8 @@ class DecoderStepGraph(nn.Module):
         x = m.motion_embed(m.motion_proj(prev_pose.unsqueeze(1)), position.unsqueeze(1), mode.unsqueeze(1),
                            mode_time.unsqueeze(1))  # [N,1,d]
         x = (x + eta.unsqueeze(1)).squeeze(1)  # [N,d]
-        slots = torch.arange(W, device=step.device)  # [W]
-        cache_bias = torch.where(slots < step, 0.0, float("-inf")).to(x.dtype)  # [W]: hide unwritten slots
+        slots = torch.arange(C, device=step.device)  # [C]
+        cache_bias = torch.where(slots < step, 0.0, float("-inf")).to(x.dtype)  # [C]: hide unwritten slots
         new = []
         for i, layer in enumerate(self.layers):
             x, k, v = layer(x, position[:1], cached[2 * i], cached[2 * i + 1], cache_bias, cross[2 * i],

@@ -44,9 +44,10 @@ def export_graphs(model: BodyFormer, directory: Path) -> dict[str, GraphSpec]:
     c = model.config
     L, H, dh, W, P = c.n_decoder_layers, c.n_heads, c.d_model // c.n_heads, c.window, c.pose_dim
     batch, frames, samples = torch.export.Dim("batch"), torch.export.Dim("frames", max=W), torch.export.Dim("samples")
+    cache = torch.export.Dim("cache", max=W)  # the self-attention cache grows with the window (runtime.sessions)
     cross, cached, new = cache_names(L)
     # example sizes differ from each other and from every fixed size, so no axis is specialised
-    B, T, N = 2, min(W, 7), 3
+    B, T, N, C = 2, min(W, 7), 3, min(W, 5)
     per_frame = {0: batch, 1: frames}
     encoder = _export(
         EncoderGraph(model),
@@ -55,7 +56,7 @@ def export_graphs(model: BodyFormer, directory: Path) -> dict[str, GraphSpec]:
     # cross keys/values have batch 1: the N samples of a request share one utterance, attention broadcasts
     # distinct tensors per layer: torch.export would treat one object passed twice as one input
     cross_args = [torch.zeros(1, H, dh, T) if i % 2 == 0 else torch.zeros(1, H, T, dh) for i in range(2 * L)]
-    cached_args = [torch.zeros(N, H, dh, W) if i % 2 == 0 else torch.zeros(N, H, W, dh) for i in range(2 * L)]
+    cached_args = [torch.zeros(N, H, dh, C) if i % 2 == 0 else torch.zeros(N, H, C, dh) for i in range(2 * L)]
     decoder = _export(
         DecoderStepGraph(model),
         (torch.zeros(N, P), torch.tensor([1]), torch.zeros(N, dtype=torch.int64), torch.zeros(N),
@@ -63,5 +64,5 @@ def export_graphs(model: BodyFormer, directory: Path) -> dict[str, GraphSpec]:
         directory / DECODER_STEP_FILE, ["prev_pose", "step", "mode", "mode_time", "eta", *cross, *cached],
         ["pose", *new],
         ({0: samples}, None, {0: samples}, {0: samples}, {0: samples},
-         (*[{3: frames}, {2: frames}] * L, *[{0: samples}] * (2 * L))))  # the varargs as one tuple
+         (*[{3: frames}, {2: frames}] * L, *[{0: samples, 3: cache}, {0: samples, 2: cache}] * L)))  # varargs, one tuple
     return {"encoder": encoder, "decoder_step": decoder}

@@ -14,6 +14,7 @@ from typing import Callable, Iterable
 import numpy as np
 
 from bodyformer.runtime.model import GestureModel
+from bodyformer.runtime.sessions import mean_cache_length
 from bodyformer.speech.features import SpeechFeatures
 from bodyformer.speech.words import Word
 
@@ -55,13 +56,14 @@ def peak_flops(size: int = 2048, repeats: int = 5) -> float:
 
 def flops_per_frame(model: GestureModel) -> float:
     """Multiply-adds x 2 to make one frame of one sample (its share of the encoder + one decoder
-    step), from the manifest's architecture; attention over a window counted at its full length
-    (the step graph attends over the whole preallocated cache)."""
+    step), from the manifest's architecture; cross-attention counted over the whole window,
+    self-attention over the cache's mean length (runtime.sessions)."""
     c = model.manifest.config
     d, W, P, S, F = c["d_model"], c["window"], c["pose_dim"], c["speech_dim"], c["d_ff"]
     L = c["n_decoder_layers"]
+    cache = mean_cache_length(W, model.growing_cache)
     encoder = S * d + d * d + c["n_encoder_layers"] * (4 * d * d + 2 * d * F + 2 * W * d) + L * 2 * d * d
-    decoder = P * d + d * d + L * (6 * d * d + 2 * d * F + 4 * W * d) + d * P
+    decoder = P * d + d * d + L * (6 * d * d + 2 * d * F + 2 * cache * d + 2 * W * d) + d * P
     return 2.0 * (encoder + decoder)
 
 

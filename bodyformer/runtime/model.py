@@ -71,6 +71,13 @@ class GestureModel:
     def ready(self) -> bool:
         return self._decoder is not None
 
+    @property
+    def growing_cache(self) -> bool:
+        """Whether the decoder graph's self-attention cache axis is dynamic (see runtime.sessions);
+        graphs exported before it could grow have the window's length fixed."""
+        keys = next(spec for spec in self.manifest.graphs["decoder_step"].inputs if spec.name == "self_k.0")
+        return isinstance(keys.shape[-1], str)
+
     def load(self, profile_prefix: str | None = None) -> None:
         """Open both sessions and read the small arrays. `profile_prefix` turns on onnxruntime
         profiling of the decoder step (for `bodyformer bench --profile`)."""
@@ -154,7 +161,7 @@ class GestureModel:
         eta = self.sample_eta(num_samples, seed, temperature)
         g = m.decoder
         decoder = StepDecoder(session, num_samples, g["layers"], g["heads"], g["head_dim"], m.window_frames,
-                              g["pose_dim"], m.latent_dim)
+                              g["pose_dim"], m.latent_dim, self.growing_cache)
         poses = np.zeros((num_samples, T, g["pose_dim"]), np.float32)  # normalised, the decoder's own space
         forced, blend = m.seed_frames - m.seed_frames // 2, m.seed_frames // 2
         starts = window_starts(T, m.window_frames, m.seed_frames)

@@ -5,6 +5,12 @@ creating OrtValues, allocating outputs, copying the cache. `StepDecoder` allocat
 output as a numpy array, binds each once (on CPU an OrtValue made from a numpy array shares its
 memory), and per step only writes a few numbers in place and stores the new keys/values in the
 preallocated cache at the step's index.
+
+The self-attention cache holds one slot per frame of the window. Where the graph's cache axis is
+dynamic (models exported since the cache could grow), it starts at `CACHE_BLOCK` slots and grows by
+as many when full, so a step attends over about the frames made so far; a step's attention cost is
+what grows with the number of samples, so this is what keeps large N cheap. Older graphs with a
+fixed axis get the whole window from the start.
 """
 from __future__ import annotations
 
@@ -12,6 +18,15 @@ from pathlib import Path
 
 import numpy as np
 import onnxruntime as ort
+
+CACHE_BLOCK = 32  # slots: a step reads at most this many empty ones, and a window of 300 frames regrows 9 times
+
+
+def mean_cache_length(window: int, growing_cache: bool) -> float:
+    """Slots a step attends over, averaged over the steps of a full window."""
+    if not growing_cache:
+        return float(window)
+    return float(np.mean([min((t // CACHE_BLOCK + 1) * CACHE_BLOCK, window) for t in range(window)]))
 
 
 def create_session(path: str | Path, threads: int = 1, profile_prefix: str | None = None) -> ort.InferenceSession:
@@ -46,41 +61,64 @@ class StepDecoder:
     """decoder_step.onnx run frame by frame for one batch of N samples over windows of at most W frames.
 
     Call `start(cross, eta)` at the beginning of each window, then `step(mode, mode_time)` once per
-    frame; `force(pose)` replaces the pose fed to the next step (teacher forcing of seed frames)."""
+    frame; `force(pose)` replaces the pose fed to the next step (teacher forcing of seed frames).
+    `growing_cache` says the graph's cache axis is dynamic (see the module docstring)."""
 
     def __init__(self, session: ort.InferenceSession, num_samples: int, layers: int, heads: int,
-                 head_dim: int, window: int, pose_dim: int, latent_dim: int) -> None:
+                 head_dim: int, window: int, pose_dim: int, latent_dim: int, growing_cache: bool = False) -> None:
         N = num_samples
         self._session = session
         self.window = window
-        self._cross_names, cached_names, new_names = cache_names(layers)
+        self._first_length = min(CACHE_BLOCK, window) if growing_cache else window
+        self._cross_names, self._cached_names, new_names = cache_names(layers)
         self.prev_pose = np.zeros((N, pose_dim), np.float32)
         self._step = np.zeros(1, np.int64)
         self._mode = np.zeros(N, np.int64)
         self._mode_time = np.zeros(N, np.float32)
         self._eta = np.zeros((N, latent_dim), np.float32)
-        # per layer: keys [N,H,dh,W] (transposed), values [N,H,W,dh]; the new frame's [N,H,dh,1], [N,H,1,dh]
-        self._cache = [np.zeros((N, heads, head_dim, window) if i % 2 == 0 else (N, heads, window, head_dim),
-                                np.float32) for i in range(2 * layers)]
+        self._cache_shape = (N, heads, head_dim)
+        self._cache: list[np.ndarray] = []
         self._new = [np.zeros((N, heads, head_dim, 1) if i % 2 == 0 else (N, heads, 1, head_dim), np.float32)
                      for i in range(2 * layers)]
         self._pose = np.zeros((N, pose_dim), np.float32)
         self._cross: list[np.ndarray] = []  # kept alive: the binding reads their memory
         self._binding = session.io_binding()
         for name, array in (("prev_pose", self.prev_pose), ("step", self._step), ("mode", self._mode),
-                            ("mode_time", self._mode_time), ("eta", self._eta), *zip(cached_names, self._cache)):
+                            ("mode_time", self._mode_time), ("eta", self._eta)):
             _bind(self._binding, name, array)
         for name, array in (("pose", self._pose), *zip(new_names, self._new)):
             _bind(self._binding, name, array, output=True)
+        self._resize_cache(self._first_length)
         self.position = 0
+
+    def _resize_cache(self, length: int) -> None:
+        """Per layer: keys [N,H,dh,length] (transposed), values [N,H,length,dh]; what the old cache
+        holds is kept, up to the new length."""
+        N, H, dh = self._cache_shape
+        old, self._cache = self._cache, [np.zeros((N, H, dh, length) if i % 2 == 0 else (N, H, length, dh), np.float32)
+                                         for i in range(len(self._cached_names))]
+        for i, (new, previous) in enumerate(zip(self._cache, old)):
+            kept = min(length, previous.shape[3 if i % 2 == 0 else 2])
+            if i % 2 == 0:
+                new[..., :kept] = previous[..., :kept]
+            else:
+                new[:, :, :kept] = previous[:, :, :kept]
+        for name, array in zip(self._cached_names, self._cache):
+            _bind(self._binding, name, array)
+
+    @property
+    def cache_length(self) -> int:
+        return self._cache[1].shape[2]
 
     def start(self, cross: list[np.ndarray], eta: np.ndarray) -> None:
         """Begin a window: the encoder's outputs (per layer cross keys [1,H,dh,T], values [1,H,T,dh])
-        and eta [N,d]. The old cache stays in memory but is masked, so nothing is cleared."""
+        and eta [N,d]. The old cache is masked, so nothing is cleared; a grown one shrinks back."""
         self._cross = [np.ascontiguousarray(a, dtype=np.float32) for a in cross]
         for name, array in zip(self._cross_names, self._cross):
             _bind(self._binding, name, array)
         self._eta[...] = eta
+        if self.cache_length != self._first_length:
+            self._resize_cache(self._first_length)
         self.position = 0
 
     def step(self, mode: int, mode_time: float) -> np.ndarray:
@@ -89,13 +127,15 @@ class StepDecoder:
         t = self.position
         if t >= self.window:
             raise ValueError(f"window of {self.window} frames is full")
+        if t == self.cache_length:
+            self._resize_cache(min(t + CACHE_BLOCK, self.window))
         self._step[0] = t
         self._mode[:] = mode
         self._mode_time[:] = mode_time
         self._session.run_with_iobinding(self._binding)
         for i in range(0, len(self._cache), 2):
-            self._cache[i][..., t] = self._new[i][..., 0]  # keys [N,H,dh,W]
-            self._cache[i + 1][..., t, :] = self._new[i + 1][..., 0, :]  # values [N,H,W,dh]
+            self._cache[i][..., t] = self._new[i][..., 0]  # keys [N,H,dh,C]
+            self._cache[i + 1][..., t, :] = self._new[i + 1][..., 0, :]  # values [N,H,C,dh]
         self.prev_pose[...] = self._pose
         self.position = t + 1
         return self._pose

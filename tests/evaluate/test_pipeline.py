@@ -3,6 +3,7 @@ import pytest
 
 from bodyformer.cli import main
 from bodyformer.evaluate.corpus import load_split
+from bodyformer.evaluate.generators import unmatched_generator
 from bodyformer.evaluate.pipeline import EvaluationConfig, run_evaluation
 from bodyformer.evaluate.report import TRAJECTORY_PLOT, VELOCITY_PLOT
 
@@ -23,12 +24,31 @@ def test_the_corpus_reader_finds_motion_modes_and_gestures(tiny_corpus):
     assert set(np.unique(test[0].mode)) >= {0, 1}
 
 
+def test_unmatch_pairs_speech_with_other_motion_from_the_split_or_the_pool(tiny_corpus):
+    test, train = load_split(tiny_corpus, "test"), load_split(tiny_corpus, "train")
+
+    def sources(generate, pool):
+        """Which pool recording each sample of each test recording replays."""
+        found = []
+        for recording in test:
+            samples = generate(recording, 2, 0)
+            assert samples.shape[:2] == (2, recording.num_frames)
+            found.append([next(j for j, r in enumerate(pool) if np.array_equal(sample[:100], r.rotations[:100]))
+                          for sample in samples])
+        return found
+
+    within = sources(unmatched_generator(test), test)
+    assert all(i not in picked for i, picked in enumerate(within))  # never the recording's own motion
+    assert sources(unmatched_generator(test, train), train) == [[0, 1], [2, 3], [4, 5]]
+
+
 def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
     config = EvaluationConfig(corpus=tiny_corpus, out=tmp_path / "report", num_samples=3,
                               fgd_stem=tmp_path / "ae", fgd_epochs=3)
     report = run_evaluation(config, ("Fake", noisy_truth), log=lambda *_: None)
     text = report.read_text()
-    for heading in ("MAJE", "Summed velocity norm", "Semantic gesture accuracy", "Unmatch", "Mean pose"):
+    for heading in ("MAJE", "Summed velocity norm", "Semantic gesture accuracy", "| Unmatch |",
+                    "| Unmatch, train motion |", "| Mean pose |"):
         assert heading in text
     assert (tmp_path / "report" / VELOCITY_PLOT).stat().st_size > 0
     assert (tmp_path / "report" / TRAJECTORY_PLOT).stat().st_size > 0

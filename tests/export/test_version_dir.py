@@ -25,7 +25,7 @@ def test_version_directory_is_complete(tmp_path):
     inputs = {spec["name"]: spec for spec in step["inputs"]}
     assert inputs["prev_pose"]["shape"] == ["samples", 6 * manifest.num_joints]
     assert inputs["step"]["dtype"] == "int64"
-    assert inputs["self_k.0"]["shape"][-1] == manifest.window_frames
+    assert inputs["self_k.0"]["shape"][-1] == "cache"  # a dynamic axis: the runtime grows the cache
     assert [o["name"] for o in values["graphs"]["encoder"]["outputs"]][:2] == ["cross_k.0", "cross_v.0"]
     assert "## Licence" in (directory / "MODEL_CARD.md").read_text()
     with np.load(directory / "prior.npz", allow_pickle=False) as prior:
