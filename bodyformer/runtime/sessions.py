@@ -8,9 +8,9 @@ preallocated cache at the step's index.
 
 The self-attention cache holds one slot per frame of the window. Where the graph's cache axis is
 dynamic (models exported since the cache could grow), it starts at `CACHE_BLOCK` slots and grows by
-as many when full, so a step attends over about the frames made so far; a step's attention cost is
-what grows with the number of samples, so this is what keeps large N cheap. Older graphs with a
-fixed axis get the whole window from the start.
+as many when full, so a step attends over about the frames made so far rather than the whole
+window. The cache is read per sample, so the saving grows with N. Older graphs with a fixed axis
+get the whole window from the start.
 """
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import onnxruntime as ort
 
-CACHE_BLOCK = 32  # slots: a step reads at most this many empty ones, and a window of 300 frames regrows 9 times
+CACHE_BLOCK = 32  # slots: a step reads fewer than this many empty ones; a 300-frame window regrows 9 times
 
 
 def mean_cache_length(window: int, growing_cache: bool) -> float:
