@@ -45,10 +45,12 @@ class TrainConfig(DictConfig):
 TRAIN_CONFIGS = {
     "paper": TrainConfig(batch_size=32, epochs_pretrain=50, epochs=1500, lr_pretrain=1e-4, lr=1e-5,
                          warmup_fraction=400 / 1500, motion_dropout_fraction=400 / 1500),
-    # the default model's schedule (demo v2, trained with --epochs-pretrain 3 --epochs 30): speech-only
+    # the default model's schedule (demo v3, trained with --epochs-pretrain 3 --epochs 30): speech-only
     # training with the alignment bias starts to follow the speech after about 300 steps at lr 1e-3
-    # and batch 8, and the pose-input dropout stays high for most of phase 2 so the decoder keeps using it
-    "small": TrainConfig(batch_size=8, lr=1e-3, motion_dropout_fraction=0.6),
+    # and batch 8, and the pose-input dropout stays high for most of phase 2 so the decoder keeps using
+    # it. The magnitude loss weighs 1.0, not the paper's 0.3: with the same seed that lowered the
+    # validation FGD from 116 to 105 (demo v3's card)
+    "small": TrainConfig(batch_size=8, lr=1e-3, magnitude_weight=1.0, motion_dropout_fraction=0.6),
     "medium": TrainConfig(),
     "tiny": TrainConfig(batch_size=4, epochs_pretrain=1, epochs=2, lr_pretrain=1e-3, lr=1e-3, log_every=1),
 }

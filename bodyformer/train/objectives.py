@@ -74,7 +74,7 @@ class CrossModalObjective(nn.Module):
 @torch.no_grad()
 def validation_terms(model: BodyFormer, batch: Batch, config: TrainConfig) -> dict[str, torch.Tensor]:
     """The inference path, teacher-forced: eta at the prior mean, no augmentation, no input dropout.
-    `metric` (MSE + 0.3 L_m) picks the best checkpoint; `kl` is the posterior's, for the log.
+    `metric` (MSE + magnitude_weight x L_m) picks the best checkpoint; `kl` is the posterior's, for the log.
     `speech_only_mse` drops every pose input: near the variance (1) it says the decoder leans on
     its previous poses and will stand still when it runs on its own outputs."""
     speech, mode, mode_time, motion = batch["speech"], batch["mode"], batch["mode_time"], batch["motion"]
