@@ -47,8 +47,9 @@ class PretrainObjective(nn.Module):
 
 
 class CrossModalObjective(nn.Module):
-    """Phase 2 (sec. 3.3-3.5): every parameter; MSE + 0.3 L_m + lambda3 KL(q(eta|y) || p(eta)), with
-    spec augmentation of the speech and frame dropout of the decoder's pose inputs."""
+    """Phase 2 (sec. 3.3-3.5): every parameter; MSE + magnitude_weight L_m (paper: 0.3)
+    + lambda3 KL(q(eta|y) || p(eta)), with spec augmentation of the speech and frame dropout of the
+    decoder's pose inputs."""
 
     def __init__(self, model: BodyFormer, config: TrainConfig):
         super().__init__()
