@@ -97,12 +97,9 @@ class StepDecoder:
         N, H, dh = self._cache_shape
         old, self._cache = self._cache, [np.zeros((N, H, dh, length) if i % 2 == 0 else (N, H, length, dh), np.float32)
                                          for i in range(len(self._cached_names))]
-        for i, (new, previous) in enumerate(zip(self._cache, old)):
-            kept = min(length, previous.shape[3 if i % 2 == 0 else 2])
-            if i % 2 == 0:
-                new[..., :kept] = previous[..., :kept]
-            else:
-                new[:, :, :kept] = previous[:, :, :kept]
+        for new, previous in zip(self._cache, old):
+            kept = tuple(slice(0, n) for n in np.minimum(new.shape, previous.shape))
+            new[kept] = previous[kept]
         for name, array in zip(self._cached_names, self._cache):
             _bind(self._binding, name, array)
 
