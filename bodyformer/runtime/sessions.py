@@ -22,11 +22,16 @@ import onnxruntime as ort
 CACHE_BLOCK = 32  # slots: a step reads fewer than this many empty ones; a 300-frame window regrows 9 times
 
 
+def grown_cache_length(step: int, window: int) -> int:
+    """Slots a growing cache holds while decoding frame `step` of a window."""
+    return min((step // CACHE_BLOCK + 1) * CACHE_BLOCK, window)
+
+
 def mean_cache_length(window: int, growing_cache: bool) -> float:
     """Slots a step attends over, averaged over the steps of a full window."""
     if not growing_cache:
         return float(window)
-    return float(np.mean([min((t // CACHE_BLOCK + 1) * CACHE_BLOCK, window) for t in range(window)]))
+    return float(np.mean([grown_cache_length(t, window) for t in range(window)]))
 
 
 def create_session(path: str | Path, threads: int = 1, profile_prefix: str | None = None) -> ort.InferenceSession:
@@ -69,7 +74,7 @@ class StepDecoder:
         N = num_samples
         self._session = session
         self.window = window
-        self._first_length = min(CACHE_BLOCK, window) if growing_cache else window
+        self._first_length = grown_cache_length(0, window) if growing_cache else window
         self._cross_names, self._cached_names, new_names = cache_names(layers)
         self.prev_pose = np.zeros((N, pose_dim), np.float32)
         self._step = np.zeros(1, np.int64)
@@ -125,7 +130,7 @@ class StepDecoder:
         if t >= self.window:
             raise ValueError(f"window of {self.window} frames is full")
         if t == self.cache_length:
-            self._resize_cache(min(t + CACHE_BLOCK, self.window))
+            self._resize_cache(grown_cache_length(t, self.window))
         self._step[0] = t
         self._mode[:] = mode
         self._mode_time[:] = mode_time
