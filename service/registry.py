@@ -5,44 +5,38 @@ version whose files are missing or corrupt is UNAVAILABLE with the reason, and t
 serving. Requests hold a `Lease` on the version they resolved, so unloading or replacing a
 version never pulls its sessions from under a running request: the version is retired at once
 (new requests no longer see it) and its sessions close when the last lease is released.
+Model names, references and which model 'default' is are runtime.store's, as for the CLI.
 """
 from __future__ import annotations
 
 import enum
 import logging
-import re
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from bodyformer.runtime import store as model_store
 from bodyformer.runtime.manifest import ModelFileError, ModelManifest
+from bodyformer.runtime.store import DEFAULT_ALIAS, ModelRefError
 from service.errors import InvalidInput, ModelNotFound, ModelNotReady
 
 log = logging.getLogger(__name__)
 
-DEFAULT_ALIAS = "default"
-SHARED_DIRS = {"text-encoders"}  # in the store, but not models
-# A name is one path component of safe characters: no "/", no "..", no leading dot or dash.
-_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,127}")
-_REF = re.compile(rf"(?P<name>{_NAME.pattern})(?:@(?P<version>[0-9]{{1,9}}))?")
-
 
 def check_name(name: str) -> str:
     """The name itself when it is safe to join to the store's path; else InvalidInput (400)."""
-    if not _NAME.fullmatch(name) or ".." in name:
-        raise InvalidInput(f"invalid model name {name!r}: use letters, digits, '_', '-' and '.', "
-                           "starting with a letter or digit, without '..'", "model")
-    return name
+    try:
+        return model_store.check_name(name)
+    except ModelRefError as error:
+        raise InvalidInput(str(error), "model") from None
 
 
 def parse_ref(ref: str) -> tuple[str, int | None]:
-    """'name', 'name@3' or 'default' -> (name, version or None). The one place refs are read."""
-    match = _REF.fullmatch(ref)
-    if not match:
-        check_name(ref.split("@", 1)[0])  # names the fault precisely when it is the name
-        raise InvalidInput(f"invalid model reference {ref!r}: write 'name' or 'name@version'", "model")
-    version = match["version"]
-    return check_name(match["name"]), (int(version) if version is not None else None)
+    """'name', 'name@3' or 'default' -> (name, version or None), as runtime.store reads it; else InvalidInput."""
+    try:
+        return model_store.parse_ref(ref)
+    except ModelRefError as error:
+        raise InvalidInput(str(error), "model") from None
 
 
 class State(str, enum.Enum):
@@ -135,26 +129,14 @@ class Registry:
             return self.entries()
 
     def _scan(self) -> dict[str, dict[int, Path]]:
-        if not self.store.is_dir():
-            return {}
-        found: dict[str, dict[int, Path]] = {}
-        for model_dir in sorted(self.store.iterdir()):
-            if not model_dir.is_dir() or model_dir.name in SHARED_DIRS or not _NAME.fullmatch(model_dir.name) \
-                    or ".." in model_dir.name:
-                continue
-            found[model_dir.name] = {int(d.name): d for d in model_dir.iterdir()
-                                     if d.is_dir() and d.name.isdigit()}
-        return found
+        return model_store.scan_store(self.store)
 
     def entries(self) -> list[ModelEntry]:
         return [self._models[name] for name in sorted(self._models)]
 
     # --- names -----------------------------------------------------------------------------
     def default_name(self) -> str | None:
-        if self._default is not None:
-            return self._default
-        names = sorted(self._models)
-        return names[0] if names else None
+        return model_store.default_model_name(sorted(self._models), self._default)
 
     def entry(self, name: str) -> ModelEntry:
         """The entry for a name or 'default' (already checked by parse_ref)."""

@@ -10,6 +10,8 @@ from pathlib import Path
 from pydantic import Field, SecretStr
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from bodyformer.runtime.store import project_store
+
 MIB = 1024 * 1024
 
 
@@ -21,8 +23,9 @@ class Settings(BaseSettings):
     grpc_host: str = "[::]"
     grpc_port: int = Field(50051, ge=0, le=65535)  # 0: pick a free port (tests)
 
-    model_store: Path = Path("model_store")
-    # The model the name "default" stands for; None: the only model, or the first by name.
+    # BODYFORMER_MODEL_STORE, else the project's model_store/ from any working directory (runtime.store).
+    model_store: Path = Field(default_factory=project_store)
+    # The model the name "default" stands for; None: the first by name (runtime.store.default_model_name).
     default_model: str | None = None
     # Repository control (/v2/repository/...) needs this as a Bearer token; None disables it.
     admin_token: SecretStr | None = None
