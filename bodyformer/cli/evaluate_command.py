@@ -8,7 +8,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", required=True, type=Path,
                         help="an exported model version directory (model.json); export a checkpoint "
                              "first with `bodyformer export`, so the figures are the served model's")
-    parser.add_argument("--corpus", required=True, type=Path, help="corpus root with train/ and test/ splits")
+    parser.add_argument("--corpus", required=True, type=Path,
+                        help="corpus root with train and test splits in any layout `bodyformer train` reads: "
+                             "the demo's train/ test/, or Trinity (Audio/ Motion/ Transcripts/) and Talking "
+                             "With Hands (main-agent/{wav,bvh,tsv}/) folders under trn/ and tst/")
     parser.add_argument("--out", required=True, type=Path, help="report directory (REPORT.md and PNGs)")
     parser.add_argument("--num-samples", type=int, default=4, help="samples per test recording")
     parser.add_argument("--ablation", action="append", default=[], metavar="NAME=DIR", type=parse_ablation,

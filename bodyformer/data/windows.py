@@ -15,10 +15,9 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from bodyformer.constants import FPS, SPEECH_DIM, WORD_DIM
+from bodyformer.constants import SPEECH_DIM, WORD_DIM
 from bodyformer.data.genea_reader import Recording, read_corpus
 from bodyformer.motion.bvh import BVH
-from bodyformer.motion.resample import resample_bvh
 from bodyformer.motion.rotations import matrix_to_sixd
 from bodyformer.speech.features import SpeechFeaturizer
 from bodyformer.speech.modes import DEFAULT_PAUSE, split_utterances
@@ -89,16 +88,21 @@ def normalisation_stats(windows: TrainingWindows, std_floor: float = 1e-2) -> No
 
 
 def fit_word_pca(corpus: str | Path, encoder: TextEncoder, dim: int = WORD_DIM,
-                 pause: float = DEFAULT_PAUSE) -> WordPCA:
+                 pause: float = DEFAULT_PAUSE, fit_on: str = "tokens") -> WordPCA:
     """A WordPCA fitted on the word vectors of the corpus's TRAIN split, each utterance encoded
-    alone as the featurizer does."""
+    alone as the featurizer does: on every token's vector ("tokens", the paper), or on the mean
+    vector of each word type ("types"), so that each word counts once however often it is said."""
     utterances = []
     for recording in read_corpus(corpus, "train"):
         words = recording.read_words() or []
         utterances += [[words[i].word for i in utterance] for utterance in split_utterances(words, pause)]
     if not utterances:
         raise ValueError(f"the train split of {corpus} has no transcribed words to fit a word PCA on")
-    return WordPCA.fit(np.concatenate(encoder.encode_utterances(utterances)), dim)
+    vectors = np.concatenate(encoder.encode_utterances(utterances))
+    if fit_on == "types":
+        types = np.array([word.lower() for utterance in utterances for word in utterance])
+        vectors = np.stack([vectors[types == t].mean(axis=0) for t in np.unique(types)])
+    return WordPCA.fit(vectors, dim)
 
 
 def featurizer_key(featurizer: SpeechFeaturizer) -> str:
@@ -130,10 +134,8 @@ def recording_features(recording: Recording, featurizer: SpeechFeaturizer,
     return features, mode, mode_time
 
 
-def motion_sixd(bvh: BVH, fps: int = FPS) -> np.ndarray:
-    """6D local rotations of every joint [F, J*6] float32 at `fps`."""
-    if bvh.fps != fps:
-        bvh = resample_bvh(bvh, fps)
+def motion_sixd(bvh: BVH) -> np.ndarray:
+    """6D local rotations of every joint [F, J*6] float32 at the BVH's frame rate."""
     rotations = bvh.rotations()  # [F, J, 3, 3]
     return matrix_to_sixd(rotations).reshape(len(rotations), -1).astype(np.float32)
 
@@ -160,12 +162,12 @@ def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturize
     skeleton = None
     for recording in tqdm(recordings, desc=f"windows {split}", unit="rec", disable=not progress):
         features, modes, times = recording_features(recording, featurizer, key)
-        bvh = recording.read_motion()
+        bvh = recording.read_motion(featurizer.fps)
         if skeleton is None:
             skeleton = bvh.skeleton
         elif bvh.skeleton.names != skeleton.names:
             raise ValueError(f"{recording.motion_path}: its skeleton differs from the first recording's")
-        sixd = motion_sixd(bvh, featurizer.fps)
+        sixd = motion_sixd(bvh)
         frames = min(len(features), len(sixd))  # a GENEA BVH may end a frame before its audio
         for start in window_starts(frames, length, hop):
             stop = start + length

@@ -6,10 +6,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from bodyformer.constants import FPS
-from bodyformer.evaluate.corpus import Recording
+from bodyformer.data.genea_reader import GestureFrames
 from bodyformer.evaluate.diversity import diversity
 from bodyformer.evaluate.fgd import FGD
 from bodyformer.evaluate.generators import MotionGenerator
+from bodyformer.evaluate.ground_truth import EvaluationRecording
 from bodyformer.evaluate.maje import maje
 from bodyformer.evaluate.semantic import NONE, GestureClassifier, Segment
 from bodyformer.evaluate.velocity import ModeVelocity, summed_velocity_norm, velocity_per_mode
@@ -40,25 +41,26 @@ class SystemResult:
     fgd: float
     velocity: ModeVelocity
     diversity_mm: float  # nan for the ground truth (one sample)
-    semantic: SemanticScore
+    semantic: SemanticScore | None  # None: the corpus has no gesture labels
     samples: dict[str, np.ndarray] = field(repr=False, default_factory=dict)  # id -> [N, T, J, 3]
 
 
-def train_classifier(train: list[Recording], seed: int = 0) -> GestureClassifier:
+def train_classifier(train: list[EvaluationRecording], seed: int = 0) -> GestureClassifier:
     """Fit the gesture classifier on the train split's strokes and on rest segments between them."""
     rng = np.random.default_rng(seed)
     segments: list[Segment] = []
     for recording in train:
         positions = recording.ground_truth_positions
         busy = np.zeros(recording.num_frames, dtype=bool)
-        for label in recording.gestures:
-            start, end = _frames(label.stroke_span, recording.num_frames)
+        for label in recording.gesture_frames or ():
+            start, end = _stroke(label, recording.num_frames)
             segments.append(Segment(positions, start, end, label.gesture))
             gap = int(NEUTRAL_GAP_S * FPS)
             busy[max(start - gap, 0):end + gap] = True
         segments.extend(_rest_segments(positions, busy, rng))
     if not any(s.label != NONE for s in segments):
-        raise ValueError("the train split has no labelled gestures to learn from")
+        raise ValueError("the train split has no labelled gestures to learn from (labels.json names none "
+                         "of its recordings)")
     return GestureClassifier.fit(segments, seed=seed)
 
 
@@ -69,12 +71,13 @@ def _rest_segments(positions: np.ndarray, busy: np.ndarray, rng: np.random.Gener
     return [Segment(positions, int(s), int(s) + length, NONE) for s in chosen]
 
 
-def _frames(span: tuple[float, float], total: int) -> tuple[int, int]:
-    start = min(max(int(round(span[0] * FPS)), 0), total - 2)
-    return start, min(max(int(round(span[1] * FPS)), start + 2), total)
+def _stroke(label: GestureFrames, total: int) -> tuple[int, int]:
+    """The stroke's frames, at least two of them (segment_features needs two)."""
+    start = min(label.stroke[0], total - 2)
+    return start, max(label.stroke[1], start + 2)
 
 
-def semantic_score(classifier: GestureClassifier, test: list[Recording],
+def semantic_score(classifier: GestureClassifier, test: list[EvaluationRecording],
                    samples: dict[str, np.ndarray]) -> SemanticScore:
     """Label what each sample does around each trigger phrase of the test split."""
     hits: dict[bool, list[bool]] = {False: [], True: []}
@@ -96,13 +99,13 @@ def semantic_score(classifier: GestureClassifier, test: list[Recording],
         count_trained=len(hits[False]), count_held_out=len(hits[True]))
 
 
-def ground_truth_segment_accuracy(classifier: GestureClassifier, test: list[Recording]) -> float:
+def ground_truth_segment_accuracy(classifier: GestureClassifier, test: list[EvaluationRecording]) -> float:
     """The classifier's accuracy on the test split's true stroke spans (its own sanity figure)."""
     right = []
     for recording in test:
         positions = recording.ground_truth_positions
-        for label in recording.gestures:
-            start, end = _frames(label.stroke_span, recording.num_frames)
+        for label in recording.gesture_frames:
+            start, end = _stroke(label, recording.num_frames)
             right.append(classifier.classify(positions, start, end) == label.gesture)
     return _mean(right)
 
@@ -111,8 +114,8 @@ def _mean(values: list) -> float:
     return float(np.mean(values)) if len(values) else float("nan")
 
 
-def evaluate_system(name: str, generate: MotionGenerator, test: list[Recording], fgd: FGD,
-                    classifier: GestureClassifier, num_samples: int, seed: int) -> SystemResult:
+def evaluate_system(name: str, generate: MotionGenerator, test: list[EvaluationRecording], fgd: FGD,
+                    classifier: GestureClassifier | None, num_samples: int, seed: int) -> SystemResult:
     """Sample `num_samples` motions per test recording and score them against the ground truth."""
     samples = {}
     for recording in test:
@@ -124,9 +127,10 @@ def evaluate_system(name: str, generate: MotionGenerator, test: list[Recording],
     return score(name, samples, test, fgd, classifier)
 
 
-def score(name: str, samples: dict[str, np.ndarray], test: list[Recording], fgd: FGD,
-          classifier: GestureClassifier) -> SystemResult:
-    """All figures of one system from its positions [N, T, J, 3] per test recording."""
+def score(name: str, samples: dict[str, np.ndarray], test: list[EvaluationRecording], fgd: FGD,
+          classifier: GestureClassifier | None) -> SystemResult:
+    """All figures of one system from its positions [N, T, J, 3] per test recording; no semantic
+    score without a classifier (a corpus without gesture labels)."""
     truth = {r.id: r.ground_truth_positions for r in test}
     many = next(iter(samples.values())).shape[0] > 1
     return SystemResult(
@@ -135,11 +139,12 @@ def score(name: str, samples: dict[str, np.ndarray], test: list[Recording], fgd:
         fgd=fgd.distance(list(truth.values()), [s for r in test for s in samples[r.id]]),
         velocity=velocity_per_mode([summed_velocity_norm(samples[r.id]) for r in test], [r.mode for r in test]),
         diversity_mm=float(np.mean([diversity(samples[r.id]) for r in test])) if many else float("nan"),
-        semantic=semantic_score(classifier, test, samples),
+        semantic=None if classifier is None else semantic_score(classifier, test, samples),
         samples=samples)
 
 
-def ground_truth_result(test: list[Recording], fgd: FGD, classifier: GestureClassifier) -> SystemResult:
+def ground_truth_result(test: list[EvaluationRecording], fgd: FGD,
+                        classifier: GestureClassifier | None) -> SystemResult:
     """The ground truth scored like a system: MAJE 0 and FGD 0 by construction; its velocity,
     semantic detection and onset error are the references for the others."""
     return score(GROUND_TRUTH, {r.id: r.ground_truth_positions[None] for r in test}, test, fgd, classifier)

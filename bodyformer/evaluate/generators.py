@@ -1,8 +1,9 @@
 """What the evaluator evaluates: anything that turns a recording's speech into rotations.
 
-A `MotionGenerator` is called as `generate(recording, num_samples, seed)` and returns local
-rotations [N, T, J, 3, 3] with T = recording.num_frames. The model (an exported version
-directory, sampled by the runtime as the service does) and the baselines all go through this one interface.
+A `MotionGenerator` is called as `generate(recording, num_samples, seed)` with an
+`EvaluationRecording` and returns local rotations [N, T, J, 3, 3] with T = recording.num_frames.
+The model (an exported version directory, sampled by the runtime as the service does) and the
+baselines all go through this one interface.
 """
 from __future__ import annotations
 
@@ -11,9 +12,9 @@ from typing import Callable
 
 import numpy as np
 
-from bodyformer.evaluate.corpus import Recording
+from bodyformer.evaluate.ground_truth import EvaluationRecording
 
-MotionGenerator = Callable[[Recording, int, int], np.ndarray]
+MotionGenerator = Callable[[EvaluationRecording, int, int], np.ndarray]
 
 
 def fit_length(rotations: np.ndarray, frames: int) -> np.ndarray:
@@ -28,21 +29,23 @@ def fit_length(rotations: np.ndarray, frames: int) -> np.ndarray:
 
 
 def runtime_generator(model_dir: Path, temperature: float = 1.0) -> MotionGenerator:
-    """An exported model version directory, run by the onnxruntime GestureModel."""
+    """An exported model version directory, run by the onnxruntime GestureModel on each recording's
+    audio at the model's rate."""
     from bodyformer.runtime.model import GestureModel
 
     model = GestureModel(Path(model_dir))
     model.load()
 
-    def generate(recording: Recording, num_samples: int, seed: int) -> np.ndarray:
-        features = model.features(recording.audio, recording.words)
+    def generate(recording: EvaluationRecording, num_samples: int, seed: int) -> np.ndarray:
+        features = model.features(recording.read_audio(model.manifest.audio_rate), recording.words)
         generation = model.generate(features, num_samples, seed, temperature)
         return fit_length(np.asarray(generation.rotations), recording.num_frames)
 
     return generate
 
 
-def unmatched_generator(recordings: list[Recording], pool: list[Recording] | None = None) -> MotionGenerator:
+def unmatched_generator(recordings: list[EvaluationRecording],
+                        pool: list[EvaluationRecording] | None = None) -> MotionGenerator:
     """The paper's Unmatch baseline: real motion of other recordings, paired with this speech.
 
     Without `pool`, sample k of recording i is the ground truth of recording i + 1 + k (cyclically),
@@ -54,7 +57,7 @@ def unmatched_generator(recordings: list[Recording], pool: list[Recording] | Non
         raise ValueError("the unmatched baseline needs at least two recordings")
     order = {r.id: i for i, r in enumerate(recordings)}
 
-    def generate(recording: Recording, num_samples: int, seed: int) -> np.ndarray:
+    def generate(recording: EvaluationRecording, num_samples: int, seed: int) -> np.ndarray:
         i = order[recording.id]
         if pool is None:
             others = [recordings[(i + 1 + k) % len(recordings)] for k in range(num_samples)]
@@ -65,7 +68,7 @@ def unmatched_generator(recordings: list[Recording], pool: list[Recording] | Non
     return generate
 
 
-def mean_rotations(recordings: list[Recording]) -> np.ndarray:
+def mean_rotations(recordings: list[EvaluationRecording]) -> np.ndarray:
     """The mean pose [J, 3, 3]: per-joint mean matrix projected back onto the rotations (SVD)."""
     total = sum(r.rotations.sum(axis=0) for r in recordings)  # [J, 3, 3]
     u, _, vt = np.linalg.svd(total)
@@ -74,11 +77,11 @@ def mean_rotations(recordings: list[Recording]) -> np.ndarray:
     return (u * fix[:, None, :]) @ vt
 
 
-def mean_pose_generator(train: list[Recording]) -> MotionGenerator:
+def mean_pose_generator(train: list[EvaluationRecording]) -> MotionGenerator:
     """A still body in the train split's mean pose, for every frame and every sample."""
     pose = mean_rotations(train)
 
-    def generate(recording: Recording, num_samples: int, seed: int) -> np.ndarray:
+    def generate(recording: EvaluationRecording, num_samples: int, seed: int) -> np.ndarray:
         return np.broadcast_to(pose, (num_samples, recording.num_frames, *pose.shape)).copy()
 
     return generate

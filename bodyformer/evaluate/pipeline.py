@@ -8,7 +8,6 @@ from pathlib import Path
 import numpy as np
 
 from bodyformer.constants import FPS
-from bodyformer.evaluate.corpus import Recording, load_split
 from bodyformer.evaluate.evaluation import (
     evaluate_system,
     ground_truth_result,
@@ -17,7 +16,9 @@ from bodyformer.evaluate.evaluation import (
 )
 from bodyformer.evaluate.fgd import DEFAULT_STEM, FGD, FGDConfig
 from bodyformer.evaluate.generators import MotionGenerator, mean_pose_generator, unmatched_generator
+from bodyformer.evaluate.ground_truth import EvaluationRecording, load_split
 from bodyformer.evaluate.report import write_report
+from bodyformer.evaluate.semantic import GestureClassifier
 
 NOISE_CM = 5.0  # the "real versus noise" sanity check adds this much white noise to real motion
 
@@ -34,7 +35,7 @@ class EvaluationConfig:
     fgd_epochs: int = 15
 
 
-def load_or_train_fgd(stem: Path, train: list[Recording], epochs: int, log=print) -> FGD:
+def load_or_train_fgd(stem: Path, train: list[EvaluationRecording], epochs: int, log=print) -> FGD:
     """The cached FGD autoencoder if it was trained on this skeleton, else a new one, saved."""
     names = list(train[0].skeleton.names)
     meta = Path(stem).with_suffix(".json")
@@ -46,8 +47,8 @@ def load_or_train_fgd(stem: Path, train: list[Recording], epochs: int, log=print
     return fgd
 
 
-def sanity_figures(fgd: FGD, classifier, train: list[Recording], test: list[Recording],
-                   seed: int) -> dict[str, float]:
+def sanity_figures(fgd: FGD, classifier: GestureClassifier | None, train: list[EvaluationRecording],
+                   test: list[EvaluationRecording], seed: int) -> dict[str, float]:
     """Figures that show the measures themselves work on this corpus."""
     rng = np.random.default_rng(seed)
     real_test = [r.ground_truth_positions for r in test]
@@ -55,8 +56,10 @@ def sanity_figures(fgd: FGD, classifier, train: list[Recording], test: list[Reco
     figures = {
         "FGD, real train vs real test motion": fgd.distance([r.ground_truth_positions for r in train], real_test),
         f"FGD, real test motion vs the same + {NOISE_CM:g} cm white noise": fgd.distance(real_test, noisy),
-        "classifier accuracy on the test split's true stroke spans": ground_truth_segment_accuracy(classifier, test),
     }
+    if classifier is not None:
+        figures["classifier accuracy on the test split's true stroke spans"] = ground_truth_segment_accuracy(
+            classifier, test)
     if len(real_test) >= 2:
         # real motion against the real motion of other recordings: about the floor a generator can
         # reach at this test size (Unmatch sits below it only because it reuses the test motion)
@@ -68,12 +71,15 @@ def sanity_figures(fgd: FGD, classifier, train: list[Recording], test: list[Reco
 
 def run_evaluation(config: EvaluationConfig, model: tuple[str, MotionGenerator],
                    ablations: dict[str, MotionGenerator] | None = None, log=print) -> Path:
-    """Evaluate the model, its ablations and the baselines; returns the report's path."""
+    """Evaluate the model, its ablations and the baselines; returns the report's path. Semantic
+    accuracy is measured only on a corpus with gesture labels."""
     test = load_split(config.corpus, config.split, config.limit)
     train = load_split(config.corpus, "train")
-    log(f"{len(test)} {config.split} and {len(train)} train recordings")
+    labelled = all(r.gestures is not None for r in train + test)
+    log(f"{len(test)} {config.split} and {len(train)} train recordings"
+        + ("" if labelled else "; no gesture labels, so no semantic accuracy"))
     fgd = load_or_train_fgd(config.fgd_stem, train, config.fgd_epochs, log)
-    classifier = train_classifier(train, config.seed)
+    classifier = train_classifier(train, config.seed) if labelled else None
     truth = ground_truth_result(test, fgd, classifier)
     generators = {model[0]: model[1], **(ablations or {}),
                   "Unmatch": unmatched_generator(test), "Unmatch, train motion": unmatched_generator(test, train),

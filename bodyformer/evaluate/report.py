@@ -1,7 +1,10 @@
-"""The evaluation report: markdown tables in the paper's formats and PNG plots."""
+"""The evaluation report: markdown tables in the paper's formats, PNG plots, and the same figures
+as JSON for scripts."""
 from __future__ import annotations
 
+import json
 import math
+from dataclasses import asdict
 from pathlib import Path
 
 import matplotlib
@@ -11,10 +14,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from bodyformer.constants import FPS, MODE_NAMES  # noqa: E402
-from bodyformer.evaluate.corpus import Recording  # noqa: E402
 from bodyformer.evaluate.evaluation import SystemResult  # noqa: E402
+from bodyformer.evaluate.ground_truth import EvaluationRecording  # noqa: E402
 
 REPORT_FILE = "REPORT.md"
+RESULTS_FILE = "results.json"
+SEMANTIC_NOT_MEASURED = "not measured: the corpus has no gesture labels"
 VELOCITY_PLOT = "velocity_per_mode.png"
 TRAJECTORY_PLOT = "trajectories.png"
 TRAJECTORY_JOINTS = ("Hand_R", "Hand_L")  # the demo corpus's gestures are made with the hands
@@ -30,8 +35,9 @@ def _percent(value: float) -> str:
 
 
 def write_report(out_dir: Path, systems: list[SystemResult], truth: SystemResult,
-                 test: list[Recording], sanity: dict[str, float], notes: list[str]) -> Path:
-    """Write REPORT.md and its plots into out_dir; `systems` come first as the model then others."""
+                 test: list[EvaluationRecording], sanity: dict[str, float], notes: list[str]) -> Path:
+    """Write REPORT.md, its plots and results.json into out_dir; `systems` come first as the model
+    then others."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     plot_velocity(truth, systems, out_dir / VELOCITY_PLOT)
@@ -49,25 +55,50 @@ def write_report(out_dir: Path, systems: list[SystemResult], truth: SystemResult
         cells = [f"{_number(m)} ± {_number(d)}" for m, d in zip(s.velocity.mean, s.velocity.std)]
         lines.append(f"| {s.name} | " + " | ".join(cells) + " |")
     lines += ["", f"![velocity per mode]({VELOCITY_PLOT})", "",
-              "## Semantic gesture accuracy (not measured in the paper)", "",
-              "A classifier trained on the train split's true strokes (and rest segments) slides "
-              "over each sample from 0.5 s before to 1.0 s after each trigger phrase starts, trying "
-              "every gesture at its median length; the most confident gesture (probability 0.5 or "
-              "more) is the detection. Accuracy counts (gesture, sample) pairs whose detection is the "
-              "placed gesture; onset error is |stroke onset - phrase start|.", "",
-              "| system | accuracy, trained phrasings | accuracy, held-out phrasings | stroke found | "
-              "onset error (ms) |", "| --- | --- | --- | --- | --- |"]
-    for s in [truth, *systems]:
-        m = s.semantic
-        lines.append(f"| {s.name} | {_percent(m.accuracy_trained)} (n={m.count_trained}) | "
-                     f"{_percent(m.accuracy_held_out)} (n={m.count_held_out}) | {_percent(m.detected)} | "
-                     f"{_number(m.onset_error_ms, 0)} |")
+              "## Semantic gesture accuracy (not measured in the paper)", ""]
+    lines += _semantic_section([truth, *systems])
     lines += ["", "## Sanity checks of the measures", "", "| check | value |", "| --- | --- |"]
     lines += [f"| {key} | {_number(value, 3)} |" for key, value in sanity.items()]
     lines += ["", f"![joint trajectories]({TRAJECTORY_PLOT})", ""]
     path = out_dir / REPORT_FILE
     path.write_text("\n".join(lines))
+    results = {"systems": [_system_figures(s) for s in [truth, *systems]],
+               "sanity": {key: _finite(value) for key, value in sanity.items()}, "notes": notes}
+    (out_dir / RESULTS_FILE).write_text(json.dumps(results, indent=1) + "\n")
     return path
+
+
+def _semantic_section(everyone: list[SystemResult]) -> list[str]:
+    if everyone[0].semantic is None:
+        return [f"{SEMANTIC_NOT_MEASURED.capitalize()} (no `labels.json`, which the demo corpus builder "
+                "writes), so no gesture is known to be called for by the speech."]
+    lines = ["A classifier trained on the train split's true strokes (and rest segments) slides "
+             "over each sample from 0.5 s before to 1.0 s after each trigger phrase starts, trying "
+             "every gesture at its median length; the most confident gesture (probability 0.5 or "
+             "more) is the detection. Accuracy counts (gesture, sample) pairs whose detection is the "
+             "placed gesture; onset error is |stroke onset - phrase start|.", "",
+             "| system | accuracy, trained phrasings | accuracy, held-out phrasings | stroke found | "
+             "onset error (ms) |", "| --- | --- | --- | --- | --- |"]
+    for s in everyone:
+        m = s.semantic
+        lines.append(f"| {s.name} | {_percent(m.accuracy_trained)} (n={m.count_trained}) | "
+                     f"{_percent(m.accuracy_held_out)} (n={m.count_held_out}) | {_percent(m.detected)} | "
+                     f"{_number(m.onset_error_ms, 0)} |")
+    return lines
+
+
+def _finite(value: float) -> float | None:
+    """JSON has no NaN: a figure that could not be computed is null."""
+    return None if isinstance(value, float) and math.isnan(value) else value
+
+
+def _system_figures(s: SystemResult) -> dict:
+    velocity = {mode: {"mean": _finite(mean), "std": _finite(std), "frames": frames}
+                for mode, mean, std, frames in zip(MODE_NAMES, s.velocity.mean, s.velocity.std, s.velocity.frames)}
+    semantic = (SEMANTIC_NOT_MEASURED if s.semantic is None
+                else {key: _finite(value) for key, value in asdict(s.semantic).items()})
+    return {"name": s.name, "maje_mm": _finite(s.maje_mm), "fgd": _finite(s.fgd),
+            "diversity_mm": _finite(s.diversity_mm), "velocity": velocity, "semantic": semantic}
 
 
 def plot_velocity(truth: SystemResult, systems: list[SystemResult], path: Path) -> None:
@@ -87,7 +118,8 @@ def plot_velocity(truth: SystemResult, systems: list[SystemResult], path: Path) 
     plt.close(fig)
 
 
-def plot_trajectories(truth: SystemResult, model: SystemResult, test: list[Recording], path: Path) -> None:
+def plot_trajectories(truth: SystemResult, model: SystemResult, test: list[EvaluationRecording],
+                      path: Path) -> None:
     """Hand heights of the model's N samples against the ground truth, trigger phrases shaded."""
     recording = next((r for r in test if r.gestures), test[0])
     joints = [recording.skeleton.names.index(n) for n in TRAJECTORY_JOINTS if n in recording.skeleton.names]
@@ -98,7 +130,7 @@ def plot_trajectories(truth: SystemResult, model: SystemResult, test: list[Recor
         for k, sample in enumerate(model.samples[recording.id]):
             ax.plot(seconds, sample[:, joint, _UP], lw=0.8, alpha=0.7, label=f"{model.name} {k}")
         ax.plot(seconds, truth.samples[recording.id][0, :, joint, _UP], "k", lw=1.6, label="ground truth")
-        for label in recording.gestures:
+        for label in recording.gestures or ():
             ax.axvspan(*label.phrase_span, color="orange", alpha=0.2)
             ax.text(label.phrase_span[0], ax.get_ylim()[1], label.gesture, fontsize=7, va="top")
         ax.set_ylabel(f"{recording.skeleton.names[joint]} height (cm)")

@@ -4,7 +4,10 @@ import shutil
 import numpy as np
 import pytest
 
-from bodyformer.data.genea_reader import find_recordings, read_corpus
+from bodyformer.constants import FPS
+from bodyformer.data.genea_reader import SPLITS, find_recordings, read_corpus
+from bodyformer.motion.bvh import write_bvh
+from bodyformer.motion.resample import resample_bvh
 
 
 def _same(a, b):
@@ -41,3 +44,42 @@ def test_trinity_layout_with_json_transcripts(corpus, tmp_path):
 def test_unknown_split_is_refused(corpus):
     with pytest.raises(ValueError, match="split"):
         read_corpus(corpus, "everything")
+
+
+def test_the_demo_corpus_has_gesture_labels_in_seconds_and_frames(corpus):
+    labels = json.loads((corpus / "labels.json").read_text())["gestures"]
+    recordings = [r for split in SPLITS for r in read_corpus(corpus, split)]
+    assert sum(len(r.gestures) for r in recordings) == len(labels)
+    recording = next(r for r in recordings if r.gestures)
+    label = recording.gestures[0]
+    entry = next(g for g in labels if g["recording"] == recording.id)
+    assert label.gesture == entry["class"] and label.stroke_span == (entry["stroke_start"], entry["stroke_end"])
+    frames = recording.read_motion().num_frames
+    (first, *_) = recording.gesture_frames(frames, FPS)
+    assert first.stroke == (round(entry["stroke_start"] * FPS), round(entry["stroke_end"] * FPS))
+    assert first.clip[0] <= first.stroke[0] < first.stroke[1] <= first.clip[1] <= frames
+
+
+def test_a_corpus_without_labels_has_no_gestures_rather_than_none_placed(corpus, tmp_path):
+    source = read_corpus(corpus, "test")[0]
+    for path in (source.audio_path, source.motion_path, source.words_path):
+        shutil.copy(path, tmp_path / path.name)
+    (found,) = find_recordings(tmp_path, default_split="test")
+    assert found.gestures is None and found.gesture_frames(100) is None
+
+
+def test_damaged_labels_say_how_to_fix_them(corpus, tmp_path):
+    shutil.copytree(corpus / "test", tmp_path / "test")
+    (tmp_path / "labels.json").write_text(json.dumps({"gestures": [{"recording": "x"}]}))
+    with pytest.raises(ValueError, match="remove the file"):
+        read_corpus(tmp_path, "test")
+
+
+def test_motion_is_read_at_the_rate_asked_for(corpus, tmp_path):
+    source = read_corpus(corpus, "test")[0]
+    at_corpus_rate = source.read_motion()
+    write_bvh(resample_bvh(at_corpus_rate, 60), tmp_path / "x.bvh")  # Trinity's rate
+    shutil.copy(source.audio_path, tmp_path / "x.wav")
+    (found,) = find_recordings(tmp_path)
+    back = found.read_motion(FPS)
+    assert back.fps == FPS and abs(back.num_frames - at_corpus_rate.num_frames) <= 1

@@ -102,3 +102,29 @@ def tiny_corpus(tmp_path_factory):
             labels += _write_recording(root / split, f"{split}_{i:03d}", rng, placements)
     (root / "labels.json").write_text(__import__("json").dumps({"gestures": labels}))
     return root
+
+
+@pytest.fixture(scope="session")
+def talking_with_hands_corpus(tiny_corpus, tmp_path_factory):
+    """tiny_corpus's train and test recordings in the GENEA 2022 Talking With Hands layout:
+    `trn/` and `tst/` with `main-agent/{wav,bvh,tsv}/`, audio at 44.1 kHz and motion at 30 fps as
+    that corpus has them, and no labels.json (a corpus without gesture labels)."""
+    import shutil
+
+    import soundfile
+
+    from bodyformer.motion.bvh import read_bvh, write_bvh
+    from bodyformer.motion.resample import resample_bvh
+    from bodyformer.speech.audio import resample
+
+    root = tmp_path_factory.mktemp("talking-with-hands")
+    for split, folder in (("train", "trn"), ("test", "tst")):
+        agent = root / folder / "main-agent"
+        for kind in ("wav", "bvh", "tsv"):
+            (agent / kind).mkdir(parents=True)
+        for bvh_path in sorted((tiny_corpus / split).glob("*.bvh")):
+            write_bvh(resample_bvh(read_bvh(bvh_path), 30), agent / "bvh" / bvh_path.name)
+            audio, rate = soundfile.read(bvh_path.with_suffix(".wav"), dtype="float32")
+            soundfile.write(agent / "wav" / f"{bvh_path.stem}.wav", resample(audio, rate, 44100), 44100)
+            shutil.copy(bvh_path.with_suffix(".tsv"), agent / "tsv" / f"{bvh_path.stem}.tsv")
+    return root

@@ -1,11 +1,15 @@
+import json
+
 import numpy as np
 import pytest
 
 from bodyformer.cli import main
-from bodyformer.evaluate.corpus import load_split
+from bodyformer.constants import MODE_NAMES
+from bodyformer.evaluate.ground_truth import load_split
 from bodyformer.evaluate.generators import unmatched_generator
 from bodyformer.evaluate.pipeline import EvaluationConfig, run_evaluation
-from bodyformer.evaluate.report import TRAJECTORY_PLOT, VELOCITY_PLOT
+from bodyformer.evaluate.report import (REPORT_FILE, RESULTS_FILE, SEMANTIC_NOT_MEASURED, TRAJECTORY_PLOT,
+                                        VELOCITY_PLOT)
 
 
 def noisy_truth(recording, num_samples, seed):
@@ -53,6 +57,11 @@ def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
     assert (tmp_path / "report" / VELOCITY_PLOT).stat().st_size > 0
     assert (tmp_path / "report" / TRAJECTORY_PLOT).stat().st_size > 0
     assert (tmp_path / "ae.pt").exists()  # trained on demand and cached
+    results = json.loads((tmp_path / "report" / RESULTS_FILE).read_text())
+    truth = results["systems"][0]
+    assert truth["name"] == "Ground truth" and truth["maje_mm"] == 0
+    assert truth["semantic"]["count_trained"] > 0 and truth["semantic"]["count_held_out"] > 0
+    assert "classifier accuracy on the test split's true stroke spans" in results["sanity"]
 
 
 def test_the_cli_writes_the_report_with_ablations(tiny_corpus, tmp_path, monkeypatch):
@@ -68,3 +77,26 @@ def test_the_cli_writes_the_report_with_ablations(tiny_corpus, tmp_path, monkeyp
 def test_a_malformed_ablation_is_a_usage_error(capsys):
     with pytest.raises(SystemExit):
         main(["evaluate", "--model", "m", "--corpus", "c", "--out", "o", "--ablation", "nopath"])
+
+
+def test_the_cli_evaluates_a_talking_with_hands_corpus_without_gesture_labels(talking_with_hands_corpus, tmp_path,
+                                                                               monkeypatch):
+    import bodyformer.cli.evaluate_command as command
+
+    monkeypatch.setattr(command, "model_generator", lambda path, args: noisy_truth)
+    out = tmp_path / "twh"
+    assert main(["evaluate", "--model", "m", "--corpus", str(talking_with_hands_corpus), "--out", str(out),
+                 "--num-samples", "2", "--fgd", str(tmp_path / "ae")]) == 0
+    text = (out / REPORT_FILE).read_text()
+    assert "Not measured: the corpus has no gesture labels" in text
+    assert "classifier accuracy" not in text  # its sanity figure needs labels too
+    results = json.loads((out / RESULTS_FILE).read_text())
+    systems = {s["name"]: s for s in results["systems"]}
+    assert set(systems) >= {"Ground truth", "BodyFormer", "Unmatch", "Mean pose"}
+    for system in systems.values():
+        assert system["semantic"] == SEMANTIC_NOT_MEASURED
+        assert set(system["velocity"]) == set(MODE_NAMES)
+    model = systems["BodyFormer"]
+    assert model["maje_mm"] > 0 and model["fgd"] > 0
+    assert any(v["mean"] > 0 for v in model["velocity"].values())
+
