@@ -21,16 +21,16 @@ import soundfile as sf
 from tqdm import tqdm
 
 from bodyformer.constants import AUDIO_RATE, FPS
-from bodyformer.data import lexicon
+from bodyformer.data import beats, lexicon
 from bodyformer.data.blend import crossfade
 from bodyformer.data.espeak import Espeak, Utterance, Voice
+from bodyformer.data.genea_reader import SPLITS
 from bodyformer.data.gesture_clips import LICENCE, ClipLibrary, GestureClip, Motion, load_clips
 from bodyformer.data.idle import idle_motion
 from bodyformer.motion.bvh import BVH, write_bvh
 from bodyformer.motion.skeleton import Skeleton, sub_skeleton
 from bodyformer.speech.words import Word, write_words_tsv
 
-SPLITS = ("train", "val", "test")
 # Each block of ten recordings: eight for training, one each for validation and test.
 _SPLIT_PATTERN = ("train", "val", "test", "train", "train", "train", "train", "train", "train", "train")
 # Voice names as libespeak-ng's espeak_SetVoiceByName takes them ("en" is British English).
@@ -58,6 +58,7 @@ class CorpusConfig:
     long_gap_seconds: tuple[float, float] = (2.0, 5.0)
     long_gap_probability: float = 0.25
     rate_wpm: tuple[int, int] = (140, 210)
+    beats: bool = True  # beat gestures on stressed syllables (demo corpus v2; v1 had none)
     pitch: tuple[int, int] = (30, 70)
     workers: int = 1
 
@@ -141,6 +142,11 @@ class RecordingBuilder:
         self.idle_clips = [clip for clip in library.clips if clip.hands_down]
         if not self.idle_clips:
             raise ValueError("no clip has a calm, arms-down rest pose to make the idle base from")
+        names = list(library.skeleton.names)
+        self.beat_axes = {joint: beats.flexion_axes([c.motion.rotations[:, names.index(joint)] for c in library.clips],
+                                                    [c.motion.rotations[c.rest_frame, names.index(joint)]
+                                                     for c in library.clips])
+                          for pair in beats.BEAT_JOINTS for joint in pair if joint in names}
 
     def build(self, plan: RecordingPlan) -> dict:
         """Write <out>/<split>/<id>.wav, .bvh, .tsv; return its labels (recording and gestures)."""
@@ -168,7 +174,7 @@ class RecordingBuilder:
                 placed = self._choose_gesture(rng, sentences[gesture_at], utterance, phrase_chars, style, training)
                 t = max(t, free - placed["clip_offset"])
                 free = t + placed["clip_offset"] + placed["clip"].seconds + config.fade_seconds
-            pieces.append((t, utterance))
+            pieces.append((t, utterance, beats.draw_beat_style(rng) if config.beats else None))
             words += [Word(w.word, t + w.start, t + w.end) for w in utterance.words]
             if placed is not None:
                 gestures.append(_gesture_label(plan, placed, t))
@@ -177,10 +183,10 @@ class RecordingBuilder:
         hop = AUDIO_RATE // FPS
         num_frames = int(np.ceil(max(t, free) * FPS))
         audio = np.zeros(num_frames * hop, dtype=np.float32)
-        for start, utterance in pieces:
+        for start, utterance, _ in pieces:
             first = int(round(start * AUDIO_RATE))
             audio[first:first + len(utterance.audio)] = utterance.audio
-        motion, idle_clip = self._motion(rng, style, num_frames, words, gestures)
+        motion, idle_clip = self._motion(rng, style, num_frames, words, gestures, pieces)
 
         folder = self.config.out / plan.split
         sf.write(folder / f"{plan.id}.wav", audio, AUDIO_RATE, subtype="PCM_16")
@@ -190,7 +196,7 @@ class RecordingBuilder:
                                      motion.translations), folder / f"{plan.id}.bvh")
         return {
             "id": plan.id, "split": plan.split, "seconds": num_frames / FPS, "frames": num_frames,
-            "speaking_seconds": round(sum(u.seconds for _, u in pieces), 3),
+            "speaking_seconds": round(sum(u.seconds for _, u, _ in pieces), 3),
             "voice": voice.name, "rate_wpm": voice.rate, "pitch": voice.pitch, "held_out_voice": held_voice,
             "style": style, "held_out_style": held_style, "idle_clip": idle_clip, "words": len(words),
             "gestures": gestures,
@@ -230,14 +236,23 @@ class RecordingBuilder:
                 "clip_offset": phrase_start + lag - clip.stroke[0] / FPS}
 
     def _motion(self, rng: np.random.Generator, style: str, num_frames: int, words: list[Word],
-                gestures: list[dict]) -> tuple[Motion, str]:
-        """The idle base of the recording's style, with each gesture crossfaded in."""
+                gestures: list[dict], pieces: list[tuple[float, Utterance, beats.BeatStyle | None]]
+                ) -> tuple[Motion, str]:
+        """The idle base of the recording's style, beats on each utterance's stressed syllables, and
+        each gesture crossfaded in over them."""
         in_style = [c for c in self.idle_clips if c.style == style]
         idle_clip: GestureClip = _pick(rng, in_style or self.idle_clips)
         rest = idle_clip.motion.slice(idle_clip.rest_frame, idle_clip.rest_frame + 1)
         speaking = _speaking_envelope(words, num_frames)
         rotations, offset = idle_motion(rest.rotations[0], list(self.library.skeleton.names), num_frames, FPS,
                                         rng, speaking)
+        names = list(self.library.skeleton.names)
+        for start, utterance, beat_style in pieces:
+            if beat_style is None:
+                continue
+            times = start + beats.stress_times(utterance.audio, AUDIO_RATE, utterance.words)
+            pulse = beats.beat_angles(times, num_frames, FPS, rng)
+            rotations = beats.add_beats(rotations, names, self.beat_axes, pulse, beat_style)
         translations = np.repeat(rest.translations, num_frames, axis=0)
         translations[:, 0] += offset
         motion = Motion(rotations, translations)

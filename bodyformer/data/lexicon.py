@@ -11,16 +11,32 @@ from dataclasses import dataclass
 
 import numpy as np
 
-# The class names, and the phrasings that call for each; the last phrasing is held out.
+# The class names, and the phrasings that call for each: thirteen trained, in varied words, and the
+# last one held out, whose words are mostly never heard in training (demo corpus v2; v1 had four).
 PHRASES: dict[str, tuple[str, ...]] = {
-    "bow": ("thank you", "nice to meet you", "thank you very much", "my apologies", "I am very grateful"),
-    "bye": ("see you later", "bye for now", "take care", "see you soon", "catch you later"),
-    "byebye": ("goodbye", "bye bye", "goodbye everyone", "farewell", "so long everybody"),
-    "guide": ("this way", "over there", "follow me", "down the hall", "just around the corner"),
-    "call": ("come here", "come closer", "come over here", "join us", "come on over"),
-    "wave": ("hello everyone", "hi there", "hello", "good morning everyone", "greetings friends"),
-    "raise-up": ("I have a question", "excuse me", "may I ask something", "pick me", "can I say something"),
-    "respond": ("yes, I see", "I agree", "exactly", "of course", "yes, absolutely"),
+    "bow": ("thank you", "nice to meet you", "thank you very much", "my apologies", "thanks a lot",
+            "I am so sorry", "much appreciated", "pleased to meet you", "many thanks", "forgive me",
+            "it is an honour", "I owe you one", "sorry about that", "I am very grateful"),
+    "bye": ("see you later", "bye for now", "take care", "see you soon", "see you tomorrow",
+            "have a good night", "until next time", "talk to you later", "I am off", "gotta go",
+            "see you around", "have a nice day", "cheerio", "catch you later"),
+    "byebye": ("goodbye", "bye bye", "goodbye everyone", "farewell", "goodbye all", "farewell my friends",
+               "bye bye now", "goodnight everyone", "time to say goodbye", "adieu", "bon voyage",
+               "safe travels", "goodbye and good luck", "so long everybody"),
+    "guide": ("this way", "over there", "follow me", "down the hall", "right this way", "after you",
+              "step inside", "the exit is there", "go straight ahead", "take the stairs",
+              "the door on the left", "let me show you", "through here", "just around the corner"),
+    "call": ("come here", "come closer", "come over here", "join us", "get over here", "come with me",
+             "come and see", "hurry up", "quick, over here", "come along", "gather round",
+             "everyone, come in", "step closer", "come on over"),
+    "wave": ("hello everyone", "hi there", "hello", "good morning everyone", "hey", "hi", "good afternoon",
+             "welcome", "hey there", "good evening everyone", "howdy", "hiya", "hello again",
+             "greetings friends"),
+    "raise-up": ("I have a question", "excuse me", "may I ask something", "pick me", "one question",
+                 "wait a second", "hold on", "sorry to interrupt", "if I may", "quick question",
+                 "me, me", "I know the answer", "let me add something", "can I say something"),
+    "respond": ("yes, I see", "I agree", "exactly", "of course", "that's right", "sure", "indeed",
+                "you bet", "true", "definitely", "makes sense", "got it", "uh huh", "yes, absolutely"),
 }
 GESTURE_CLASSES: tuple[str, ...] = tuple(PHRASES)
 

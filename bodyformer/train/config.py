@@ -28,6 +28,30 @@ class TrainConfig(DictConfig):
     kl_min: float = 0.2
     kl_max: float = 3.0
     kl_cycle_epochs: int = 10
+    # what the KL is divided by before lambda3 weighs it: "latent" (its size: demo v3 and earlier,
+    # an effective beta of ~30 to 440 that collapsed the posterior) or "elements" (the window's
+    # T x 6J target numbers, which puts it in ELBO units beside the per-element MSE)
+    kl_units: str = "latent"
+    free_bits: float = 0.0  # nats per window below which the batch-mean KL is not pushed down
+    # where served samples draw eta from: "learned" (the prior's own parameters) or "aggregate" (a
+    # diagonal Gaussian moment-matched to the posteriors of the training windows, written into the
+    # checkpoint's prior), so that sampling covers what the posterior learned to encode
+    prior_fit: str = "learned"
+    # scheduled sampling (Mihaylova and Martins 2019): this share of the decoder's pose inputs, ramped
+    # up with the dropout annealing, comes from the model's own output of an earlier no-grad pass;
+    # each further pass feeds the previous pass's output (a deeper rollout)
+    scheduled_sampling: float = 0.0
+    scheduled_sampling_passes: int = 1
+    # weigh each joint's loss terms by its share of the motion's variance ("variance"), rather than
+    # every z-scored channel alike ("channel"), so the arms outweigh the nearly still legs
+    joint_weighting: str = "channel"
+    # the word PCA is fitted on every word token ("tokens", the paper) or on the mean vector of each
+    # word type ("types"), so that frequent neutral words do not take the leading components
+    word_pca_fit: str = "tokens"
+    # free-running validation: every this many phase-2 epochs, the first free_run_windows
+    # validation windows are generated on the model's own outputs (0: never)
+    free_run_every: int = 0
+    free_run_windows: int = 32
     spec_augment_max: float = 0.2  # zero up to this fraction of consecutive frames, audio and words apart
     # frame-level dropout of the decoder's pose inputs, annealed over this fraction of phase 2's steps
     # (the paper: over its warmup)
@@ -51,6 +75,13 @@ TRAIN_CONFIGS = {
     # it. The magnitude loss weighs 1.0, not the paper's 0.3: with the same seed that lowered the
     # validation FGD from 116 to 105 (demo v3's card)
     "small": TrainConfig(batch_size=8, lr=1e-3, magnitude_weight=1.0, motion_dropout_fraction=0.6),
+    # demo v4: v3's schedule with the latent weighed in ELBO units and sampled where the posterior
+    # lives, trained partly on its own outputs, the arms' loss weighed by their motion, word vectors
+    # whose PCA is fitted on word types, and checkpoints chosen on free-running validation
+    "small-v4": TrainConfig(batch_size=8, lr=1e-3, magnitude_weight=1.0, motion_dropout_fraction=0.6,
+                            kl_units="elements", free_bits=8.0, prior_fit="aggregate", scheduled_sampling=0.5,
+                            scheduled_sampling_passes=1, joint_weighting="variance", word_pca_fit="types",
+                            free_run_every=3),
     "medium": TrainConfig(),
     "tiny": TrainConfig(batch_size=4, epochs_pretrain=1, epochs=2, lr_pretrain=1e-3, lr=1e-3, log_every=1),
 }

@@ -17,18 +17,55 @@ def masked_mse(pred: torch.Tensor, target: torch.Tensor, frames: torch.Tensor,
     return (err.sum(-1) * frames).sum() / (frames.sum() * width).clamp(min=1.0)
 
 
-def magnitude_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+def weighted_mse(pred: torch.Tensor, target: torch.Tensor, joint_weights: torch.Tensor | None = None) -> torch.Tensor:
+    """Mean squared error over [B,T,6J]; with joint_weights [J] (mean 1) each joint's 6 channels
+    count by its weight."""
+    err = (pred - target) ** 2
+    if joint_weights is not None:
+        err = err * joint_weights.repeat_interleave(6)
+    return err.mean()
+
+
+def magnitude_loss(pred: torch.Tensor, target: torch.Tensor, joint_weights: torch.Tensor | None = None) -> torch.Tensor:
     """L_m: squared difference of each joint's velocity norm ||z_t - z_{t-1}|| (6D per joint),
-    predicted against ground truth, averaged over frames and joints. pred/target [B,T,6J]."""
+    predicted against ground truth, averaged over frames and joints (weighted by joint_weights [J],
+    mean 1, when given). pred/target [B,T,6J]."""
     B, T, P = pred.shape
     vel_pred = (pred[:, 1:] - pred[:, :-1]).view(B, T - 1, P // 6, 6).norm(dim=-1)  # [B,T-1,J]
     vel_true = (target[:, 1:] - target[:, :-1]).view(B, T - 1, P // 6, 6).norm(dim=-1)
-    return ((vel_pred - vel_true) ** 2).mean()
+    err = (vel_pred - vel_true) ** 2
+    if joint_weights is not None:
+        err = err * joint_weights
+    return err.mean()
+
+
+def joint_variance_weights(motion_std: torch.Tensor) -> torch.Tensor:
+    """[J] weights, mean 1, proportional to each joint's motion variance (its 6 channels' mean of
+    std^2 from the normalisation statistics [6J]): z-scored channels weigh alike, this restores
+    that the arms move and the legs barely do."""
+    variance = (motion_std.float() ** 2).view(-1, 6).mean(-1)
+    return variance / variance.mean()
+
+
+def kl_term(kl_per_window: torch.Tensor, units: str, latent_dim: int, elements: int, free_bits: float) -> torch.Tensor:
+    """The KL as the loss weighs it: the batch mean of KL(q || p) per window [B] (nats), held at
+    `free_bits` at least (no gradient below it), divided by the latent size or by the window's
+    number of target elements (ELBO units; TrainConfig.kl_units)."""
+    divisor = {"latent": latent_dim, "elements": elements}[units]
+    return torch.clamp(kl_per_window.mean(), min=free_bits) / divisor
 
 
 def gaussian_kl(mu_q: torch.Tensor, logvar_q: torch.Tensor, mu_p: torch.Tensor, logvar_p: torch.Tensor) -> torch.Tensor:
     """KL(q || p) between diagonal Gaussians, summed over the last dimension: [B,d] -> [B]."""
     return 0.5 * (logvar_p - logvar_q + (logvar_q.exp() + (mu_q - mu_p) ** 2) / logvar_p.exp() - 1.0).sum(-1)
+
+
+def scheduled_sampling_share(step: int, anneal_steps: int, share: float) -> float:
+    """Share of pose inputs taken from the model's own output: 0 rising linearly to `share` over
+    the dropout's annealing steps (while the dropout is near 1 there is little to replace)."""
+    if anneal_steps <= 0:
+        return share
+    return share * min(step / anneal_steps, 1.0)
 
 
 def kl_weight(epoch: float, low: float, high: float, cycle_epochs: int) -> float:

@@ -9,7 +9,7 @@ import torch.nn.functional as F
 from bodyformer.nn import BodyFormer
 from bodyformer.train.config import TrainConfig
 from bodyformer.train.data import corrupt_frames, frame_dropout, spec_augment
-from bodyformer.train.losses import gaussian_kl, magnitude_loss, masked_mse
+from bodyformer.train.losses import gaussian_kl, kl_term, magnitude_loss, masked_mse, weighted_mse
 
 Batch = dict[str, torch.Tensor]
 
@@ -49,43 +49,133 @@ class PretrainObjective(nn.Module):
 class CrossModalObjective(nn.Module):
     """Phase 2 (sec. 3.3-3.5): every parameter; MSE + magnitude_weight L_m (paper: 0.3)
     + lambda3 KL(q(eta|y) || p(eta)), with spec augmentation of the speech and frame dropout of the
-    decoder's pose inputs."""
+    decoder's pose inputs. With scheduled sampling, part of those inputs are the model's own
+    earlier output, and the magnitude loss sees what the model makes from them."""
 
-    def __init__(self, model: BodyFormer, config: TrainConfig):
+    def __init__(self, model: BodyFormer, config: TrainConfig, joint_weights: torch.Tensor | None = None):
         super().__init__()
         self.model = model
         self.config = config
+        self.register_buffer("joint_weights", joint_weights, persistent=False)
 
-    def forward(self, batch: Batch, kl_weight: float, motion_dropout: float) -> dict[str, torch.Tensor]:
+    def forward(self, batch: Batch, kl_weight: float, motion_dropout: float,
+                sampled_share: float = 0.0) -> dict[str, torch.Tensor]:
         c, m = self.config, self.model
         speech, mode, mode_time, motion = batch["speech"], batch["mode"], batch["mode_time"], batch["motion"]
         speech = spec_augment(speech, c.spec_augment_max)
         mu, logvar = m.posterior_params(motion, mode, mode_time)  # [B,d] each
         eta = mu + torch.exp(0.5 * logvar) * torch.randn_like(mu)  # reparameterised draw from q
-        prev = frame_dropout(m.shift(motion), motion_dropout)
-        pred = m(speech, mode, mode_time, prev, eta)  # [B,T,6J]
-        mse = F.mse_loss(pred, motion)
-        magnitude = magnitude_loss(pred, motion)
-        # per latent dimension, so that lambda3 in 0.2..3 weighs it like the per-element MSE
-        kl = gaussian_kl(mu, logvar, m.prior.mu, m.prior.logvar).mean() / mu.shape[-1]
+        prev = m.shift(motion)
+        if sampled_share > 0:
+            prev = self._own_inputs(speech, mode, mode_time, prev, eta.detach(), motion_dropout, sampled_share)
+        pred = m(speech, mode, mode_time, frame_dropout(prev, motion_dropout), eta)  # [B,T,6J]
+        mse = weighted_mse(pred, motion, self.joint_weights)
+        magnitude = magnitude_loss(pred, motion, self.joint_weights)
+        kl_window = gaussian_kl(mu, logvar, m.prior.mu, m.prior.logvar)  # [B] nats
+        kl = kl_term(kl_window, c.kl_units, mu.shape[-1], motion.shape[1] * motion.shape[2], c.free_bits)
         loss = mse + c.magnitude_weight * magnitude + kl_weight * kl
-        return {"loss": loss, "mse": mse, "magnitude": magnitude, "kl": kl}
+        return {"loss": loss, "mse": mse, "magnitude": magnitude, "kl": kl, "kl_window": kl_window.mean().detach()}
+
+    @torch.no_grad()
+    def _own_inputs(self, speech, mode, mode_time, shifted_truth, eta, motion_dropout, share):
+        """Shifted pose inputs [B,T,6J] with `share` of the frames replaced by the model's output
+        after `scheduled_sampling_passes` no-grad passes, each fed the previous pass's mix."""
+        m = self.model
+        use_own = torch.rand(shifted_truth.shape[:2] + (1,), device=shifted_truth.device) < share  # [B,T,1]
+        prev = shifted_truth
+        for _ in range(self.config.scheduled_sampling_passes):
+            own = m.shift(m(speech, mode, mode_time, frame_dropout(prev, motion_dropout), eta))
+            prev = torch.where(use_own, own, shifted_truth)
+        return prev
 
 
 @torch.no_grad()
-def validation_terms(model: BodyFormer, batch: Batch, config: TrainConfig) -> dict[str, torch.Tensor]:
+def aggregate_posterior(model: BodyFormer, batches: list[Batch]) -> tuple[torch.Tensor, torch.Tensor]:
+    """(mu, logvar) [d] of the diagonal Gaussian moment-matched to the mixture of the posteriors
+    q(eta | y) of the given windows: mean E[mu_q], variance E[sigma_q^2] + Var[mu_q]."""
+    mus, variances = [], []
+    for batch in batches:
+        mu, logvar = model.posterior_params(batch["motion"], batch["mode"], batch["mode_time"])
+        mus.append(mu)
+        variances.append(logvar.exp())
+    mu, variance = torch.cat(mus), torch.cat(variances)
+    total = variance.mean(0) + mu.var(0, unbiased=False)
+    return mu.mean(0), total.clamp(min=1e-8).log()
+
+
+@torch.no_grad()
+def free_running(model: BodyFormer, batch: Batch, eta: torch.Tensor) -> torch.Tensor:
+    """Poses [B,T,6J] generated on the model's own outputs, as served: the encoder once, then the
+    decoder one step at a time from the start pose with its key/value cache; eta [B,d]."""
+    speech, mode, mode_time = batch["speech"], batch["mode"], batch["mode_time"]
+    B, T = mode.shape
+    cross_kv = model.cross_kv(model.encode(speech, mode, mode_time))
+    self_kv = model.empty_self_kv(B)
+    prev = model.start_pose.expand(B, -1)
+    poses = []
+    for t in range(T):
+        position = torch.full((B,), float(t), device=speech.device)
+        prev, self_kv = model.decode_step(prev, position, mode[:, t], mode_time[:, t], eta, cross_kv, self_kv)
+        poses.append(prev)
+    return torch.stack(poses, dim=1)
+
+
+def arm_speed_by_mode(poses: torch.Tensor, mode: torch.Tensor, motion_std: torch.Tensor,
+                      arm_joints: list[int]) -> torch.Tensor:
+    """Mean 6D speed of the arm joints per speaking mode [3] (un-normalised units a frame);
+    poses [B,T,6J] normalised, mode [B,T]."""
+    B, T, P = poses.shape
+    raw = poses * motion_std
+    speed = (raw[:, 1:] - raw[:, :-1]).view(B, T - 1, P // 6, 6)[:, :, arm_joints].norm(dim=-1).mean(-1)  # [B,T-1]
+    frame_mode = mode[:, 1:]
+    return torch.stack([speed[frame_mode == k].mean() if (frame_mode == k).any() else speed.new_tensor(float("nan"))
+                        for k in range(3)])
+
+
+@torch.no_grad()
+def free_running_terms(model: BodyFormer, batch: Batch, prior: tuple[torch.Tensor, torch.Tensor],
+                       motion_std: torch.Tensor, arm_joints: list[int], seed: int) -> dict[str, float]:
+    """Free-running validation: two samples per window with eta drawn from `prior` (mu, logvar).
+    `free_speed_{NS,SS,LS}` is the arm joints' speed relative to the ground truth's in each mode;
+    `free_diversity` the mean 6D distance between the two samples of a window relative to the
+    ground truth's distance to its own mean pose; `free_speed_error` the mean |log speed ratio|
+    over the modes (0: moves as fast as the capture in every mode)."""
+    generator = torch.Generator(device=batch["speech"].device).manual_seed(seed)
+    B = batch["speech"].shape[0]
+    mu, logvar = prior
+    eps = torch.randn(2 * B, mu.shape[0], generator=generator, device=mu.device)
+    eta = mu + torch.exp(0.5 * logvar) * eps
+    doubled = {k: torch.cat([v, v]) for k, v in batch.items()}
+    poses = free_running(model, doubled, eta)  # [2B,T,6J]
+    truth = batch["motion"]
+    ratio = arm_speed_by_mode(poses, doubled["mode"], motion_std, arm_joints) / \
+        arm_speed_by_mode(truth, batch["mode"], motion_std, arm_joints)
+    mse = F.mse_loss(poses, doubled["motion"])
+    spread = (truth - truth.mean(1, keepdim=True)).norm(dim=-1).mean()
+    diversity = (poses[:B] - poses[B:]).norm(dim=-1).mean() / spread
+    logs = ratio.log().abs()
+    terms = {f"free_speed_{name}": float(r) for name, r in zip(("NS", "SS", "LS"), ratio)}
+    return terms | {"free_mse": float(mse), "free_diversity": float(diversity),
+                    "free_speed_error": float(logs[~logs.isnan()].mean())}
+
+
+@torch.no_grad()
+def validation_terms(model: BodyFormer, batch: Batch, config: TrainConfig,
+                     joint_weights: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
     """The inference path, teacher-forced: eta at the prior mean, no augmentation, no input dropout.
-    `metric` (MSE + magnitude_weight x L_m) picks the best checkpoint; `kl` is the posterior's, for the log.
+    `metric` (MSE + magnitude_weight x L_m) picks the best checkpoint unless free-running validation
+    runs; `kl` is the posterior's as the loss weighs it and `kl_window` in nats per window.
     `speech_only_mse` drops every pose input: near the variance (1) it says the decoder leans on
     its previous poses and will stand still when it runs on its own outputs."""
     speech, mode, mode_time, motion = batch["speech"], batch["mode"], batch["mode_time"], batch["motion"]
     B = speech.shape[0]
     eta = model.prior.mu.expand(B, -1)
     pred = model(speech, mode, mode_time, model.shift(motion), eta)
-    mse = F.mse_loss(pred, motion)
-    magnitude = magnitude_loss(pred, motion)
+    mse = weighted_mse(pred, motion, joint_weights)
+    magnitude = magnitude_loss(pred, motion, joint_weights)
     mu, logvar = model.posterior_params(motion, mode, mode_time)
-    kl = gaussian_kl(mu, logvar, model.prior.mu, model.prior.logvar).mean() / mu.shape[-1]
+    kl_window = gaussian_kl(mu, logvar, model.prior.mu, model.prior.logvar)
+    kl = kl_term(kl_window, config.kl_units, mu.shape[-1], motion.shape[1] * motion.shape[2], 0.0)
     speech_only = model(speech, mode, mode_time, torch.zeros_like(motion), eta)
     return {"metric": mse + config.magnitude_weight * magnitude, "mse": mse, "magnitude": magnitude, "kl": kl,
-            "speech_only_mse": F.mse_loss(speech_only, motion)}
+            "kl_window": kl_window.mean(), "speech_only_mse": F.mse_loss(speech_only, motion)}

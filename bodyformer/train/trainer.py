@@ -9,6 +9,7 @@ from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import torch
 import torch.distributed as dist
 import torch.nn as nn
@@ -20,11 +21,14 @@ from bodyformer.nn import BodyFormer, BodyFormerConfig
 from bodyformer.train.checkpoint import load_checkpoint, save_checkpoint
 from bodyformer.train.config import TrainConfig
 from bodyformer.train.data import TrainingData, WindowDataset, stats_to_tensors
-from bodyformer.train.losses import kl_weight, motion_dropout, warmup_cosine
-from bodyformer.train.objectives import CrossModalObjective, PretrainObjective, validation_terms
+from bodyformer.train.losses import (joint_variance_weights, kl_weight, motion_dropout, scheduled_sampling_share,
+                                     warmup_cosine)
+from bodyformer.train.objectives import (CrossModalObjective, PretrainObjective, aggregate_posterior,
+                                         free_running_terms, validation_terms)
 from bodyformer.train.runlog import RunLog
 
 PRETRAIN, CROSSMODAL = "pretrain", "crossmodal"
+AGGREGATE_WINDOWS = 512  # training windows the aggregate posterior is fitted on
 
 
 @dataclass(frozen=True)
@@ -82,6 +86,10 @@ class Trainer:
             self.run_dir.mkdir(parents=True, exist_ok=True)
         self.best_val = math.inf
         self.best_epoch = -1
+        self.motion_std = torch.as_tensor(np.asarray(data.stats.motion_std), dtype=torch.float32).to(self.device)
+        self.joint_weights = joint_variance_weights(self.motion_std) if config.joint_weighting == "variance" else None
+        arms = [j for j, name in enumerate(data.joint_names) if "Arm" in name or "Hand" in name]
+        self.arm_joints = arms or list(range(len(data.joint_names)))
 
     # --- the plan -----------------------------------------------------------------------------------
 
@@ -111,7 +119,8 @@ class Trainer:
 
     def _run_phase(self, phase: str, epochs: int, state: dict | None) -> dict:
         c = self.config
-        objective = (PretrainObjective(self.model, c) if phase == PRETRAIN else CrossModalObjective(self.model, c))
+        objective = (PretrainObjective(self.model, c) if phase == PRETRAIN
+                     else CrossModalObjective(self.model, c, self.joint_weights))
         objective.to(self.device)
         loader = self._loader(self.data.train, shuffle=True)
         total_steps = max(epochs * len(loader), 1)
@@ -139,23 +148,70 @@ class Trainer:
                                                     step, int(c.motion_dropout_fraction * total_steps))
             seconds = time.perf_counter() - started
             val = self._validate(phase, objective)
+            prior = None
+            if phase == CROSSMODAL and self._free_runs(epoch, epochs):
+                prior = self._sampling_prior()
+                val |= self._validate_free_running(prior)
+                # teacher-forced fit plus how far the free-running speed is from the capture's: the
+                # teacher-forced metric alone could not rank two seeds whose FGD differed by 60
+                val["free_metric"] = val["metric"] + val["free_speed_error"]
             self.log.epoch(phase=phase, epoch=epoch + 1, split="train", step=step, lr=scheduler.get_last_lr()[0],
                            frames_per_second=frames * self.ddp.world_size / seconds, seconds=seconds, **train)
             if val:
                 self.log.epoch(phase=phase, epoch=epoch + 1, split="val", step=step, **val)
-            improved = phase == CROSSMODAL and val.get("metric", train["loss"]) < self.best_val
+            key = "free_metric" if c.free_run_every else "metric"
+            score = val.get(key, math.inf if c.free_run_every else train["loss"])
+            improved = phase == CROSSMODAL and score < self.best_val
             if improved:
-                self.best_val, self.best_epoch = val.get("metric", train["loss"]), epoch + 1
+                self.best_val, self.best_epoch = score, epoch + 1
             if self.ddp.is_main:
                 head = objective.speech_head.state_dict() if phase == PRETRAIN else None
                 state_now = self._state(phase, epoch + 1, step, optimizer, scheduler, head)
                 save_checkpoint(self.run_dir / "last.pt", state_now)
                 if improved:
-                    save_checkpoint(self.run_dir / "best.pt",
-                                    {k: v for k, v in state_now.items() if k not in ("optimizer", "scheduler")})
+                    best = {k: v for k, v in state_now.items() if k not in ("optimizer", "scheduler")}
+                    save_checkpoint(self.run_dir / "best.pt", self._with_sampling_prior(best, prior))
             summary = {"phase": phase, "epoch": epoch + 1, "step": step, "train": train, "val": val,
                        "best_val": self.best_val, "frames_per_second": frames * self.ddp.world_size / seconds}
         return summary
+
+    # --- the prior that serving samples from, and free-running validation ----------------------------
+
+    def _free_runs(self, epoch: int, epochs: int) -> bool:
+        every = self.config.free_run_every
+        return bool(every) and self.ddp.is_main and len(self.data.val) > 0 and \
+            ((epoch + 1) % every == 0 or epoch + 1 == epochs)
+
+    def _sampling_prior(self) -> tuple[torch.Tensor, torch.Tensor]:
+        """(mu, logvar) that served samples will draw eta from (TrainConfig.prior_fit)."""
+        if self.config.prior_fit == "learned":
+            return self.model.prior.mu.detach().clone(), self.model.prior.logvar.detach().clone()
+        self.model.eval()
+        count = min(len(self.data.train), AGGREGATE_WINDOWS)
+        windows = [self.data.train[i] for i in range(count)]
+        batches = [{k: torch.stack([w[k] for w in windows[i:i + 64]]).to(self.device) for k in windows[0]}
+                   for i in range(0, count, 64)]
+        return aggregate_posterior(self.model, batches)
+
+    def _validate_free_running(self, prior: tuple[torch.Tensor, torch.Tensor]) -> dict[str, float]:
+        self.model.eval()
+        count = min(len(self.data.val), self.config.free_run_windows)
+        windows = [self.data.val[i] for i in range(count)]
+        batch = {k: torch.stack([w[k] for w in windows]).to(self.device) for k in windows[0]}
+        terms = free_running_terms(self.model, batch, prior, self.motion_std, self.arm_joints, self.config.seed)
+        self.model.train()
+        return terms
+
+    def _with_sampling_prior(self, state: dict, prior: tuple[torch.Tensor, torch.Tensor] | None) -> dict:
+        """The checkpoint to export: with prior_fit "aggregate", its prior is the aggregate posterior
+        (the learned one kept as `learned_prior`), so export and serving need no change."""
+        if self.config.prior_fit != "aggregate":
+            return state
+        mu, logvar = prior if prior is not None else self._sampling_prior()
+        weights = dict(state["model"])
+        learned = {"mu": weights["prior.mu"], "logvar": weights["prior.logvar"]}
+        weights["prior.mu"], weights["prior.logvar"] = mu.detach().cpu(), logvar.detach().cpu()
+        return state | {"model": weights, "learned_prior": learned, "prior_fit": "aggregate"}
 
     # --- one epoch ----------------------------------------------------------------------------------
 
@@ -172,7 +228,8 @@ class Trainer:
             if phase == CROSSMODAL:
                 extra = {"kl_weight": kl_weight(epoch + i / len(loader), c.kl_min, c.kl_max, c.kl_cycle_epochs),
                          "motion_dropout": motion_dropout(step, anneal_steps, c.motion_dropout_start,
-                                                          c.motion_dropout_end)}
+                                                          c.motion_dropout_end),
+                         "sampled_share": scheduled_sampling_share(step, anneal_steps, c.scheduled_sampling)}
             terms = wrapped(batch, **extra)
             optimizer.zero_grad(set_to_none=True)
             terms["loss"].backward()
@@ -205,7 +262,8 @@ class Trainer:
             for batch in self._loader(self.data.val, shuffle=False):
                 batch = {k: v.to(self.device) for k, v in batch.items()}
                 B = batch["speech"].shape[0]
-                terms = objective(batch) if phase == PRETRAIN else validation_terms(self.model, batch, self.config)
+                terms = (objective(batch) if phase == PRETRAIN
+                         else validation_terms(self.model, batch, self.config, self.joint_weights))
                 for k, v in terms.items():
                     sums[k] = sums.get(k, torch.zeros((), device=self.device)) + v.detach() * B
                 count += B

@@ -1,0 +1,93 @@
+"""demo v4's training levers: the KL in ELBO units with free bits, joint weighting, scheduled
+sampling, the aggregate-posterior prior and free-running validation."""
+from __future__ import annotations
+
+import json
+
+import pytest
+
+import torch
+
+from bodyformer.nn import MODEL_CONFIGS, BodyFormer
+from bodyformer.train.checkpoint import load_checkpoint
+from bodyformer.train.config import TRAIN_CONFIGS
+from bodyformer.train.data import training_data
+from bodyformer.train.losses import joint_variance_weights, kl_term, scheduled_sampling_share, weighted_mse
+from bodyformer.train.objectives import aggregate_posterior, free_running
+from bodyformer.train.trainer import Trainer
+
+torch.set_num_threads(1)
+
+V4_LEVERS = {k: v for k, v in TRAIN_CONFIGS["small-v4"].to_dict().items()
+             if k in ("kl_units", "free_bits", "prior_fit", "scheduled_sampling", "scheduled_sampling_passes",
+                      "joint_weighting", "free_run_every")}
+
+
+def test_kl_in_elbo_units_and_free_bits():
+    kl = torch.tensor([2.0, 6.0])  # nats per window, mean 4
+    assert kl_term(kl, "latent", 8, 100, 0.0).item() == pytest.approx(4 / 8)
+    assert kl_term(kl, "elements", 8, 100, 0.0).item() == pytest.approx(4 / 100)
+    held = kl.clone().requires_grad_()
+    floor = kl_term(held, "elements", 8, 100, free_bits=5.0)
+    floor.backward()
+    assert floor.item() == pytest.approx(5 / 100) and held.grad.abs().sum() == 0  # below the floor: no push
+    with pytest.raises(KeyError):
+        kl_term(kl, "per-dimension", 8, 100, 0.0)
+
+
+def test_joint_weights_follow_variance_and_weigh_the_mse():
+    std = torch.tensor([2.0] * 6 + [1.0] * 6)  # joint 0 has 4x the variance of joint 1
+    weights = joint_variance_weights(std)
+    assert torch.allclose(weights, torch.tensor([1.6, 0.4]))
+    pred, target = torch.zeros(1, 1, 12), torch.cat([torch.zeros(6), torch.ones(6)]).view(1, 1, 12)
+    assert weighted_mse(pred, target).item() == pytest.approx(0.5)
+    assert weighted_mse(pred, target, weights).item() == pytest.approx(0.5 * 0.4)  # error on the still joint
+
+
+def test_scheduled_sampling_share_ramps_with_the_dropout_annealing():
+    assert scheduled_sampling_share(0, 100, 0.5) == 0.0
+    assert scheduled_sampling_share(50, 100, 0.5) == pytest.approx(0.25)
+    assert scheduled_sampling_share(500, 100, 0.5) == 0.5
+
+
+def test_aggregate_posterior_moment_matches_the_posteriors(windows):
+    data = training_data(windows, val_fraction=0.34, seed=0)
+    model = BodyFormer(MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16)).eval()
+    batch = {k: torch.stack([data.train[i][k] for i in range(len(data.train))]) for k in data.train[0]}
+    mu, logvar = aggregate_posterior(model, [batch])
+    q_mu, q_logvar = model.posterior_params(batch["motion"], batch["mode"], batch["mode_time"])
+    assert torch.allclose(mu, q_mu.mean(0), atol=1e-6)
+    assert torch.allclose(logvar.exp(), q_logvar.exp().mean(0) + q_mu.var(0, unbiased=False), rtol=1e-5)
+
+
+def test_free_running_is_the_served_sampling(windows):
+    """The batched free-running validation generates what `BodyFormer.sample` does for the same eta."""
+    torch.manual_seed(0)
+    model = BodyFormer(MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16)).eval()
+    data = training_data(windows, val_fraction=0.34, seed=0)
+    window = data.val[0]
+    generator = torch.Generator().manual_seed(3)
+    served = model.sample(window["speech"], window["mode"], window["mode_time"], num_samples=1, generator=generator)
+    eta = model.prior.sample(1, generator=torch.Generator().manual_seed(3))
+    batch = {k: v.unsqueeze(0) for k, v in window.items()}
+    assert torch.allclose(free_running(model, batch, eta), served, atol=1e-5)
+
+
+def test_v4_levers_train_and_export_the_aggregate_prior(windows, tmp_path):
+    data = training_data(windows, val_fraction=0.34, seed=0)
+    model_config = MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16)
+    config = TRAIN_CONFIGS["tiny"].with_(**(V4_LEVERS | {"free_run_every": 1}))
+    summary = Trainer(model_config, config, data, tmp_path).fit()
+    val = summary["val"]
+    assert {"free_speed_NS", "free_speed_SS", "free_speed_LS", "free_diversity", "kl_window"} <= set(val)
+    assert summary["best_val"] == pytest.approx(min(
+        json.loads(line)["free_metric"] for line in (tmp_path / "log.jsonl").read_text().splitlines()
+        if '"split": "val"' in line and "free_metric" in line))
+    steps = [json.loads(line) for line in (tmp_path / "log.jsonl").read_text().splitlines()
+             if '"kind": "step"' in line and '"crossmodal"' in line]
+    assert steps[-1]["sampled_share"] > 0  # the second pass ran
+    best = load_checkpoint(tmp_path / "best.pt")
+    assert best["prior_fit"] == "aggregate"
+    # the exported prior is the aggregate posterior, not the learned one, and is finite and spread
+    assert not torch.allclose(best["model"]["prior.mu"], best["learned_prior"]["mu"])
+    assert torch.isfinite(best["model"]["prior.logvar"]).all()
