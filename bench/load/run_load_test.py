@@ -72,10 +72,10 @@ def tiny_store(directory: Path, in_process: bool = False) -> Path:
     store.mkdir(parents=True, exist_ok=True)
     (store / "text-encoders").symlink_to(ROOT / "model_store" / "text-encoders", target_is_directory=True)
     if in_process:
-        from bodyformer.export.version_dir import export_random_model
+        from modelkit import export_random_model  # tests/modelkit.py, on pytest's path
         export_random_model(store / "demo" / "1", name="demo")
         return store
-    code = ("import sys; from bodyformer.export.version_dir import export_random_model; "
+    code = ("import sys; sys.path.insert(0, 'tests'); from modelkit import export_random_model; "
             "export_random_model(sys.argv[1], name='demo')")
     done = subprocess.run([str(PYTHON), "-c", code, str(store / "demo" / "1")], cwd=ROOT, capture_output=True,
                           text=True, timeout=300)

@@ -1,10 +1,11 @@
-"""`bodyformer bench [--model NAME|DIR --checkpoint PT | --random small]`: generation speed.
+"""`bodyformer bench [--model REF --checkpoint PT | --random small]`: generation speed.
 
 Prints real-time factors for 5, 15 and 60 s of speech at N = 1, 4, 16 (features included and
 excluded), the research-code baseline ratio, batching, FLOPs against this CPU's peak and first-frame
 latency; with --profile, where a decoder step's time goes. The baseline needs the same weights in
 torch: the checkpoint the model was exported from, or --random, which exports random weights of a
-shipped size to a temporary directory and benches those.
+shipped size (with --model's joints, word PCA and normalisation) to a temporary directory and
+benches those.
 """
 from __future__ import annotations
 
@@ -12,13 +13,15 @@ import argparse
 import tempfile
 from pathlib import Path
 
+from bodyformer.cli.model_option import add_model_arguments, model_directory
+from bodyformer.nn.config import MODEL_CONFIGS
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--model", default="default", help="model name in --store or a version directory")
-    parser.add_argument("--store", type=Path, default=Path("model_store"))
+    add_model_arguments(parser)
     parser.add_argument("--checkpoint", type=Path, help="the model's checkpoint, for the torch baseline")
-    parser.add_argument("--random", choices=("tiny", "small", "medium", "paper"),
-                        help="bench random weights of this size instead of --model")
+    parser.add_argument("--random", choices=tuple(MODEL_CONFIGS),
+                        help="bench random weights of this size (nn.config.MODEL_CONFIGS) instead of --model's")
     parser.add_argument("--threads", type=int, default=1, help="onnxruntime intra-op threads")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--seconds", type=int, nargs="+", default=[5, 15, 60])
@@ -30,23 +33,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from bodyformer.runtime.bench import profile_summary, run_bench
     from bodyformer.runtime.model import GestureModel
-    from bodyformer.runtime.store import resolve_model
 
     with tempfile.TemporaryDirectory() as scratch:
         torch_model = None
+        directory = model_directory(args)
         if args.random:
-            from bodyformer.export.version_dir import export_random_model, random_model
-            from bodyformer.nn.config import MODEL_CONFIGS
+            source, directory = directory, Path(scratch) / "store" / f"random-{args.random}" / "1"
+            torch_model = _export_random(args.random, source, directory)
+        elif args.checkpoint:
+            from bodyformer.train.checkpoint import load_model
 
-            directory = Path(scratch) / "store" / f"random-{args.random}" / "1"
-            export_random_model(directory, MODEL_CONFIGS[args.random])
-            torch_model = random_model(MODEL_CONFIGS[args.random])
-        else:
-            directory = resolve_model(args.model, args.store)
-            if args.checkpoint:
-                from bodyformer.train.checkpoint import load_model
-
-                torch_model = load_model(args.checkpoint)[0]
+            torch_model = load_model(args.checkpoint)[0]
         model = GestureModel(directory, args.threads)
         model.load()
         text_encoder = directory.parent.parent / model.manifest.text_encoder
@@ -58,6 +55,29 @@ def run(args: argparse.Namespace) -> int:
         if args.profile:
             _profile(model, directory, args.threads, scratch, profile_summary)
     return 0
+
+
+def _export_random(size: str, source: Path, directory: Path):
+    """Random weights of MODEL_CONFIGS[size] on `source`'s joints, word PCA and normalisation, exported
+    to `directory`; returns the torch model, for the baseline."""
+    import numpy as np
+    import torch
+
+    from bodyformer.export.version_dir import ModelFacts, write_version_dir
+    from bodyformer.motion.bvh import read_bvh
+    from bodyformer.nn.model import BodyFormer
+    from bodyformer.runtime.manifest import ModelManifest
+
+    manifest = ModelManifest.load(source)
+    torch.manual_seed(0)
+    torch_model = BodyFormer(MODEL_CONFIGS[size].with_(pose_dim=6 * manifest.num_joints)).eval()
+    with np.load(source / "normalisation.npz", allow_pickle=False) as normalisation:
+        facts = ModelFacts(name=directory.parent.name, normalisation=dict(normalisation),
+                           word_pca=source / "word_pca.npz", skeleton=read_bvh(source / "skeleton.bvh"),
+                           joint_names=manifest.joint_names, training_data="none: random weights for bench",
+                           licence="benchmark model, not for use")
+    write_version_dir(torch_model, facts, directory, text_encoders=source.parent.parent)
+    return torch_model
 
 
 def _baseline(torch_model, model, threads: int):

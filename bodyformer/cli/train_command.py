@@ -6,8 +6,9 @@ import argparse
 import json
 from pathlib import Path
 
-CONFIG_NAMES = ("tiny", "small", "medium", "paper")
-DEFAULT_TEXT_ENCODER = Path("model_store/text-encoders/all-minilm-l6-v2")
+from bodyformer.cli.errors import CommandError
+from bodyformer.nn.config import MODEL_CONFIGS
+from bodyformer.runtime.store import DEFAULT_TEXT_ENCODER, STORE_ENV, store_path
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -15,7 +16,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     source.add_argument("--corpus", type=Path, help="corpus directory (GENEA-like layout, train and val splits)")
     source.add_argument("--windows", type=Path,
                         help="directory of saved TrainingWindows (train.npz, val.npz), e.g. RUN_DIR/windows")
-    parser.add_argument("--config", choices=CONFIG_NAMES, default="small", help="model and schedule size")
+    parser.add_argument("--config", choices=tuple(MODEL_CONFIGS), default="small",
+                        help="model and schedule size (nn.config.MODEL_CONFIGS, train.config.TRAIN_CONFIGS)")
     parser.add_argument("--out", type=Path, required=True, help="run directory: logs and checkpoints")
     parser.add_argument("--epochs-pretrain", type=int, help="phase-1 epochs (intra-modal pre-training)")
     parser.add_argument("--epochs", type=int, help="phase-2 epochs (cross-modal learning)")
@@ -24,8 +26,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int)
     parser.add_argument("--device", choices=("cpu", "cuda"), help="default: cuda when available")
     parser.add_argument("--threads", type=int, default=2, help="torch CPU threads per process")
-    parser.add_argument("--text-encoder", type=Path, default=DEFAULT_TEXT_ENCODER,
-                        help=f"text encoder directory (default {DEFAULT_TEXT_ENCODER})")
+    parser.add_argument("--text-encoder", type=Path, default=None,
+                        help=f"text encoder directory (default: {DEFAULT_TEXT_ENCODER} in ${STORE_ENV}, "
+                             "else in the project's model_store/)")
     parser.add_argument("--word-pca", type=Path, help="word PCA .npz (default: <corpus>/word_pca.npz, "
                                                       "fitted on the train split when missing)")
     ablations = parser.add_argument_group("ablations (paper sec. 4.4)")
@@ -37,7 +40,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _configs(args: argparse.Namespace, pose_dim: int, window: int):
-    from bodyformer.nn import MODEL_CONFIGS, BodyFormerConfig
+    from bodyformer.nn import BodyFormerConfig
     from bodyformer.train.checkpoint import load_checkpoint
     from bodyformer.train.config import TRAIN_CONFIGS, TrainConfig
 
@@ -56,7 +59,8 @@ def _configs(args: argparse.Namespace, pose_dim: int, window: int):
                  "seed": args.seed}
     train_config = train_config.with_(**{k: v for k, v in overrides.items() if v is not None})
     if model_config.pose_dim != pose_dim:
-        raise SystemExit(f"bodyformer train: the corpus has pose_dim {pose_dim}, the run {model_config.pose_dim}")
+        raise CommandError(f"the corpus has pose_dim {pose_dim}, the run in {args.out} {model_config.pose_dim}: "
+                           "train into a new --out, or resume on the corpus it was started on")
     return model_config, train_config
 
 
@@ -64,19 +68,19 @@ def run(args: argparse.Namespace) -> int:
     import torch
     import torch.distributed as dist
 
-    from bodyformer.nn import MODEL_CONFIGS
     from bodyformer.train.config import TRAIN_CONFIGS
     from bodyformer.train.corpus import prepare_run_data
     from bodyformer.train.trainer import Trainer, setup_distributed, teardown_distributed
 
     torch.set_num_threads(args.threads)
     device = args.device or ("cuda" if torch.cuda.is_available() else "cpu")
+    text_encoder = args.text_encoder or store_path() / DEFAULT_TEXT_ENCODER
     ddp = setup_distributed(device)
     try:
         if ddp.world_size > 1 and not ddp.is_main:
             dist.barrier()  # rank 0 computes the features and windows first; the others read its files
         data = prepare_run_data(args.out, MODEL_CONFIGS[args.config].window, args.corpus, args.windows,
-                                args.text_encoder, args.word_pca, TRAIN_CONFIGS[args.config].val_fraction,
+                                text_encoder, args.word_pca, TRAIN_CONFIGS[args.config].val_fraction,
                                 seed=0, progress=ddp.is_main)
         if ddp.world_size > 1 and ddp.is_main:
             dist.barrier()

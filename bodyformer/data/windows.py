@@ -140,8 +140,10 @@ def motion_sixd(bvh: BVH) -> np.ndarray:
     return matrix_to_sixd(rotations).reshape(len(rotations), -1).astype(np.float32)
 
 
-def window_starts(num_frames: int, length: int, hop: int) -> list[int]:
-    """Starts every `hop` frames, plus one flush with the end so the tail is not lost."""
+def training_window_starts(num_frames: int, length: int, hop: int) -> list[int]:
+    """Starts of full training windows of `length` frames every `hop` frames, plus one flush with the
+    end so the tail is not lost; none for a shorter recording. (Decoding windows, which overlap by a
+    seed and may end short, are runtime.model.decoding_window_starts.)"""
     if num_frames < length:
         return []
     starts = list(range(0, num_frames - length + 1, hop))
@@ -169,7 +171,7 @@ def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturize
             raise ValueError(f"{recording.motion_path}: its skeleton differs from the first recording's")
         sixd = motion_sixd(bvh)
         frames = min(len(features), len(sixd))  # a GENEA BVH may end a frame before its audio
-        for start in window_starts(frames, length, hop):
+        for start in training_window_starts(frames, length, hop):
             stop = start + length
             speech.append(features[start:stop])
             mode.append(modes[start:stop])

@@ -11,7 +11,10 @@ masked out, so what they hold does not matter. The cache's length is a dynamic a
 window: the runtime grows it in blocks as the window fills, so a step attends over about the frames
 made so far rather than the whole window.
 
-The math is BodyFormer.decode_step's; the parity test holds the two together.
+This is a second implementation of the decoder step beside BodyFormer.decode_step (the torch
+reference, which `BodyFormer.sample` runs), not a trace of it: the same math over the same weights,
+rearranged for ONNX (the cache read, not written; q/k/v fused; the start pose inside the graph). The
+export's parity test runs both over a whole window and holds them together.
 """
 from __future__ import annotations
 
@@ -41,7 +44,8 @@ class EncoderGraph(nn.Module):
 
 
 class _StepLayer(nn.Module):
-    """A DecoderLayer's step with its q/k/v projections fused into one matmul."""
+    """A DecoderLayer's step (DecoderLayer.step, rewritten for ONNX) with its q/k/v projections fused
+    into one matmul."""
 
     def __init__(self, layer: DecoderLayer, n_heads: int):
         super().__init__()

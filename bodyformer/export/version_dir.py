@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import datetime as dt
 import json
+import os
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
@@ -10,22 +11,16 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from bodyformer.constants import AUDIO_RATE, FPS, N_MELS, SPEECH_DIM, WORD_DIM
+from bodyformer.constants import AUDIO_RATE, FPS, N_MELS, SPEECH_DIM
 from bodyformer.export.onnx_export import export_graphs
-from bodyformer.motion.bvh import BVH, read_bvh, write_bvh
-from bodyformer.motion.rotations import matrix_to_sixd
-from bodyformer.nn.config import TINY, BodyFormerConfig
+from bodyformer.motion.bvh import BVH, write_bvh
+from bodyformer.nn.config import BodyFormerConfig
 from bodyformer.nn.model import BodyFormer
-from bodyformer.runtime.manifest import ModelManifest
+from bodyformer.runtime.manifest import STATED_ELSEWHERE, ModelManifest, Network
+from bodyformer.runtime.store import DEFAULT_TEXT_ENCODER, store_path
 from bodyformer.speech.modes import DEFAULT_PAUSE
-from bodyformer.speech.pca import WordPCA
 
-DEFAULT_TEXT_ENCODER = "text-encoders/all-minilm-l6-v2"
 DEMO_LICENCE = "CC BY-NC 4.0 (motion: Bandai Namco Research Motion Dataset)"
-# the fixture skeleton export_random_model uses unless given one (Bandai Namco, CC BY-NC 4.0)
-REPOSITORY = Path(__file__).resolve().parents[2]
-FIXTURE_SKELETON = REPOSITORY / "tests" / "fixtures" / "bvh" / "dataset-1_byebye_angry_001.bvh"
-SHARED_TEXT_ENCODERS = REPOSITORY / "model_store" / "text-encoders"  # committed once, shared by every model
 
 
 @dataclass(frozen=True)
@@ -83,15 +78,29 @@ BodyFormer (Pang, Qin et al., ACM TOG 2023): speech (27 log-mel + 32 word-PCA nu
 """
 
 
-def write_version_dir(model: BodyFormer, facts: ModelFacts, directory: str | Path) -> ModelManifest:
-    """Export `model` and its facts into `directory` (model_store/<name>/<version>, created)."""
+def share_text_encoder(store: Path, name: str, source_store: Path) -> None:
+    """Make the text encoder `name` (relative to a store) reachable from `store`: a new store links
+    to `source_store`'s with a relative link, so the link survives moving both together."""
+    target, source = store / name, source_store / name
+    if target.exists() or target.is_symlink():
+        return
+    if not (source / "model.onnx").is_file():
+        raise FileNotFoundError(f"no text encoder at {source} to share with {store}: copy "
+                                f"{name} into {store}, or pass a store that holds it")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    target.symlink_to(os.path.relpath(source.resolve(), target.parent.resolve()), target_is_directory=True)
+
+
+def write_version_dir(model: BodyFormer, facts: ModelFacts, directory: str | Path,
+                      text_encoders: Path | None = None) -> ModelManifest:
+    """Export `model` and its facts into `directory` (model_store/<name>/<version>, created). The
+    text encoder the manifest names is linked from `text_encoders` (a store; default
+    runtime.store.store_path()) when the directory's store lacks it."""
     directory = Path(directory)
     if not directory.name.isdigit():
         raise ValueError(f"{directory}: a version directory's name is its integer version")
     directory.mkdir(parents=True, exist_ok=True)
-    shared = directory.parent.parent / "text-encoders"
-    if not shared.exists():  # a store outside this repository's: link the shared text encoder in
-        shared.symlink_to(SHARED_TEXT_ENCODERS, target_is_directory=True)
+    share_text_encoder(directory.parent.parent, facts.text_encoder, text_encoders or store_path())
     c = model.config
     model = model.eval()
     graphs = export_graphs(model, directory)
@@ -109,44 +118,9 @@ def write_version_dir(model: BodyFormer, facts: ModelFacts, directory: str | Pat
         joint_names=tuple(facts.joint_names), parents=tuple(int(p) for p in reference.skeleton.parents),
         window_frames=c.window, seed_frames=facts.seed_frames if facts.seed_frames is not None else c.window // 10,
         latent_dim=c.d_model, text_encoder=facts.text_encoder, pause_seconds=facts.pause_seconds, graphs=graphs,
-        decoder={"layers": c.n_decoder_layers, "heads": c.n_heads, "head_dim": c.d_model // c.n_heads,
-                 "pose_dim": c.pose_dim},
-        config=c.to_dict(),
+        network=Network(**{k: v for k, v in c.to_dict().items() if k not in STATED_ELSEWHERE}),
         training_data=facts.training_data, licence=facts.licence, evaluation=dict(facts.evaluation or {}),
         created=dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"))
     (directory / "MODEL_CARD.md").write_text(_model_card(manifest, c, model.num_parameters()))
     manifest.save(directory)
     return ModelManifest.load(directory)  # checks what was written
-
-
-def random_model(config: BodyFormerConfig = TINY, skeleton: str | Path | None = None, seed: int = 0) -> BodyFormer:
-    """The random-weights BodyFormer export_random_model writes (same arguments, same weights)."""
-    torch.manual_seed(seed)
-    joints = read_bvh(skeleton or FIXTURE_SKELETON).skeleton.num_joints
-    return BodyFormer(config.with_(pose_dim=6 * joints)).eval()
-
-
-def export_random_model(directory: str | Path, config: BodyFormerConfig = TINY, skeleton: str | Path | None = None,
-                        name: str = "random", seed: int = 0) -> ModelManifest:
-    """A loadable version directory (`directory` = <store>/<name>/<version>) with random weights, for
-    tests: the joints of a real BVH (`skeleton`, default a Bandai Namco fixture) with pose_dim set
-    from them, a random word PCA and unit-scale normalisation. Needs torch to make; loads without it."""
-    model = random_model(config, skeleton, seed)
-    source = read_bvh(skeleton or FIXTURE_SKELETON)
-    joint_names = source.skeleton.names
-    directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
-    pca_path = directory.parent / f".{name}-word_pca.npz"
-    WordPCA.fit(np.random.default_rng(seed).standard_normal((4 * WORD_DIM, 384)), WORD_DIM).save(pca_path)
-    # the clip's first pose as the mean, so a random model's skeleton stands instead of lying flat
-    rest_sixd = matrix_to_sixd(source.rotations()[0]).reshape(-1)
-    facts = ModelFacts(
-        name=name, word_pca=pca_path, skeleton=source, joint_names=joint_names,
-        normalisation={"speech_mean": np.zeros(SPEECH_DIM), "speech_std": np.ones(SPEECH_DIM),
-                       "motion_mean": rest_sixd, "motion_std": np.full(6 * len(joint_names), 0.2)},
-        training_data="none: random weights for tests", licence="test model, not for use",
-        seed_frames=max(2, config.window // 4))
-    try:
-        return write_version_dir(model, facts, directory)
-    finally:
-        pca_path.unlink()

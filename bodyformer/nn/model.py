@@ -3,7 +3,10 @@ set-transformer posterior and learnable prior over the per-sequence noise eta.
 
 Modules are ordered leaves first. Attention is written here (not nn.MultiheadAttention) so the decoder
 can also run one step against cached self-attention keys/values and precomputed cross-attention
-keys/values: the path `export` turns into an ONNX step graph.
+keys/values (`BodyFormer.decode_step`, which `sample` runs). That is the torch reference step. The
+served step is a second implementation in `export.graphs.DecoderStepGraph`, not a trace of this one:
+the same math with a preallocated cache and fused projections, which ONNX needs. The export's parity
+test checks the two against each other.
 
 Layers are pre-LayerNorm with a final LayerNorm per stack: the paper says "vanilla transformer", but
 pre-LN trains without the long warmup post-LN needs, which matters for the short CPU schedules here.
@@ -323,7 +326,7 @@ class BodyFormer(nn.Module):
         memory = self.encode(speech, mode, mode_time) if cross_attention else None
         return self.decode(prev_motion, mode, mode_time, eta, memory)
 
-    # --- incremental decoding: the path a single-step ONNX graph follows -------------------------------
+    # --- incremental decoding in torch: the reference step (export.graphs has the ONNX one) -------------
 
     def cross_kv(self, memory: torch.Tensor) -> torch.Tensor:
         """Cross-attention keys/values of every decoder layer: memory [B,T,d] -> [L,2,B,H,T,dh]."""
@@ -337,9 +340,11 @@ class BodyFormer(nn.Module):
     def decode_step(self, prev_pose: torch.Tensor, position: torch.Tensor, mode: torch.Tensor,
                     mode_time: torch.Tensor, eta: torch.Tensor, cross_kv: torch.Tensor,
                     self_kv: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """One decoder step. prev_pose [B,6J] (the start pose at position 0), position [B] float (the
-        frame index t in the window, the same in every row), mode [B] int and mode_time [B] of frame t, eta [B,d],
-        cross_kv [L,2,B,H,T,dh], self_kv [L,2,B,H,t,dh] -> pose t [B,6J], self_kv [L,2,B,H,t+1,dh]."""
+        """One decoder step, the torch reference: the cache grows by concatenation (the exported
+        export.graphs.DecoderStepGraph computes the same step its own way). prev_pose [B,6J] (the start
+        pose at position 0), position [B] float (the frame index t in the window, the same in every row),
+        mode [B] int and mode_time [B] of frame t, eta [B,d], cross_kv [L,2,B,H,T,dh],
+        self_kv [L,2,B,H,t,dh] -> pose t [B,6J], self_kv [L,2,B,H,t+1,dh]."""
         x = self.motion_embed(self.motion_proj(prev_pose.unsqueeze(1)), position.unsqueeze(1),
                               mode.unsqueeze(1), mode_time.unsqueeze(1))  # [B,1,d]
         x = x + eta.unsqueeze(1)

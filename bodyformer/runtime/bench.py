@@ -58,11 +58,11 @@ def flops_per_frame(model: GestureModel) -> float:
     """Multiply-adds x 2 to make one frame of one sample (its share of the encoder + one decoder
     step), from the manifest's architecture; cross-attention counted over the whole window,
     self-attention over the cache's mean length (runtime.sessions)."""
-    c = model.manifest.config
-    d, W, P, S, F = c["d_model"], c["window"], c["pose_dim"], c["speech_dim"], c["d_ff"]
-    L = c["n_decoder_layers"]
+    m = model.manifest
+    d, W, P, S, F = m.latent_dim, m.window_frames, m.pose_dim, m.speech_dim, m.network.d_ff
+    L = m.network.n_decoder_layers
     cache = mean_cache_length(W, model.growing_cache)
-    encoder = S * d + d * d + c["n_encoder_layers"] * (4 * d * d + 2 * d * F + 2 * W * d) + L * 2 * d * d
+    encoder = S * d + d * d + m.network.n_encoder_layers * (4 * d * d + 2 * d * F + 2 * W * d) + L * 2 * d * d
     decoder = P * d + d * d + L * (6 * d * d + 2 * d * F + 2 * cache * d + 2 * W * d) + d * P
     return 2.0 * (encoder + decoder)
 
@@ -82,7 +82,7 @@ def run_bench(model: GestureModel, repeats: int = 3, seconds: Iterable[int] = SE
     way (see bench_command); without it the baseline rows are skipped."""
     m = model.manifest
     out = [f"model {m.name} v{m.version}: {m.num_joints} joints, d={m.latent_dim}, "
-           f"{m.decoder['layers']} decoder layers, window {m.window_frames}; onnxruntime threads {model.threads}, "
+           f"{m.network.n_decoder_layers} decoder layers, window {m.window_frames}; onnxruntime threads {model.threads}, "
            f"cpu cores {os.cpu_count()}; medians of {repeats}"]
     features_by_length, feature_seconds = {}, {}
     for s in seconds:

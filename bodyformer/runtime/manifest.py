@@ -1,7 +1,9 @@
 """The model version directory's manifest (`model.json`), read and checked in one place.
 
 Export writes it with `ModelManifest.save`, the runtime and the service read it with
-`ModelManifest.load`, so the two cannot drift apart.
+`ModelManifest.load`, so the two cannot drift apart. Each fact is stated once: sizes that follow
+from others (a head's width, the pose and speech widths) are properties, and `load` checks that
+the graphs' shapes agree with them.
 """
 from __future__ import annotations
 
@@ -49,6 +51,27 @@ class GraphSpec:
                    outputs=tuple(TensorSpec.from_dict(v) for v in values["outputs"]))
 
 
+@dataclass(frozen=True)
+class Network:
+    """The network's architecture (nn.BodyFormerConfig) less what the manifest states elsewhere:
+    its width d_model is `latent_dim` (eta is added to the embedded poses, so the two are one size),
+    its window `window_frames`, its pose width 6 x joints, its speech width the feature layout's."""
+
+    n_heads: int
+    n_encoder_layers: int
+    n_decoder_layers: int
+    d_ff: int
+    posterior_ff: int
+    dropout: float
+    use_mpe: bool = True
+    use_audio: bool = True
+    use_words: bool = True
+    alignment_bias: bool = False
+
+
+# BodyFormerConfig's fields that are not Network's, and the manifest field or property stating each
+STATED_ELSEWHERE = {"d_model": "latent_dim", "window": "window_frames", "pose_dim": "pose_dim",
+                    "speech_dim": "speech_dim"}
 _OPTIONAL = {"training_data", "licence", "evaluation", "created"}
 
 
@@ -67,8 +90,7 @@ class ModelManifest:
     text_encoder: str  # relative to the model store
     pause_seconds: float  # the pause that splits utterances when computing speaking modes
     graphs: dict[str, GraphSpec]  # "encoder", "decoder_step"
-    decoder: dict[str, int]  # {"layers", "heads", "head_dim", "pose_dim"}: the cache's shape
-    config: dict  # the network's BodyFormerConfig as a dict: sizes for FLOP counts and the model card
+    network: Network  # layers, heads and feed-forward sizes: the caches' shapes and FLOP counts
     training_data: str = ""
     licence: str = ""
     evaluation: dict = field(default_factory=dict)
@@ -77,6 +99,24 @@ class ModelManifest:
     @property
     def num_joints(self) -> int:
         return len(self.joint_names)
+
+    @property
+    def pose_dim(self) -> int:
+        """A pose's width: the 6D rotation of every joint."""
+        return 6 * self.num_joints
+
+    @property
+    def speech_dim(self) -> int:
+        """A frame's speech feature width: the end of the feature layout's last column range."""
+        return max(stop for _, stop in self.feature_layout.values())
+
+    @property
+    def head_dim(self) -> int:
+        return self.latent_dim // self.network.n_heads
+
+    def input_spec(self, graph: str, name: str) -> TensorSpec:
+        """The named input of a graph ("encoder", "decoder_step")."""
+        return next(spec for spec in self.graphs[graph].inputs if spec.name == name)
 
     @classmethod
     def load(cls, directory: str | Path) -> "ModelManifest":
@@ -99,6 +139,7 @@ class ModelManifest:
                 "joint_names": tuple(values["joint_names"]),
                 "parents": tuple(int(p) for p in values["parents"]),
                 "graphs": {k: GraphSpec.from_dict(v) for k, v in values["graphs"].items()},
+                "network": Network(**values["network"]),
             })
         except (KeyError, TypeError, ValueError) as error:
             raise ModelFileError(path, f"malformed manifest: {error!r}") from None
@@ -119,6 +160,25 @@ class ModelManifest:
         for name in [g.file for g in self.graphs.values()] + list(REQUIRED_FILES):
             if not (directory / name).is_file():
                 raise ModelFileError(directory / name, "missing")
+        if self.latent_dim % self.network.n_heads:
+            raise ModelFileError(path, f"latent_dim {self.latent_dim} is not a multiple of n_heads {self.network.n_heads}")
+        self._check_graph_shapes(path)
+
+    def _check_graph_shapes(self, path: Path) -> None:
+        """The graphs' fixed axes against the sizes stated above (dynamic axes are names)."""
+        step = {spec.name: spec.shape for spec in self.graphs["decoder_step"].inputs}
+        expected = {"prev_pose": (-1, self.pose_dim), "eta": (-1, self.latent_dim),
+                    **{f"self_k.{i}": (1, self.network.n_heads) for i in range(self.network.n_decoder_layers)},
+                    **{f"self_v.{i}": (-1, self.head_dim) for i in range(self.network.n_decoder_layers)}}
+        for name, (axis, size) in expected.items():
+            if name not in step:
+                raise ModelFileError(path, f"the decoder_step graph has no input {name!r}")
+            if step[name][axis] != size:
+                raise ModelFileError(path, f"decoder_step input {name!r} has shape {list(step[name])}, "
+                                           f"not {size} on axis {axis}")
+        speech = self.input_spec("encoder", "speech").shape
+        if speech[-1] != self.speech_dim:
+            raise ModelFileError(path, f"encoder input 'speech' is {speech[-1]} wide; the feature layout {self.speech_dim}")
 
     def to_dict(self) -> dict:
         return asdict(self)

@@ -50,9 +50,10 @@ def _load_npz(path: Path, keys: tuple[str, ...]) -> dict[str, np.ndarray]:
         raise ModelFileError(path, f"unreadable or lacks {keys}: {error}") from None
 
 
-def window_starts(num_frames: int, window: int, seed_frames: int) -> list[int]:
+def decoding_window_starts(num_frames: int, window: int, seed_frames: int) -> list[int]:
     """First frame of each decoding window: windows of `window` frames, each overlapping the one
-    before by `seed_frames`, until one reaches the end."""
+    before by `seed_frames`, until one reaches the end; the last may be shorter (unlike
+    data.windows.training_window_starts, whose windows are all full)."""
     starts, hop = [0], window - seed_frames
     while starts[-1] + window < num_frames:
         starts.append(starts[-1] + hop)
@@ -75,7 +76,7 @@ class GestureModel:
     def growing_cache(self) -> bool:
         """Whether the decoder graph's self-attention cache axis is dynamic (see runtime.sessions);
         graphs exported before it could grow have the window's length fixed."""
-        keys = next(spec for spec in self.manifest.graphs["decoder_step"].inputs if spec.name == "self_k.0")
+        keys = self.manifest.input_spec("decoder_step", "self_k.0")
         return isinstance(keys.shape[-1], str)
 
     def load(self, profile_prefix: str | None = None) -> None:
@@ -159,12 +160,11 @@ class GestureModel:
         mode = features.mode.astype(np.int64)[None]  # [1,T]
         mode_time = features.mode_time.astype(np.float32)[None]
         eta = self.sample_eta(num_samples, seed, temperature)
-        g = m.decoder
-        decoder = StepDecoder(session, num_samples, g["layers"], g["heads"], g["head_dim"], m.window_frames,
-                              g["pose_dim"], m.latent_dim, self.growing_cache)
-        poses = np.zeros((num_samples, T, g["pose_dim"]), np.float32)  # normalised, the decoder's own space
+        decoder = StepDecoder(session, num_samples, m.network.n_decoder_layers, m.network.n_heads, m.head_dim,
+                              m.window_frames, m.pose_dim, m.latent_dim, self.growing_cache)
+        poses = np.zeros((num_samples, T, m.pose_dim), np.float32)  # normalised, the decoder's own space
         forced, blend = m.seed_frames - m.seed_frames // 2, m.seed_frames // 2
-        starts = window_starts(T, m.window_frames, m.seed_frames)
+        starts = decoding_window_starts(T, m.window_frames, m.seed_frames)
         emitted = 0
         for w, start in enumerate(starts):
             stop = min(start + m.window_frames, T)

@@ -6,7 +6,7 @@ import pytest
 from bodyformer.constants import SPEECH_DIM
 from bodyformer.data.genea_reader import read_corpus
 from bodyformer.data.windows import (NormalisationStats, TrainingWindows, featurizer_key, fit_word_pca,
-                                     normalisation_stats, training_windows, window_starts)
+                                     normalisation_stats, training_window_starts, training_windows)
 from bodyformer.speech.features import SpeechFeaturizer
 
 
@@ -30,9 +30,9 @@ def featurizer(corpus):
 
 
 def test_window_starts_cover_the_tail():
-    assert window_starts(299, 300, 150) == []
-    assert window_starts(300, 300, 150) == [0]
-    assert window_starts(700, 300, 150) == [0, 150, 300, 400]
+    assert training_window_starts(299, 300, 150) == []
+    assert training_window_starts(300, 300, 150) == [0]
+    assert training_window_starts(700, 300, 150) == [0, 150, 300, 400]
 
 
 def test_windows_shapes_and_cache(corpus, featurizer, tmp_path):

@@ -65,7 +65,7 @@ def free_port() -> int:
 
 def export_model(store: Path) -> None:
     """A tiny random model version in `store`, so that the server gets ready (needs torch)."""
-    from bodyformer.export.version_dir import export_random_model
+    from modelkit import export_random_model
 
     export_random_model(store / "tiny" / "1", name="tiny")  # TINY config: quick to export and load
 

@@ -5,11 +5,11 @@ import torch
 
 from bodyformer.cli import main
 from bodyformer.constants import SPEECH_DIM, WORD_DIM
-from bodyformer.export.version_dir import FIXTURE_SKELETON, random_model
 from bodyformer.motion.bvh import read_bvh
 from bodyformer.runtime.manifest import ModelManifest
 from bodyformer.speech.pca import WordPCA
 from bodyformer.train.checkpoint import save_checkpoint
+from modelkit import FIXTURE_SKELETON, random_model
 
 
 def test_export_command_writes_a_loadable_version(tmp_path):

@@ -3,11 +3,11 @@ import numpy as np
 import pytest
 import torch
 
-from bodyformer.export.version_dir import export_random_model, random_model
 from bodyformer.nn.config import TINY
 from bodyformer.runtime.model import GestureModel
 from bodyformer.runtime.output import sixd_to_rotations
 from bodyformer.speech.features import SpeechFeatures
+from modelkit import export_random_model, random_model
 
 
 @pytest.mark.parametrize("alignment_bias", [True, False], ids=["alignment-bias", "paper-cross-attention"])

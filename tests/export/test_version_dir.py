@@ -6,8 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-from bodyformer.export.version_dir import export_random_model
 from bodyformer.runtime.manifest import REQUIRED_FILES, ModelManifest
+from modelkit import export_random_model
 
 
 def test_version_directory_is_complete(tmp_path):
@@ -60,3 +60,13 @@ print(rotations.shape)
                             env={**os.environ, "PYTHONPATH": str(no_torch)})
     assert result.returncode == 0, result.stderr
     assert "(2, 45," in result.stdout
+
+
+def test_the_manifests_network_is_the_config_less_what_the_manifest_states_elsewhere():
+    from dataclasses import fields
+
+    from bodyformer.nn.config import BodyFormerConfig
+    from bodyformer.runtime.manifest import STATED_ELSEWHERE, Network
+
+    network, config = {f.name for f in fields(Network)}, {f.name for f in fields(BodyFormerConfig)}
+    assert network | set(STATED_ELSEWHERE) == config and not network & set(STATED_ELSEWHERE)

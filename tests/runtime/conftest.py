@@ -1,10 +1,10 @@
 import numpy as np
 import pytest
 
-from bodyformer.export.version_dir import export_random_model
 from bodyformer.nn.config import TINY
 from bodyformer.runtime.model import GestureModel
 from bodyformer.speech.features import SpeechFeatures
+from modelkit import export_random_model
 
 
 @pytest.fixture(scope="session")

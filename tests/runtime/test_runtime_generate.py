@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from bodyformer.runtime.model import window_starts
+from bodyformer.runtime.model import decoding_window_starts
 
 
 def test_shapes_and_seeds(model, features):
@@ -42,8 +42,8 @@ def test_stream_matches_generate(model, features):
 
 
 def test_window_starts_cover_the_clip():
-    assert window_starts(10, 32, 8) == [0]
-    assert window_starts(100, 32, 8) == [0, 24, 48, 72]
+    assert decoding_window_starts(10, 32, 8) == [0]
+    assert decoding_window_starts(100, 32, 8) == [0, 24, 48, 72]
 
 
 def test_long_audio_joins_without_a_seam(model, features):
@@ -51,7 +51,7 @@ def test_long_audio_joins_without_a_seam(model, features):
     frames = 8 * m.window_frames
     rotations = model.generate(features(frames, seed=1), 8, seed=0).rotations
     speed = np.linalg.norm(np.diff(rotations, axis=1).reshape(8, frames - 1, -1), axis=-1)  # [N,T-1]
-    starts = window_starts(frames, m.window_frames, m.seed_frames)[1:]
+    starts = decoding_window_starts(frames, m.window_frames, m.seed_frames)[1:]
     assert len(starts) >= 5
     # every frame step inside an overlap, where one window hands over to the next
     seams = np.unique(np.concatenate([np.arange(s - 1, s + m.seed_frames) for s in starts]))

@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from bodyformer.export.version_dir import export_random_model
 from bodyformer.nn.config import TINY
 from bodyformer.runtime.manifest import ModelManifest
 from bodyformer.runtime.sessions import CACHE_BLOCK, StepDecoder, create_session, mean_cache_length
+from modelkit import export_random_model
 
 WINDOW = 3 * CACHE_BLOCK + 5  # the cache grows three times, the last time to less than a block
 
@@ -22,15 +22,15 @@ def graphs(tmp_path_factory):
 def decode_window(graphs, growing_cache: bool, windows: int = 2) -> tuple[np.ndarray, list[int]]:
     """Poses [windows, WINDOW, N, 6J] from random speech, and the cache length at every step."""
     manifest, encoder, session = graphs
-    g, N = manifest.decoder, 3
+    m, N = manifest, 3
     rng = np.random.default_rng(0)
-    speech = rng.standard_normal((1, WINDOW, manifest.config["speech_dim"])).astype(np.float32)
+    speech = rng.standard_normal((1, WINDOW, m.speech_dim)).astype(np.float32)
     mode = rng.integers(0, 3, (1, WINDOW)).astype(np.int64)
     mode_time = rng.uniform(0, 5, (1, WINDOW)).astype(np.float32)
     cross = encoder.run(None, {"speech": speech, "mode": mode, "mode_time": mode_time})
     eta = rng.standard_normal((N, manifest.latent_dim)).astype(np.float32)
-    decoder = StepDecoder(session, N, g["layers"], g["heads"], g["head_dim"], WINDOW, g["pose_dim"],
-                          manifest.latent_dim, growing_cache)
+    decoder = StepDecoder(session, N, m.network.n_decoder_layers, m.network.n_heads, m.head_dim, WINDOW, m.pose_dim,
+                          m.latent_dim, growing_cache)
     poses, lengths = [], []
     for _ in range(windows):  # the second window starts from a grown cache
         decoder.start(cross, eta)

@@ -37,7 +37,7 @@ TEXT_ENCODERS = Path(__file__).parents[2] / "model_store" / "text-encoders"  # c
 
 def export_model(store: Path, name: str = MODEL, version: int = 1) -> Path:
     """A real (tiny, random-weights) model version in `store`, with the shared text encoders."""
-    from bodyformer.export.version_dir import export_random_model
+    from modelkit import export_random_model
 
     store.mkdir(parents=True, exist_ok=True)
     if not (store / "text-encoders").exists():

@@ -34,12 +34,8 @@ def _unavailable(reason: str):
 
 
 def _export(store: Path) -> None:
-    try:
-        from servicekit import export_model
-        export_model(store, name="demo")
-    except ImportError:  # before bodyformer.export.random_model exists
-        from bodyformer.export.version_dir import export_random_model
-        export_random_model(store / "demo" / "1", name="demo")
+    from servicekit import export_model
+    export_model(store, name="demo")
     encoders = store / "text-encoders"
     if not encoders.exists():  # word timings need the shared text encoder
         encoders.symlink_to(ROOT / "model_store" / "text-encoders", target_is_directory=True)
