@@ -145,3 +145,25 @@ def test_recorded_speech_is_sent_as_wav(page):
     assert page.evaluate("document.body.dataset.state") == "ready", page.inner_text("#error")
     assert page.locator("#labels > div").count() == 2
     assert "no word timings" in page.inner_text("#timeline-note")
+
+
+def test_word_labels_never_overlap_on_long_speech(page, web_server):
+    """30 s of fast speech: the timeline shows a 10 s window that follows the playhead, and no two
+    drawn word labels overlap (each is drawn only where it fits in its word's box)."""
+    page.wait_for_function("window.bodyformer && window.bodyformer.timeline")
+    page.evaluate("document.getElementById('result').hidden = false")
+    text = ("so", "the", "plan", "was", "fine", "today", "and", "we", "went", "home")
+    words = [{"word": text[i % len(text)], "start": 0.3 * i, "end": 0.3 * i + 0.27} for i in range(100)]
+    for time in (0.0, 14.2, 29.9):
+        labels, view, width = page.evaluate(
+            """([words, time]) => {
+                 const t = window.bodyformer.timeline;
+                 t.set(words, [], 30.0);
+                 t.time = time;
+                 t.draw();
+                 return [t.labels, t.view(), t.canvas.clientWidth];
+               }""", [words, time])
+        assert view["span"] == 10 and view["start"] <= time <= view["start"] + view["span"]
+        assert len(labels) >= 10, (width, labels)  # words of 0.27 s are wide enough to read at this zoom
+        ordered = sorted(labels, key=lambda label: label["left"])
+        assert all(a["right"] <= b["left"] for a, b in zip(ordered, ordered[1:])), ordered

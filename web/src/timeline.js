@@ -1,8 +1,11 @@
 // The word timeline under the animation: speaking-mode bands (NS/SS/LS), words, a playhead.
-// Click or drag to seek.
+// Click or drag to seek. Longer speech shows a window of VIEW_SECONDS that follows the playhead,
+// so words stay wide enough to read; a word's label is drawn only where it fits in its box.
 import { MODE_NAMES } from "./words.js";
 
 const BAND = ["#e3e6ec", "#ffd98a", "#9ec5ff"];
+const VIEW_SECONDS = 10;
+const LEAD = 0.3; // the playhead sits this far into the window
 
 export class Timeline {
   constructor(canvas, onSeek) {
@@ -11,10 +14,12 @@ export class Timeline {
     this.segments = [];
     this.duration = 1;
     this.time = 0;
+    this.labels = []; // the word labels drawn last time: {word, left, right} in CSS pixels
     let dragging = false;
     const seek = (e) => {
       const rect = canvas.getBoundingClientRect();
-      onSeek(((e.clientX - rect.left) / rect.width) * this.duration);
+      const { start, span } = this.view();
+      onSeek(start + ((e.clientX - rect.left) / rect.width) * span);
     };
     canvas.addEventListener("pointerdown", (e) => { dragging = true; canvas.setPointerCapture(e.pointerId); seek(e); });
     canvas.addEventListener("pointermove", (e) => { if (dragging) seek(e); });
@@ -35,6 +40,13 @@ export class Timeline {
     this.draw();
   }
 
+  // The shown stretch of time: all of it, or VIEW_SECONDS around the playhead.
+  view() {
+    const span = Math.min(this.duration, VIEW_SECONDS);
+    const start = Math.min(Math.max(this.time - LEAD * span, 0), this.duration - span);
+    return { start, span };
+  }
+
   draw() {
     const canvas = this.canvas;
     const ratio = window.devicePixelRatio || 1;
@@ -45,7 +57,8 @@ export class Timeline {
     const g = canvas.getContext("2d");
     g.setTransform(ratio, 0, 0, ratio, 0, 0);
     g.clearRect(0, 0, width, height);
-    const x = (t) => (t / this.duration) * width;
+    const { start, span } = this.view();
+    const x = (t) => ((t - start) / span) * width;
     // Mode bands: the top half.
     const bandHeight = 22;
     g.font = "11px system-ui, sans-serif";
@@ -60,18 +73,19 @@ export class Timeline {
     }
     // Words: boxes on the lower half, the text clipped to each box.
     const top = bandHeight + 6, wordHeight = height - top - 16;
+    this.labels = [];
     for (const w of this.words) {
+      if (w.end < start || w.start > start + span) continue;
       const a = x(w.start), b = Math.max(a + 2, x(w.end));
       const active = this.time >= w.start && this.time < w.end;
       g.fillStyle = active ? "#2457c5" : "#dde6f7";
-      g.fillRect(a, top, b - a, wordHeight);
-      g.save();
-      g.beginPath();
-      g.rect(a, top, b - a, wordHeight);
-      g.clip();
-      g.fillStyle = active ? "#fff" : "#1d2330";
-      g.fillText(w.word, a + 3, top + wordHeight / 2);
-      g.restore();
+      g.fillRect(a, top, b - a - 1, wordHeight);
+      const textWidth = g.measureText(w.word).width;
+      if (textWidth + 5 <= b - a) {
+        g.fillStyle = active ? "#fff" : "#1d2330";
+        g.fillText(w.word, a + 3, top + wordHeight / 2);
+        this.labels.push({ word: w.word, left: a + 3, right: a + 3 + textWidth });
+      }
     }
     if (!this.words.length) {
       g.fillStyle = "#68708a";
@@ -80,8 +94,7 @@ export class Timeline {
     // Seconds ticks.
     g.fillStyle = "#68708a";
     g.textBaseline = "bottom";
-    const step = this.duration > 30 ? 5 : 1;
-    for (let t = 0; t <= this.duration; t += step) {
+    for (let t = Math.ceil(start); t <= start + span; t += 1) {
       g.fillRect(x(t), height - 12, 1, 4);
       g.fillText(`${t}s`, x(t) + 2, height);
     }
