@@ -6,7 +6,9 @@ import json
 from pathlib import Path
 
 EPOCH_COLUMNS = ("phase", "epoch", "split", "step", "lr", "loss", "msm", "mmm", "mse", "magnitude", "kl",
-                 "kl_weight", "motion_dropout", "metric", "speech_only_mse", "frames_per_second", "seconds")
+                 "kl_window", "kl_weight", "motion_dropout", "sampled_share", "metric", "speech_only_mse",
+                 "free_speed_NS", "free_speed_SS", "free_speed_LS", "free_diversity", "free_speed_error",
+                 "free_metric", "frames_per_second", "seconds")
 
 
 class RunLog:
