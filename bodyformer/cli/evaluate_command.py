@@ -4,18 +4,20 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from bodyformer.cli.model_option import add_model_arguments, model_directory
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--model", required=True, type=Path,
-                        help="an exported model version directory (model.json); export a checkpoint "
-                             "first with `bodyformer export`, so the figures are the served model's")
+    add_model_arguments(parser, what="the exported model to evaluate (export a checkpoint first with "
+                                     "`bodyformer export`, so the figures are the served model's)")
     parser.add_argument("--corpus", required=True, type=Path,
                         help="corpus root with train and test splits in any layout `bodyformer train` reads: "
                              "the demo's train/ test/, or Trinity (Audio/ Motion/ Transcripts/) and Talking "
                              "With Hands (main-agent/{wav,bvh,tsv}/) folders under trn/ and tst/")
     parser.add_argument("--out", required=True, type=Path, help="report directory (REPORT.md and PNGs)")
     parser.add_argument("--num-samples", type=int, default=4, help="samples per test recording")
-    parser.add_argument("--ablation", action="append", default=[], metavar="NAME=DIR", type=parse_ablation,
-                        help="another exported model to evaluate beside the main one (repeatable)")
+    parser.add_argument("--ablation", action="append", default=[], metavar="NAME=MODEL", type=parse_ablation,
+                        help="another exported model (as --model) to evaluate beside the main one (repeatable)")
     parser.add_argument("--name", default="BodyFormer", help="the main model's name in the tables")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--split", default="test")
@@ -28,21 +30,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="torch CPU threads (more than the free cores slows small models down a lot)")
 
 
-def parse_ablation(text: str) -> tuple[str, Path]:
-    name, sep, path = text.partition("=")
-    if not sep or not name or not path:
-        raise argparse.ArgumentTypeError(f"{text!r}: expected NAME=PATH")
-    return name, Path(path)
+def parse_ablation(text: str) -> tuple[str, str]:
+    name, sep, model = text.partition("=")
+    if not sep or not name or not model:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected NAME=MODEL")
+    return name, model
 
 
-def model_generator(path: Path, temperature: float):
-    """A MotionGenerator sampling an exported model directory with the runtime (onnxruntime)."""
+def model_generator(model: str, args: argparse.Namespace):
+    """A MotionGenerator sampling an exported model (a reference as --model) with the runtime (onnxruntime)."""
     from bodyformer.evaluate.generators import runtime_generator
 
-    if not (path / "model.json").is_file():
-        raise SystemExit(f"bodyformer evaluate: {path} is not a model version directory (no model.json); "
-                         "export a checkpoint with `bodyformer export --checkpoint RUN/best.pt --out DIR` first")
-    return runtime_generator(path, temperature)
+    return runtime_generator(model_directory(args, model), args.temperature)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -55,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
     ablations = dict(args.ablation)
     config = EvaluationConfig(corpus=args.corpus, out=args.out, num_samples=args.num_samples, seed=args.seed,
                               split=args.split, limit=args.limit, fgd_stem=args.fgd or DEFAULT_STEM)
-    report = run_evaluation(config, (args.name, model_generator(args.model, args.temperature)),
-                            {name: model_generator(path, args.temperature) for name, path in ablations.items()})
+    report = run_evaluation(config, (args.name, model_generator(args.model, args)),
+                            {name: model_generator(model, args) for name, model in ablations.items()})
     print(f"wrote {report}")
     return 0

@@ -9,6 +9,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from bodyformer.cli.errors import CommandError
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--checkpoint", type=Path, required=True, help="a training checkpoint (best.pt)")
@@ -34,7 +36,7 @@ def run(args: argparse.Namespace) -> int:
     word_pca = args.word_pca or (args.corpus / "word_pca.npz" if args.corpus else None)
     skeleton = args.skeleton or (min(args.corpus.glob("train/*.bvh"), default=None) if args.corpus else None)
     if word_pca is None or skeleton is None:
-        raise SystemExit("bodyformer export: give --corpus, or both --word-pca and --skeleton")
+        raise CommandError("give --corpus (the training corpus), or both --word-pca and --skeleton")
     facts = ModelFacts(
         name=args.name or args.out.resolve().parent.name,
         normalisation={k: np.asarray(v) for k, v in state["normalisation"].items()},

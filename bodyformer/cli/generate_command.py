@@ -1,16 +1,17 @@
-"""`bodyformer generate AUDIO [--words FILE] [--model NAME|DIR] [-n N] -o OUT`: one file per sample
-(OUT_0.bvh, OUT_1.bvh, ...)."""
+"""`bodyformer generate AUDIO [--words FILE] [--model REF] [-n N] -o OUT`: one file per sample
+(OUT_0.bvh, OUT_1.bvh, ...), on the default model unless --model names another."""
 from __future__ import annotations
 
 import argparse
 from pathlib import Path
 
+from bodyformer.cli.model_option import add_model_arguments, model_directory
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("audio", type=Path, help="WAV, FLAC, OGG or MP3 file")
     parser.add_argument("--words", type=Path, help="word timings: JSON, TextGrid or TSV")
-    parser.add_argument("--model", default="default", help="model name in --store (highest version) or a directory")
-    parser.add_argument("--store", type=Path, default=Path("model_store"), help="model store (default model_store)")
+    add_model_arguments(parser)
     parser.add_argument("-n", "--num-samples", type=int, default=1)
     parser.add_argument("--seed", type=int, default=0, help="sample i uses seed + i")
     parser.add_argument("--temperature", type=float, default=1.0, help="scales the prior's standard deviation")
@@ -24,11 +25,10 @@ def run(args: argparse.Namespace) -> int:
 
     from bodyformer.runtime.model import GestureModel
     from bodyformer.runtime.output import to_bvh, to_json_frames
-    from bodyformer.runtime.store import resolve_model
     from bodyformer.speech.audio import decode_audio
     from bodyformer.speech.words import parse_words
 
-    model = GestureModel(resolve_model(args.model, args.store), args.threads)
+    model = GestureModel(model_directory(args), args.threads)
     model.load()
     m = model.manifest
     audio = decode_audio(args.audio.read_bytes(), m.audio_rate, None)

@@ -14,7 +14,8 @@ _OPTIONS = {
     "--port": ("port", int, "REST port (default 8000)"),
     "--grpc-host": ("grpc_host", str, "gRPC listen address (default [::])"),
     "--grpc-port": ("grpc_port", int, "gRPC port (default 50051)"),
-    "--model-store": ("model_store", str, "model store directory: <name>/<version>/ (default model_store)"),
+    "--model-store": ("model_store", str, "model store directory: <name>/<version>/ (default: the project's "
+                                          "model_store/, from any working directory)"),
     "--default-model": ("default_model", str, "the model 'default' stands for (default: the first by name)"),
     "--admin-token": ("admin_token", str, "Bearer token for /v2/repository (prefer BODYFORMER_ADMIN_TOKEN: "
                                           "flags show in ps); unset: repository control is disabled"),

@@ -4,12 +4,15 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from bodyformer.cli import main
 from bodyformer.constants import SPEECH_DIM
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_without_words_needs_no_pca(tmp_path, speech_dir, capsys):
@@ -22,10 +25,10 @@ def test_without_words_needs_no_pca(tmp_path, speech_dir, capsys):
     assert "119 frames" in capsys.readouterr().out
 
 
-def test_words_without_a_pca_say_how_to_get_one(tmp_path, speech_dir, capsys):
+def test_words_without_a_pca_or_a_default_model_say_how_to_get_one(tmp_path, speech_dir, capsys):
     code = main(["features", str(speech_dir / "speech_16k.wav"), "--words", str(speech_dir / "words.tsv"),
-                 "-o", str(tmp_path / "f.npz")])
-    assert code == 2 and "pass --model-dir" in capsys.readouterr().err
+                 "--store", str(tmp_path / "empty-store"), "-o", str(tmp_path / "f.npz")])
+    assert code == 2 and "pass --model" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("audio, words, message", [
@@ -65,14 +68,9 @@ def test_with_a_model_version_directory(tmp_path, speech_dir, encoder_dir, capsy
     for name in REQUIRED_FILES + ("encoder.onnx", "decoder_step.onnx"):
         (version / name).write_bytes(b"")  # the features command reads only the PCA
     WordPCA.fit(np.random.default_rng(0).standard_normal((64, 384)), dim=32).save(version / "word_pca.npz")
-    graph = {"inputs": [], "outputs": []}
-    (version / "model.json").write_text(json.dumps({
-        "name": "demo", "version": 1, "fps": 20, "audio_rate": 16_000, "feature_layout": {},
-        "joint_names": ["Hips"], "parents": [-1], "window_frames": 100, "seed_frames": 10, "latent_dim": 8,
-        "text_encoder": "text-encoders/minilm", "pause_seconds": 0.5, "decoder": {}, "config": {},
-        "graphs": {"encoder": {"file": "encoder.onnx", **graph},
-                   "decoder_step": {"file": "decoder_step.onnx", **graph}},
-    }))
+    # a real model's manifest, on the test's text encoder
+    manifest = json.loads((ROOT / "model_store" / "demo" / "3" / "model.json").read_text())
+    (version / "model.json").write_text(json.dumps({**manifest, "version": 1, "text_encoder": "text-encoders/minilm"}))
     code = main(["features", str(speech_dir / "speech_22k_stereo.ogg"),
                  "--words", str(speech_dir / "words_google.json"), "--model-dir", str(version), "-o", str(tmp_path / "f.npz")])
     assert code == 0, capsys.readouterr().err
