@@ -1,153 +1,41 @@
 """The data plane: the one request core under both transports (KServe's DataPlane).
 
 REST routers and the gRPC servicer only convert their wire format to `GenerateRequest` and the
-answer back; everything else happens here, in this order, so both transports give the same
-motion for the same input and seed, and fail the same way:
+answer back (service/messages.py); everything else happens here, in this order, so both
+transports give the same motion for the same input and seed, and fail the same way:
 
   check parameters -> lease the model version -> admit (concurrency limit) -> on an inference
-  thread: decode audio -> check word timings -> features -> sample -> encode the answer.
+  thread: decode audio -> features (word timings checked against the audio) -> sample -> encode
+  the answer.
 
-Inference runs on a thread pool sized by settings, never on the event loop. Every limit is
-checked before any work starts; the deadline (settings, or a shorter gRPC deadline) covers the
-wait for a thread and the work itself.
+Admission, the inference threads and deadlines are service/admission.py's; the model does the
+preprocessing, sampling and postprocessing (the registry's ServedModel).
 """
 from __future__ import annotations
 
 import asyncio
-import math
 import secrets
 import threading
 import time
 from collections.abc import AsyncIterator, Callable, Iterator
-from concurrent.futures import Future, ThreadPoolExecutor
-from contextlib import contextmanager
-from dataclasses import dataclass
-from functools import cached_property
-from typing import Any, Literal, TypeVar
+from typing import TypeVar
 
 import numpy as np
 
 from bodyformer.constants import MODE_NAMES
-from bodyformer.motion.rotations import matrix_to_quaternion
-from bodyformer.speech.audio import AudioError, decode_audio, resample
-from bodyformer.speech.words import Word, WordTimingError, parse_words, validate_words
-from service.errors import (DeadlineExceeded, InvalidInput, PayloadTooLarge, ShuttingDown, TooManyRequests,
-                            as_service_error)
+from bodyformer.speech.audio import AudioError, decode_audio, decode_pcm
+from bodyformer.speech.features import SpeechFeatures
+from bodyformer.speech.words import WordTimingError
+from service.admission import Deadline, InferencePool, check_parameters
+from service.errors import InvalidInput, ShuttingDown
 from service.logs import RequestContext
+from service.messages import (MAX_SEED, FrameChunk, GenerateRequest, Limits, ModelInfo, Motion, MotionHeader,
+                              StreamEnd, StreamEvent, VersionInfo, words_invalid)
 from service.metrics import Metrics
-from service.registry import ModelEntry, ModelVersion, Registry, State
+from service.registry import Lease, ModelEntry, ModelVersion, Registry, ServedModel, State
 from service.settings import Settings
 
 T = TypeVar("T")
-Encoding = Literal["container", "pcm_s16le", "pcm_f32le"]
-_PCM_DTYPES = {"pcm_s16le": np.dtype("<i2"), "pcm_f32le": np.dtype("<f4")}
-MAX_SEED = 2**31 - 1  # sample i uses seed + i; kept small enough for every client's integers
-
-
-@dataclass(frozen=True)
-class GenerateRequest:
-    """The protocol-neutral request both transports build."""
-
-    model: str  # "name", "name@version" or "default"
-    audio: bytes
-    words: list[Word] | None = None
-    num_samples: int = 1
-    seed: int | None = None  # None: the server picks one and reports it
-    temperature: float = 1.0
-    encoding: Encoding = "container"
-    sample_rate: int | None = None  # raw PCM only
-    chunk_frames: int | None = None  # streams only; None: settings.stream_chunk_frames
-    timeout: float | None = None  # the client's own deadline in seconds (gRPC); None: settings'
-
-
-@dataclass(frozen=True)
-class Limits:
-    max_audio_seconds: float
-    max_num_samples: int
-    max_request_bytes: int
-    request_timeout_seconds: float
-
-
-@dataclass(frozen=True)
-class VersionInfo:
-    version: int
-    state: str
-    reason: str
-
-
-@dataclass(frozen=True)
-class ModelInfo:
-    name: str
-    version: int  # the version a request gets; 0 when none is ready
-    ready: bool
-    reason: str
-    is_default: bool
-    fps: float
-    audio_rate: int
-    joints: list[str]
-    parents: list[int]
-    limits: Limits
-    versions: list[VersionInfo]
-    licence: str
-    training_data: str
-
-
-@dataclass(frozen=True)
-class MotionHeader:
-    """What a client needs before the first frame (a stream's header)."""
-
-    model: str
-    version: int
-    fps: float
-    joints: list[str]
-    parents: list[int]
-    has_words: bool
-    seeds: list[int]
-    total_frames: int
-    audio_seconds: float
-    modes: list[str]  # per frame: NS, SS or LS
-    words: list[dict]  # the word timings the features used: {word, start, end}
-
-
-@dataclass(frozen=True)
-class Motion:
-    header: MotionHeader
-    rotations: np.ndarray  # [N, T, J, 3, 3] local joint rotations
-    skeleton: Any  # the model's reference skeleton (a BVH), for BVH answers
-
-    @cached_property
-    def quaternions(self) -> np.ndarray:
-        """[N, T, J, 4] (w, x, y, z), w >= 0: the rotations both transports send."""
-        return matrix_to_quaternion(self.rotations).astype(np.float32)
-
-
-@dataclass(frozen=True)
-class FrameChunk:
-    """Frames [start_frame, start_frame + t) of every sample, as quaternions [N, t, J, 4]."""
-
-    start_frame: int
-    quaternions: np.ndarray
-
-
-@dataclass(frozen=True)
-class StreamEnd:
-    frames: int
-    compute_seconds: float
-
-
-StreamEvent = MotionHeader | FrameChunk | StreamEnd
-
-
-def parse_words_field(data: bytes | str, filename: str | None = None) -> list[Word]:
-    """Word timings in any supported format, as InvalidInput(field="words") when unreadable."""
-    try:
-        return parse_words(data, filename)
-    except WordTimingError as error:
-        raise InvalidInput(_word_detail(error), "words") from None
-
-
-def _word_detail(error: WordTimingError) -> str:
-    return f"word timings: {error}" if error.index is None else f"word timings (words[{error.index}]): {error}"
 
 
 class DataPlane:
@@ -155,9 +43,7 @@ class DataPlane:
         self.settings = settings
         self.registry = registry
         self.metrics = metrics
-        self._executor = ThreadPoolExecutor(settings.inference_threads, thread_name_prefix="inference")
-        self._admitted = 0
-        self._admit_lock = threading.Lock()
+        self._pool = InferencePool(settings, metrics)
         self._draining = False
         self._closed = False
         self._listeners: list[Callable[[], None]] = []
@@ -217,7 +103,7 @@ class DataPlane:
     def close(self) -> None:
         """After the transports have drained: finish the pool, close every model."""
         self._draining = self._closed = True
-        self._executor.shutdown(wait=True)
+        self._pool.close()
         self.registry.unload_all()
         self._changed()
 
@@ -258,20 +144,17 @@ class DataPlane:
                        encode: Callable[[Motion], T]) -> T:
         """All samples at once; `encode` (the transport's answer format) runs on the inference
         thread too, since building a large JSON or BVH answer is real work."""
-        with self._observe(ctx):
+        with self.metrics.count_request(ctx):
             lease, deadline = self._start(request, ctx)
-            future = self._submit(ctx, deadline, lease, self._generate, lease.model, request, ctx, encode)
-            try:
-                return await asyncio.wait_for(asyncio.wrap_future(future), self._remaining(deadline))
-            except TimeoutError:
-                raise self._deadline_error() from None
+            future = self._pool.run(lease, deadline, ctx, self._generate, lease.model, request, ctx, encode)
+            return await deadline.wait(asyncio.wrap_future(future))
 
-    def _generate(self, model, request: GenerateRequest, ctx: RequestContext, encode: Callable[[Motion], T]) -> T:
+    def _generate(self, model: ServedModel, request: GenerateRequest, ctx: RequestContext,
+                  encode: Callable[[Motion], T]) -> T:
         features, header = self._prepare(model, request, ctx)
         generation = model.generate(features, request.num_samples, header.seeds[0], request.temperature)
-        motion = Motion(header, generation.rotations, model.skeleton)
         ctx.frames = int(generation.rotations.shape[1])
-        return encode(motion)
+        return encode(Motion(header, generation.rotations, model))
 
     async def generate_stream(self, request: GenerateRequest, ctx: RequestContext) -> AsyncIterator[StreamEvent]:
         """A MotionHeader, then FrameChunks as the decoder produces them, then a StreamEnd.
@@ -279,7 +162,7 @@ class DataPlane:
         The decoder runs on an inference thread and hands each chunk to the event loop; if the
         client goes away or the deadline passes, the thread stops at the next chunk.
         """
-        with self._observe(ctx):
+        with self.metrics.count_request(ctx):
             lease, deadline = self._start(request, ctx)
             loop = asyncio.get_running_loop()
             queue: asyncio.Queue[StreamEvent | BaseException] = asyncio.Queue()
@@ -288,20 +171,17 @@ class DataPlane:
             def put(item: StreamEvent | BaseException) -> None:
                 loop.call_soon_threadsafe(queue.put_nowait, item)
 
-            def work(model) -> None:
+            def work(model: ServedModel) -> None:
                 try:
                     for event in self._stream(model, request, ctx, stop):
                         put(event)
                 except BaseException as error:  # handed to the consumer, which raises it
                     put(error)
 
-            self._submit(ctx, deadline, lease, work, lease.model)
+            self._pool.run(lease, deadline, ctx, work, lease.model)
             try:
                 while True:
-                    try:
-                        item = await asyncio.wait_for(queue.get(), self._remaining(deadline))
-                    except TimeoutError:
-                        raise self._deadline_error() from None
+                    item = await deadline.wait(queue.get())
                     if isinstance(item, BaseException):
                         raise item
                     yield item
@@ -310,7 +190,7 @@ class DataPlane:
             finally:
                 stop.set()
 
-    def _stream(self, model, request: GenerateRequest, ctx: RequestContext,
+    def _stream(self, model: ServedModel, request: GenerateRequest, ctx: RequestContext,
                 stop: threading.Event) -> Iterator[StreamEvent]:
         started = time.perf_counter()
         features, header = self._prepare(model, request, ctx)
@@ -322,23 +202,21 @@ class DataPlane:
             if stop.is_set():
                 return
             frames += chunk.rotations.shape[1]
-            yield FrameChunk(chunk.start_frame, matrix_to_quaternion(chunk.rotations).astype(np.float32))
+            yield FrameChunk(chunk.start_frame, model.quaternions(chunk.rotations))
         ctx.frames = frames
         yield StreamEnd(frames, time.perf_counter() - started)
 
-    def _prepare(self, model, request: GenerateRequest, ctx: RequestContext):
-        """Decode, check the words against the audio, compute features: (features, header)."""
+    def _prepare(self, model: ServedModel, request: GenerateRequest,
+                 ctx: RequestContext) -> tuple[SpeechFeatures, MotionHeader]:
+        """Decode, compute features (which checks the words against the audio): (features, header)."""
         manifest = model.manifest
-        audio_rate = manifest.audio_rate
-        audio = self._decode(request, audio_rate)
-        seconds = len(audio) / audio_rate
+        audio = self._decode(request, manifest.audio_rate)
+        seconds = len(audio) / manifest.audio_rate
         ctx.audio_seconds = round(seconds, 3)
-        if request.words:
-            try:
-                validate_words(request.words, seconds)
-            except WordTimingError as error:
-                raise InvalidInput(_word_detail(error), "words") from None
-        features = model.features(audio, request.words or None)
+        try:
+            features = model.features(audio, request.words or None)
+        except WordTimingError as error:
+            raise words_invalid(error) from None
         if len(features.features) == 0:
             raise InvalidInput(f"audio is {seconds:.3f} s long: shorter than one motion frame", "audio")
         seed = request.seed if request.seed is not None else secrets.randbelow(MAX_SEED - request.num_samples)
@@ -356,120 +234,16 @@ class DataPlane:
         try:
             if request.encoding == "container":
                 return decode_audio(request.audio, rate, limit)
-            dtype = _PCM_DTYPES[request.encoding]
-            if len(request.audio) % dtype.itemsize:
-                raise AudioError(f"{request.encoding} audio must be a whole number of "
-                                 f"{dtype.itemsize}-byte samples; got {len(request.audio)} bytes")
-            samples = np.frombuffer(request.audio, dtype)
-            if len(samples) / request.sample_rate > limit:
-                raise AudioError(f"audio is {len(samples) / request.sample_rate:.1f} s long; the limit is {limit:g} s")
-            audio = samples.astype(np.float32) / (32768.0 if dtype.kind == "i" else 1.0)
-            if not np.isfinite(audio).all():
-                raise AudioError("audio holds NaN or infinite samples")
-            return resample(audio, request.sample_rate, rate)
+            return decode_pcm(request.audio, request.encoding, request.sample_rate, rate, limit)
         except AudioError as error:
             raise InvalidInput(str(error), "audio") from None
 
-    # --- admission, threads, deadlines, metrics ---------------------------------------------
-    def _check(self, request: GenerateRequest) -> None:
-        """Every parameter, before the model is even looked up."""
-        s = self.settings
-        if not request.audio:
-            raise InvalidInput("no audio: send a WAV, FLAC, OGG or MP3 file (or raw PCM with its encoding)", "audio")
-        if len(request.audio) > s.max_request_bytes:
-            raise PayloadTooLarge(f"audio is {len(request.audio)} bytes; the limit is {s.max_request_bytes}", "audio")
-        if request.encoding not in ("container", *_PCM_DTYPES):
-            raise InvalidInput(f"unknown encoding {request.encoding!r}; use container, pcm_s16le or pcm_f32le",
-                               "encoding")
-        if request.encoding != "container" and not (request.sample_rate and 1000 <= request.sample_rate <= 384_000):
-            raise InvalidInput(f"raw PCM needs a sample_rate between 1000 and 384000 Hz; got {request.sample_rate}",
-                               "sample_rate")
-        if not 1 <= request.num_samples <= s.max_num_samples:
-            raise InvalidInput(f"num_samples must be 1 to {s.max_num_samples}; got {request.num_samples}", "num_samples")
-        if request.seed is not None and not 0 <= request.seed <= MAX_SEED - request.num_samples:
-            raise InvalidInput(f"seed must be 0 to {MAX_SEED - request.num_samples}; got {request.seed}", "seed")
-        if not (math.isfinite(request.temperature) and 0 <= request.temperature <= s.max_temperature):
-            raise InvalidInput(f"temperature must be 0 to {s.max_temperature:g}; got {request.temperature}",
-                               "temperature")
-        if request.chunk_frames is not None and not 1 <= request.chunk_frames <= 10_000:
-            raise InvalidInput(f"chunk_frames must be 1 to 10000; got {request.chunk_frames}", "chunk_frames")
-        if request.timeout is not None and request.timeout <= 0:
-            raise DeadlineExceeded("the request's deadline had already passed when it arrived")
-
-    def _start(self, request: GenerateRequest, ctx: RequestContext):
-        """Check, lease, admit: (lease, deadline). Nothing is held if this raises."""
+    def _start(self, request: GenerateRequest, ctx: RequestContext) -> tuple[Lease, Deadline]:
+        """Check, then lease: (lease, deadline). Nothing is held if this raises."""
         if self._closed:
-            raise ShuttingDown("the server is shutting down; retry on another replica")
+            raise ShuttingDown()
         ctx.samples = request.num_samples
-        self._check(request)
+        check_parameters(request, self.settings)
         lease = self.registry.acquire(request.model)
         ctx.model, ctx.version = lease.version.name, lease.version.version
-        with self._admit_lock:
-            if self._admitted >= self.settings.max_concurrent_generations:
-                lease.release()
-                raise TooManyRequests(self.settings.max_concurrent_generations, self.settings.retry_after_seconds)
-            self._admitted += 1
-        self.metrics.in_flight.inc()
-        timeout = self.settings.request_timeout_seconds
-        if request.timeout is not None:
-            timeout = min(timeout, request.timeout)
-        return lease, time.monotonic() + timeout
-
-    def _submit(self, ctx: RequestContext, deadline: float, lease, fn: Callable[..., T], *args) -> Future:
-        """Run `fn` on an inference thread; its lease and admission slot are held until it
-        returns, even when the client has stopped waiting (the thread still uses the model)."""
-        submitted = time.perf_counter()
-        labels = self._labels(ctx)
-
-        def run() -> T:
-            started = time.perf_counter()
-            ctx.queue_seconds = round(started - submitted, 4)
-            self.metrics.queue_seconds.labels(*labels).observe(started - submitted)
-            if time.monotonic() > deadline:
-                raise self._deadline_error()
-            try:
-                return fn(*args)
-            finally:
-                ctx.compute_seconds = round(time.perf_counter() - started, 4)
-                self.metrics.compute_seconds.labels(*labels).observe(time.perf_counter() - started)
-
-        def done(_: Future) -> None:
-            lease.release()
-            with self._admit_lock:
-                self._admitted -= 1
-            self.metrics.in_flight.dec()
-
-        try:
-            future = self._executor.submit(run)
-        except RuntimeError:  # the pool was shut down between admission and here
-            done(None)
-            raise ShuttingDown("the server is shutting down; retry on another replica") from None
-        future.add_done_callback(done)
-        return future
-
-    @staticmethod
-    def _remaining(deadline: float) -> float:
-        return max(0.0, deadline - time.monotonic())
-
-    @staticmethod
-    def _deadline_error() -> DeadlineExceeded:
-        return DeadlineExceeded("the request ran past its deadline; send shorter audio, fewer samples, "
-                                "or allow more time")
-
-    @staticmethod
-    def _labels(ctx: RequestContext) -> tuple[str, str, str]:
-        return ctx.model or "", str(ctx.version or ""), ctx.transport
-
-    @contextmanager
-    def _observe(self, ctx: RequestContext):
-        try:
-            yield
-        except Exception as error:
-            self.metrics.failures.labels(*self._labels(ctx), as_service_error(error).code).inc()
-            raise
-        else:
-            if ctx.frames is not None:
-                self.metrics.samples.labels(*self._labels(ctx)).inc(ctx.samples or 0)
-                self.metrics.frames.labels(*self._labels(ctx)).inc((ctx.samples or 0) * ctx.frames)
-        finally:
-            self.metrics.requests.labels(*self._labels(ctx)).inc()
+        return lease, Deadline.for_request(request, self.settings)

@@ -74,6 +74,9 @@ class DeadlineExceeded(ServiceError):
 class ShuttingDown(ServiceError):
     code = "shutting_down"
 
+    def __init__(self) -> None:
+        super().__init__("the server is shutting down; retry on another replica")
+
 
 class InternalError(ServiceError):
     code = "internal"

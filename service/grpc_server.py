@@ -17,10 +17,10 @@ from grpc_reflection.v1alpha import reflection
 
 from bodyformer.speech.words import Word
 from service import protos
-from service.dataplane import (DataPlane, GenerateRequest, ModelInfo, Motion, FrameChunk, MotionHeader,
-                               StreamEnd)
+from service.dataplane import DataPlane
 from service.errors import ServiceError, as_service_error, grpc_code
 from service.logs import RequestContext, request_id
+from service.messages import FrameChunk, GenerateRequest, ModelInfo, Motion, MotionHeader, StreamEnd
 from service.settings import Settings
 
 log = logging.getLogger(__name__)

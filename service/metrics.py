@@ -1,7 +1,13 @@
 """Prometheus metrics, in a registry of their own per app (tests build several apps in one process)."""
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
+
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram, generate_latest
+
+from service.errors import as_service_error
+from service.logs import RequestContext
 
 _LABELS = ("model", "version", "transport")
 # Seconds: from a few ms (short clips on a warm model) to minutes (long audio, many samples).
@@ -27,6 +33,25 @@ class Metrics:
                                registry=r)
         self.models_loaded = Gauge("bodyformer_models_loaded", "Model versions loaded and ready",
                                    ("model",), registry=r)
+
+    @staticmethod
+    def labels(ctx: RequestContext) -> tuple[str, str, str]:
+        return ctx.model or "", str(ctx.version or ""), ctx.transport
+
+    @contextmanager
+    def count_request(self, ctx: RequestContext) -> Iterator[None]:
+        """Count one generation request: its failure by error code, or its samples and frames."""
+        try:
+            yield
+        except Exception as error:
+            self.failures.labels(*self.labels(ctx), as_service_error(error).code).inc()
+            raise
+        else:
+            if ctx.frames is not None:
+                self.samples.labels(*self.labels(ctx)).inc(ctx.samples or 0)
+                self.frames.labels(*self.labels(ctx)).inc((ctx.samples or 0) * ctx.frames)
+        finally:
+            self.requests.labels(*self.labels(ctx)).inc()
 
     def render(self) -> bytes:
         return generate_latest(self.registry)

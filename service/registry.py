@@ -12,13 +12,22 @@ from __future__ import annotations
 import enum
 import logging
 import threading
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING, Protocol
 
 from bodyformer.runtime import store as model_store
 from bodyformer.runtime.manifest import ModelFileError, ModelManifest
 from bodyformer.runtime.store import DEFAULT_ALIAS, ModelRefError
 from service.errors import InvalidInput, ModelNotFound, ModelNotReady
+
+if TYPE_CHECKING:  # names for the annotations only (runtime.model would load onnxruntime here)
+    import numpy as np
+
+    from bodyformer.runtime.model import Generation, MotionChunk
+    from bodyformer.speech.features import SpeechFeatures
+    from bodyformer.speech.words import Word
 
 log = logging.getLogger(__name__)
 
@@ -39,6 +48,34 @@ def parse_ref(ref: str) -> tuple[str, int | None]:
         raise InvalidInput(str(error), "model") from None
 
 
+class ServedModel(Protocol):
+    """What the registry holds for each loaded version (bodyformer.runtime.model.GestureModel):
+    the lifecycle the registry drives, and the preprocess / predict / postprocess stages the data
+    plane calls. Nothing in the service uses a model otherwise."""
+
+    manifest: ModelManifest
+
+    def load(self) -> None: ...
+
+    def unload(self) -> None: ...
+
+    def features(self, audio: np.ndarray, words: list[Word] | None = None) -> SpeechFeatures:
+        """Raises WordTimingError for word timings that do not fit the audio."""
+        ...
+
+    def generate(self, features: SpeechFeatures, num_samples: int, seed: int, temperature: float) -> Generation: ...
+
+    def generate_stream(self, features: SpeechFeatures, num_samples: int, seed: int, temperature: float,
+                        chunk_frames: int) -> Iterator[MotionChunk]: ...
+
+    def quaternions(self, rotations: np.ndarray) -> np.ndarray: ...
+
+    def bvh(self, rotations: np.ndarray) -> str: ...
+
+
+ModelFactory = Callable[..., ServedModel]  # factory(directory, threads=...), like GestureModel
+
+
 class State(str, enum.Enum):
     LOADING = "LOADING"
     READY = "READY"
@@ -53,7 +90,7 @@ class ModelVersion:
     directory: Path
     state: State = State.UNLOADED
     reason: str = "not loaded"
-    model: object | None = None  # a bodyformer.runtime GestureModel while READY (or draining)
+    model: ServedModel | None = None  # while READY (or draining)
     manifest: ModelManifest | None = None  # kept after unloading, for listings
     leases: int = 0
     retired: bool = False  # unload or replacement asked; close when leases reach 0
@@ -84,7 +121,8 @@ class Lease:
         self._released = False
 
     @property
-    def model(self):
+    def model(self) -> ServedModel:
+        # set while leased: a version closes its model only once its last lease is released
         return self.version.model
 
     def release(self) -> None:
@@ -102,7 +140,8 @@ class Lease:
 class Registry:
     """A plain name -> versions map over the store; thread-safe (loads run on worker threads)."""
 
-    def __init__(self, store: Path, default_model: str | None, model_factory, onnx_threads: int = 1) -> None:
+    def __init__(self, store: Path, default_model: str | None, model_factory: ModelFactory,
+                 onnx_threads: int = 1) -> None:
         self.store = Path(store)
         self._default = default_model
         self._factory = model_factory  # GestureModel(directory, threads=...): injected for tests

@@ -1,7 +1,7 @@
 """GestureModel: one model version directory served with onnxruntime (never torch).
 
 Lifecycle as in KServe: `load()` opens the sessions, `ready`, `unload()`. A request is
-features (preprocess) -> generate (predict) -> output.to_bvh / to_json_frames (postprocess).
+features (preprocess) -> generate (predict) -> quaternions / bvh (postprocess).
 
 Generation: the N samples run as one batch. Sample i draws its noise eta from
 `numpy.random.default_rng(seed + i)` scaled by `temperature`, so a seed fixes its motion byte for
@@ -22,7 +22,7 @@ import numpy as np
 
 from bodyformer.motion.bvh import BVH, read_bvh
 from bodyformer.runtime.manifest import ModelFileError, ModelManifest
-from bodyformer.runtime.output import sixd_to_rotations
+from bodyformer.runtime.output import sixd_to_rotations, to_bvh, to_quaternions
 from bodyformer.runtime.sessions import StepDecoder, create_session
 from bodyformer.speech.features import SpeechFeatures, SpeechFeaturizer
 from bodyformer.speech.pca import WordPCA
@@ -197,3 +197,13 @@ class GestureModel:
                                                             chunk_frames=self.manifest.window_frames)]
         return Generation(np.concatenate(chunks, axis=1), tuple(seed + i for i in range(num_samples)),
                           self.manifest.fps)
+
+    # --- postprocess --------------------------------------------------------------------------------
+
+    def quaternions(self, rotations: np.ndarray) -> np.ndarray:
+        """Rotations [..., J, 3, 3] -> float32 quaternions [..., J, 4] (w, x, y, z), w >= 0."""
+        return to_quaternions(rotations)
+
+    def bvh(self, rotations: np.ndarray) -> str:
+        """One sample's rotations [T, J, 3, 3] as BVH text on this model's reference skeleton."""
+        return to_bvh(self.skeleton, rotations, self.manifest.fps)

@@ -1,4 +1,5 @@
-"""Generated rotations to the two output formats: BVH on the model's reference skeleton, and JSON."""
+"""Generated rotations to the output formats: BVH on the model's reference skeleton, quaternions
+(what the service's JSON and gRPC answers carry), and the CLI's JSON frames."""
 from __future__ import annotations
 
 import numpy as np
@@ -18,6 +19,11 @@ def to_bvh(skeleton_bvh: BVH, rotations: np.ndarray, fps: float) -> str:
     T = len(rotations)
     root = np.repeat(skeleton_bvh.root_positions()[:1], T, axis=0)  # [T,3]
     return write_bvh(BVH.from_rotations(skeleton_bvh.skeleton, rotations, root, fps))
+
+
+def to_quaternions(rotations: np.ndarray) -> np.ndarray:
+    """Rotations [..., J, 3, 3] -> float32 unit quaternions [..., J, 4] (w, x, y, z), w >= 0."""
+    return matrix_to_quaternion(rotations).astype(np.float32)
 
 
 def to_json_frames(rotations: np.ndarray) -> list[list[list[float]]]:

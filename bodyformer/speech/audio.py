@@ -1,4 +1,4 @@
-"""Decode request audio (WAV, FLAC, OGG, MP3) into mono float32 at the model's rate."""
+"""Decode request audio (WAV, FLAC, OGG, MP3, or raw PCM) into mono float32 at the model's rate."""
 from __future__ import annotations
 
 import io
@@ -11,6 +11,9 @@ from scipy.signal import resample_poly
 # MP3 and OGG headers give only an estimate of their length (encoder delay, padding, VBR), so a
 # decode may fall a little short of it without the file being damaged.
 _LENGTH_SLACK = 0.02
+# Raw little-endian mono PCM, as live and streaming clients send it: encoding name -> sample type.
+_PCM_DTYPES = {"pcm_s16le": np.dtype("<i2"), "pcm_f32le": np.dtype("<f4")}
+PCM_ENCODINGS = tuple(_PCM_DTYPES)
 
 
 class AudioError(ValueError):
@@ -50,6 +53,25 @@ def decode_audio(data: bytes, rate: int, max_seconds: float | None = None) -> np
         raise AudioError("audio holds NaN or infinite samples")
     mono = samples.mean(axis=1) if samples.shape[1] > 1 else samples[:, 0]
     return resample(mono, source_rate, rate)
+
+
+def decode_pcm(data: bytes, encoding: str, source_rate: int, rate: int,
+               max_seconds: float | None = None) -> np.ndarray:
+    """Raw mono PCM (`encoding` one of PCM_ENCODINGS) at `source_rate` Hz -> float32 [S] at `rate`.
+
+    Raises AudioError for a partial sample, audio longer than `max_seconds`, and NaN or infinite
+    samples.
+    """
+    dtype = _PCM_DTYPES[encoding]
+    if len(data) % dtype.itemsize:
+        raise AudioError(f"{encoding} audio must be a whole number of {dtype.itemsize}-byte samples; "
+                         f"got {len(data)} bytes")
+    samples = np.frombuffer(data, dtype)
+    _check_length(len(samples) / source_rate, max_seconds)
+    audio = samples.astype(np.float32) / (32768.0 if dtype.kind == "i" else 1.0)
+    if not np.isfinite(audio).all():
+        raise AudioError("audio holds NaN or infinite samples")
+    return resample(audio, source_rate, rate)
 
 
 def _check_length(seconds: float, max_seconds: float | None) -> None:

@@ -1,5 +1,5 @@
-"""FastAPI dependencies as Annotated aliases: the data plane, settings, the request's context,
-the admin check, and the one conversion of validation errors to InvalidInput."""
+"""FastAPI dependencies as Annotated aliases: the data plane, the request's context, the admin
+check (which reads the settings), and the one conversion of validation errors to InvalidInput."""
 from __future__ import annotations
 
 import secrets
@@ -39,7 +39,6 @@ def require_admin(request: Request) -> None:
 
 
 DataPlaneDep = Annotated[DataPlane, Depends(get_dataplane)]
-SettingsDep = Annotated[Settings, Depends(get_settings)]
 ContextDep = Annotated[RequestContext, Depends(get_context)]
 AdminDep = Depends(require_admin)
 

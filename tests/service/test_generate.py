@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import base64
 import io
+import sys
 import zipfile
 
 import numpy as np
@@ -75,6 +76,19 @@ def test_other_containers_and_word_formats(server, speech, fixture):
     response = server.rest.post("/v1/models/default/generate", files=files, data={"seed": "1"})
     assert response.status_code == 200, response.text
     assert response.json()["has_words"] is True
+
+
+def test_word_timings_are_checked_once_per_request(server, speech, monkeypatch):
+    from bodyformer.speech import words
+
+    checks = []
+    check = words.validate_words
+    for module in list(sys.modules.values()):  # wherever it was imported to
+        if getattr(module, "validate_words", None) is check:
+            monkeypatch.setattr(module, "validate_words", lambda *args: (checks.append(args), check(*args))[1])
+    response = server.rest.post("/v1/models/default/generate", **multipart(speech, seed=1))
+    assert response.status_code == 200, response.text
+    assert len(checks) == 1
 
 
 def test_rest_bvh_one_and_zip_of_several(server, speech):

@@ -1,4 +1,5 @@
-"""decode_audio: every container from bytes, mixdown, resampling, and each way audio can be bad."""
+"""decode_audio and decode_pcm: every container and raw PCM from bytes, mixdown, resampling, and
+each way audio can be bad."""
 from __future__ import annotations
 
 import io
@@ -7,7 +8,7 @@ import numpy as np
 import pytest
 import soundfile as sf
 
-from bodyformer.speech.audio import AudioError, decode_audio
+from bodyformer.speech.audio import AudioError, decode_audio, decode_pcm
 
 
 @pytest.mark.parametrize("name", ["speech_16k.wav", "speech_22k.wav", "speech_16k.flac", "speech_16k.mp3",
@@ -63,3 +64,22 @@ def test_rejects_non_finite_samples():
     sf.write(buffer, np.array([0.0, np.nan, 0.1], np.float32), 16_000, format="WAV", subtype="FLOAT")
     with pytest.raises(AudioError, match="NaN"):
         decode_audio(buffer.getvalue(), 16_000)
+
+
+@pytest.mark.parametrize("encoding", ["pcm_s16le", "pcm_f32le"])
+def test_decodes_raw_pcm_like_the_wav(encoding, speech_dir, speech_16k):
+    wav = decode_audio((speech_dir / "speech_16k.wav").read_bytes(), 24_000)
+    raw = np.round(speech_16k * 32768).astype("<i2") if encoding == "pcm_s16le" else speech_16k.astype("<f4")
+    audio = decode_pcm(raw.tobytes(), encoding, 16_000, 24_000)
+    assert audio.dtype == np.float32 and len(audio) == len(wav)
+    np.testing.assert_allclose(audio, wav, atol=1e-6)  # the WAV is 16-bit: the same samples
+
+
+@pytest.mark.parametrize("data, encoding, reason", [
+    (bytes(3), "pcm_s16le", "whole number of 2-byte samples; got 3 bytes"),
+    (np.array([0.0, np.inf], "<f4").tobytes(), "pcm_f32le", "NaN or infinite"),
+    (bytes(2 * 16_000 * 6), "pcm_s16le", r"audio is 6\.0 s long; the limit is 5 s"),
+])
+def test_rejects_bad_raw_pcm(data, encoding, reason):
+    with pytest.raises(AudioError, match=reason):
+        decode_pcm(data, encoding, 16_000, 16_000, max_seconds=5)

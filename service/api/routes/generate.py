@@ -15,11 +15,10 @@ import zipfile
 from fastapi import APIRouter, Request, Response
 from starlette.datastructures import UploadFile
 
-from bodyformer.runtime.output import to_bvh
 from service.api.deps import ContextDep, DataPlaneDep, parse_params
 from service.api.schemas import ErrorBody, GenerateJSON, GenerateMultipart, GenerateOut, GenerateParams
-from service.dataplane import GenerateRequest, Motion, parse_words_field
 from service.errors import InvalidInput
+from service.messages import GenerateRequest, Motion, parse_words_field
 
 router = APIRouter(prefix="/v1/models", tags=["generate"])
 
@@ -102,8 +101,7 @@ def _encode_json(motion: Motion) -> tuple[bytes, str, None]:
 def _encode_bvh(motion: Motion) -> tuple[bytes, str, str]:
     header = motion.header
     stem = f"{header.model}-v{header.version}"
-    files = [(f"{stem}-seed{seed}.bvh", to_bvh(motion.skeleton, motion.rotations[i], header.fps))
-             for i, seed in enumerate(header.seeds)]
+    files = [(f"{stem}-seed{seed}.bvh", motion.bvh(i)) for i, seed in enumerate(header.seeds)]
     if len(files) == 1:
         name, text = files[0]
         return text.encode(), "text/plain; charset=utf-8", name

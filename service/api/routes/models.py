@@ -7,7 +7,7 @@ from fastapi import APIRouter
 
 from service.api.deps import DataPlaneDep
 from service.api.schemas import ErrorBody, ModelList, ModelOut
-from service.dataplane import ModelInfo
+from service.messages import ModelInfo
 
 router = APIRouter(prefix="/v1/models", tags=["models"])
 

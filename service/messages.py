@@ -1,0 +1,131 @@
+"""The protocol-neutral request and answer types: the REST routes and the gRPC servicer convert
+their wire formats to and from these, and the data plane sees nothing else."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Literal
+
+import numpy as np
+
+from bodyformer.speech.words import Word, WordTimingError, parse_words
+from service.errors import InvalidInput
+from service.registry import ServedModel
+
+Encoding = Literal["container", "pcm_s16le", "pcm_f32le"]  # container: WAV, FLAC, OGG or MP3
+MAX_SEED = 2**31 - 1  # sample i uses seed + i; kept small enough for every client's integers
+
+
+@dataclass(frozen=True)
+class GenerateRequest:
+    """The protocol-neutral request both transports build."""
+
+    model: str  # "name", "name@version" or "default"
+    audio: bytes
+    words: list[Word] | None = None
+    num_samples: int = 1
+    seed: int | None = None  # None: the server picks one and reports it
+    temperature: float = 1.0
+    encoding: Encoding = "container"
+    sample_rate: int | None = None  # raw PCM only
+    chunk_frames: int | None = None  # streams only; None: settings.stream_chunk_frames
+    timeout: float | None = None  # the client's own deadline in seconds (gRPC); None: settings'
+
+
+@dataclass(frozen=True)
+class Limits:
+    max_audio_seconds: float
+    max_num_samples: int
+    max_request_bytes: int
+    request_timeout_seconds: float
+
+
+@dataclass(frozen=True)
+class VersionInfo:
+    version: int
+    state: str
+    reason: str
+
+
+@dataclass(frozen=True)
+class ModelInfo:
+    name: str
+    version: int  # the version a request gets; 0 when none is ready
+    ready: bool
+    reason: str
+    is_default: bool
+    fps: float
+    audio_rate: int
+    joints: list[str]
+    parents: list[int]
+    limits: Limits
+    versions: list[VersionInfo]
+    licence: str
+    training_data: str
+
+
+@dataclass(frozen=True)
+class MotionHeader:
+    """What a client needs before the first frame (a stream's header)."""
+
+    model: str
+    version: int
+    fps: float
+    joints: list[str]
+    parents: list[int]
+    has_words: bool
+    seeds: list[int]
+    total_frames: int
+    audio_seconds: float
+    modes: list[str]  # per frame: NS, SS or LS
+    words: list[dict]  # the word timings the features used: {word, start, end}
+
+
+@dataclass(frozen=True)
+class Motion:
+    """Every sample of one generation, and the model version that made it, which turns the
+    rotations into what an answer carries; a transport only picks which of them to send."""
+
+    header: MotionHeader
+    rotations: np.ndarray  # [N, T, J, 3, 3] local joint rotations
+    model: ServedModel
+
+    @cached_property
+    def quaternions(self) -> np.ndarray:
+        """[N, T, J, 4] (w, x, y, z), w >= 0: the rotations both transports send."""
+        return self.model.quaternions(self.rotations)
+
+    def bvh(self, sample: int) -> str:
+        """One sample as BVH text on the model's reference skeleton."""
+        return self.model.bvh(self.rotations[sample])
+
+
+@dataclass(frozen=True)
+class FrameChunk:
+    """Frames [start_frame, start_frame + t) of every sample, as quaternions [N, t, J, 4]."""
+
+    start_frame: int
+    quaternions: np.ndarray
+
+
+@dataclass(frozen=True)
+class StreamEnd:
+    frames: int
+    compute_seconds: float
+
+
+StreamEvent = MotionHeader | FrameChunk | StreamEnd
+
+
+def parse_words_field(data: bytes | str, filename: str | None = None) -> list[Word]:
+    """Word timings in any supported format, as InvalidInput(field="words") when unreadable."""
+    try:
+        return parse_words(data, filename)
+    except WordTimingError as error:
+        raise words_invalid(error) from None
+
+
+def words_invalid(error: WordTimingError) -> InvalidInput:
+    """The InvalidInput for word timings that cannot be read or do not fit the audio."""
+    where = "" if error.index is None else f" (words[{error.index}])"
+    return InvalidInput(f"word timings{where}: {error}", "words")
