@@ -11,6 +11,7 @@ from bodyformer.evaluate.diversity import diversity
 from bodyformer.evaluate.fgd import FGD
 from bodyformer.evaluate.generators import MotionGenerator
 from bodyformer.evaluate.ground_truth import EvaluationRecording
+from bodyformer.evaluate.holds import Holds, gesture_free_frames, handedness, longest_holds
 from bodyformer.evaluate.maje import maje
 from bodyformer.evaluate.semantic import NONE, GestureClassifier, Segment
 from bodyformer.evaluate.velocity import ModeVelocity, summed_velocity_norm, velocity_per_mode
@@ -42,6 +43,8 @@ class SystemResult:
     velocity: ModeVelocity
     diversity_mm: float  # nan for the ground truth (one sample)
     semantic: SemanticScore | None  # None: the corpus has no gesture labels
+    holds: Holds  # the longest of any sample of any recording
+    handedness: dict[str, float | int] | None  # None: the corpus has no gesture labels
     samples: dict[str, np.ndarray] = field(repr=False, default_factory=dict)  # id -> [N, T, J, 3]
 
 
@@ -140,7 +143,18 @@ def score(name: str, samples: dict[str, np.ndarray], test: list[EvaluationRecord
         velocity=velocity_per_mode([summed_velocity_norm(samples[r.id]) for r in test], [r.mode for r in test]),
         diversity_mm=float(np.mean([diversity(samples[r.id]) for r in test])) if many else float("nan"),
         semantic=None if classifier is None else semantic_score(classifier, test, samples),
+        holds=_longest_holds(samples, test),
+        handedness=None if classifier is None else handedness(
+            samples, {r.id: r.gesture_frames for r in test}, test[0].skeleton),
         samples=samples)
+
+
+def _longest_holds(samples: dict[str, np.ndarray], test: list[EvaluationRecording]) -> Holds:
+    """The longest holds outside gesture spans over every sample of every recording (a corpus
+    without labels: over all frames)."""
+    holds = [longest_holds(sample, r.skeleton, gesture_free_frames(r.gesture_frames, r.num_frames))
+             for r in test for sample in samples[r.id]]
+    return Holds(still_s=max(h.still_s for h in holds), raised_s=max(h.raised_s for h in holds))
 
 
 def ground_truth_result(test: list[EvaluationRecording], fgd: FGD,

@@ -16,6 +16,7 @@ import numpy as np  # noqa: E402
 from bodyformer.constants import FPS, MODE_NAMES  # noqa: E402
 from bodyformer.evaluate.evaluation import SystemResult  # noqa: E402
 from bodyformer.evaluate.ground_truth import EvaluationRecording  # noqa: E402
+from bodyformer.evaluate.holds import ONE_HANDED_CLASSES, RAISED_CM, STILL_CM_PER_S  # noqa: E402
 
 REPORT_FILE = "REPORT.md"
 RESULTS_FILE = "results.json"
@@ -57,6 +58,8 @@ def write_report(out_dir: Path, systems: list[SystemResult], truth: SystemResult
     lines += ["", f"![velocity per mode]({VELOCITY_PLOT})", "",
               "## Semantic gesture accuracy (not measured in the paper)", ""]
     lines += _semantic_section([truth, *systems])
+    lines += ["", "## Holds and handedness (not measured in the paper)", ""]
+    lines += _holds_section([truth, *systems])
     lines += ["", "## Sanity checks of the measures", "", "| check | value |", "| --- | --- |"]
     lines += [f"| {key} | {_number(value, 3)} |" for key, value in sanity.items()]
     lines += ["", f"![joint trajectories]({TRAJECTORY_PLOT})", ""]
@@ -87,6 +90,23 @@ def _semantic_section(everyone: list[SystemResult]) -> list[str]:
     return lines
 
 
+def _holds_section(everyone: list[SystemResult]) -> list[str]:
+    lines = [f"The longest hold is the longest run, in any sample, of both hands slower than {STILL_CM_PER_S:g} "
+             "cm/s (still) or of a hand above its shoulder (raised), outside every labelled gesture's "
+             "clip. Handedness: for the gestures made with either hand (" + ", ".join(ONE_HANDED_CLASSES) +
+             f"), which hands rise {RAISED_CM:g} cm or more in each sample, and the share of gestures whose "
+             "samples do not all use the same hands.", "",
+             "| system | longest still hold (s) | longest raised hand (s) | left / right / both / none | "
+             "samples differ in hand |", "| --- | --- | --- | --- | --- |"]
+    for s in everyone:
+        hands = s.handedness
+        shares = ("n/a" if hands is None else
+                  " / ".join(_percent(hands[k]) for k in ("left", "right", "both", "none")) + f" (n={hands['gestures']})")
+        varied = "n/a" if hands is None or math.isnan(s.diversity_mm) else _percent(hands["varied"])
+        lines.append(f"| {s.name} | {_number(s.holds.still_s, 1)} | {_number(s.holds.raised_s, 1)} | {shares} | {varied} |")
+    return lines
+
+
 def _finite(value: float) -> float | None:
     """JSON has no NaN: a figure that could not be computed is null."""
     return None if isinstance(value, float) and math.isnan(value) else value
@@ -97,8 +117,11 @@ def _system_figures(s: SystemResult) -> dict:
                 for mode, mean, std, frames in zip(MODE_NAMES, s.velocity.mean, s.velocity.std, s.velocity.frames)}
     semantic = (SEMANTIC_NOT_MEASURED if s.semantic is None
                 else {key: _finite(value) for key, value in asdict(s.semantic).items()})
+    hands = None if s.handedness is None else {key: _finite(value) for key, value in s.handedness.items()}
     return {"name": s.name, "maje_mm": _finite(s.maje_mm), "fgd": _finite(s.fgd),
-            "diversity_mm": _finite(s.diversity_mm), "velocity": velocity, "semantic": semantic}
+            "diversity_mm": _finite(s.diversity_mm), "velocity": velocity, "semantic": semantic,
+            "longest_hold_s": {"still": _finite(s.holds.still_s), "raised": _finite(s.holds.raised_s)},
+            "handedness": hands}
 
 
 def plot_velocity(truth: SystemResult, systems: list[SystemResult], path: Path) -> None:

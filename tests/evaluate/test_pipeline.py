@@ -51,8 +51,8 @@ def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
                               fgd_stem=tmp_path / "ae", fgd_epochs=3)
     report = run_evaluation(config, ("Fake", noisy_truth), log=lambda *_: None)
     text = report.read_text()
-    for heading in ("MAJE", "Summed velocity norm", "Semantic gesture accuracy", "| Unmatch |",
-                    "| Unmatch, train motion |", "| Mean pose |"):
+    for heading in ("MAJE", "Summed velocity norm", "Semantic gesture accuracy", "Holds and handedness",
+                    "| Unmatch |", "| Unmatch, train motion |", "| Mean pose |"):
         assert heading in text
     assert (tmp_path / "report" / VELOCITY_PLOT).stat().st_size > 0
     assert (tmp_path / "report" / TRAJECTORY_PLOT).stat().st_size > 0
@@ -62,6 +62,8 @@ def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
     assert truth["name"] == "Ground truth" and truth["maje_mm"] == 0
     assert truth["semantic"]["count_trained"] > 0 and truth["semantic"]["count_held_out"] > 0
     assert "classifier accuracy on the test split's true stroke spans" in results["sanity"]
+    assert set(truth["longest_hold_s"]) == {"still", "raised"}  # values: tests/evaluate/test_holds.py
+    assert set(truth["handedness"]) == {"left", "right", "both", "none", "varied", "gestures"}
 
 
 def test_the_cli_writes_the_report_with_ablations(tiny_corpus, tmp_path, monkeypatch):
