@@ -19,6 +19,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--ablation", action="append", default=[], metavar="NAME=MODEL", type=parse_ablation,
                         help="another exported model (as --model) to evaluate beside the main one (repeatable)")
     parser.add_argument("--name", default="BodyFormer", help="the main model's name in the tables")
+    parser.add_argument("--without-words", action="store_true",
+                        help="also evaluate the main model sent the audio alone, as a request without word "
+                             "timings (its speaking modes then come from voice activity)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--split", default="test")
     parser.add_argument("--limit", type=int, default=None, help="only the first N recordings of the split")
@@ -37,11 +40,11 @@ def parse_ablation(text: str) -> tuple[str, str]:
     return name, model
 
 
-def model_generator(model: str, args: argparse.Namespace):
+def model_generator(model: str, args: argparse.Namespace, with_words: bool = True):
     """A MotionGenerator sampling an exported model (a reference as --model) with the runtime (onnxruntime)."""
     from bodyformer.evaluate.generators import runtime_generator
 
-    return runtime_generator(model_directory(args, model), args.temperature)
+    return runtime_generator(model_directory(args, model), args.temperature, with_words)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -51,10 +54,11 @@ def run(args: argparse.Namespace) -> int:
     from bodyformer.evaluate.pipeline import EvaluationConfig, run_evaluation
 
     torch.set_num_threads(args.threads)
-    ablations = dict(args.ablation)
+    ablations = {name: model_generator(model, args) for name, model in args.ablation}
+    if args.without_words:
+        ablations[f"{args.name}, speech without words"] = model_generator(args.model, args, with_words=False)
     config = EvaluationConfig(corpus=args.corpus, out=args.out, num_samples=args.num_samples, seed=args.seed,
                               split=args.split, limit=args.limit, fgd_stem=args.fgd or DEFAULT_STEM)
-    report = run_evaluation(config, (args.name, model_generator(args.model, args)),
-                            {name: model_generator(model, args) for name, model in ablations.items()})
+    report = run_evaluation(config, (args.name, model_generator(args.model, args)), ablations)
     print(f"wrote {report}")
     return 0

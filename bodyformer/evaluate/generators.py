@@ -28,16 +28,17 @@ def fit_length(rotations: np.ndarray, frames: int) -> np.ndarray:
     return rotations[..., index, :, :, :]
 
 
-def runtime_generator(model_dir: Path, temperature: float = 1.0) -> MotionGenerator:
+def runtime_generator(model_dir: Path, temperature: float = 1.0, with_words: bool = True) -> MotionGenerator:
     """An exported model version directory, run by the onnxruntime GestureModel on each recording's
-    audio at the model's rate."""
+    audio at the model's rate, with its word timings or (with_words False) as a request without any."""
     from bodyformer.runtime.model import GestureModel
 
     model = GestureModel(Path(model_dir))
     model.load()
 
     def generate(recording: EvaluationRecording, num_samples: int, seed: int) -> np.ndarray:
-        features = model.features(recording.read_audio(model.manifest.audio_rate), recording.words)
+        features = model.features(recording.read_audio(model.manifest.audio_rate),
+                                  recording.words if with_words else None)
         generation = model.generate(features, num_samples, seed, temperature)
         return fit_length(np.asarray(generation.rotations), recording.num_frames)
 

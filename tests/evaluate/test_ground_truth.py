@@ -28,6 +28,7 @@ class _FakeModel:
 
     rate = 16000
     heard: list[int] = []  # audio lengths, on the class: runtime_generator makes the instance
+    words_given: list = []
 
     def __init__(self, directory):
         self.manifest = type("Manifest", (), {"audio_rate": self.rate})()
@@ -37,6 +38,7 @@ class _FakeModel:
 
     def features(self, audio, words):
         self.heard.append(len(audio))
+        self.words_given.append(words)
         return audio
 
     def generate(self, features, num_samples, seed, temperature):
@@ -57,6 +59,17 @@ def test_the_model_hears_audio_at_its_own_rate_not_the_corpus_rate(talking_with_
     assert corpus_audio.samplerate == 44100
     assert _FakeModel.heard == [round(corpus_audio.duration * _FakeModel.rate)]
     assert rotations.shape[:2] == (2, recording.num_frames)
+
+
+def test_the_without_words_generator_sends_the_audio_alone(tiny_corpus, monkeypatch):
+    import bodyformer.runtime.model
+
+    monkeypatch.setattr(bodyformer.runtime.model, "GestureModel", _FakeModel)
+    monkeypatch.setattr(_FakeModel, "words_given", [])
+    (recording,) = load_split(tiny_corpus, "test", limit=1)
+    runtime_generator(tiny_corpus)(recording, 1, 0)
+    runtime_generator(tiny_corpus, with_words=False)(recording, 1, 0)
+    assert recording.words and _FakeModel.words_given == [recording.words, None]
 
 
 def test_a_trinity_split_with_json_transcripts_and_60_fps_motion(tiny_corpus, tmp_path):

@@ -69,11 +69,12 @@ def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
 def test_the_cli_writes_the_report_with_ablations(tiny_corpus, tmp_path, monkeypatch):
     import bodyformer.cli.evaluate_command as command
 
-    monkeypatch.setattr(command, "model_generator", lambda path, args: noisy_truth)
+    monkeypatch.setattr(command, "model_generator", lambda path, args, with_words=True: noisy_truth)
     out = tmp_path / "cli"
     assert main(["evaluate", "--model", "m", "--corpus", str(tiny_corpus), "--out", str(out),
-                 "--num-samples", "2", "--ablation", "w/o M=x", "--fgd", str(tmp_path / "ae")]) == 0
+                 "--num-samples", "2", "--ablation", "w/o M=x", "--without-words", "--fgd", str(tmp_path / "ae")]) == 0
     assert "| w/o M |" in (out / "REPORT.md").read_text()
+    assert "| BodyFormer, speech without words |" in (out / "REPORT.md").read_text()
 
 
 def test_a_malformed_ablation_is_a_usage_error(capsys):
