@@ -81,7 +81,7 @@ def run(args: argparse.Namespace) -> int:
             dist.barrier()  # rank 0 computes the features and windows first; the others read its files
         data = prepare_run_data(args.out, MODEL_CONFIGS[args.config].window, args.corpus, args.windows,
                                 text_encoder, args.word_pca, TRAIN_CONFIGS[args.config].val_fraction,
-                                seed=0, progress=ddp.is_main)
+                                seed=0, progress=ddp.is_main, word_pca_fit=TRAIN_CONFIGS[args.config].word_pca_fit)
         if ddp.world_size > 1 and ddp.is_main:
             dist.barrier()
         window = data.train.speech.shape[1]

@@ -59,6 +59,9 @@ class CorpusConfig:
     long_gap_probability: float = 0.25
     rate_wpm: tuple[int, int] = (140, 210)
     beats: bool = True  # beat gestures on stressed syllables (demo corpus v2; v1 had none)
+    # takes 1 to 10 of each content and style: the subset in ../shared, so a clone of the dataset's
+    # repository gives the same corpus
+    max_take: int | None = 10
     pitch: tuple[int, int] = (30, 70)
     workers: int = 1
 
@@ -104,7 +107,7 @@ def plan_recordings(config: CorpusConfig) -> list[RecordingPlan]:
 def build_corpus(config: CorpusConfig, progress: bool = True) -> CorpusSummary:
     """Write the corpus under `config.out` and return its summary (also in corpus.json)."""
     began = time.perf_counter()
-    library = load_clips(config.source)
+    library = load_clips(config.source, max_take=config.max_take)
     plans = plan_recordings(config)
     for split in SPLITS:
         (config.out / split).mkdir(parents=True, exist_ok=True)

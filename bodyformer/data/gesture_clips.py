@@ -84,16 +84,17 @@ def parse_clip_name(stem: str) -> tuple[str, str, str] | None:
     return content, f"{dataset}/{style}", take
 
 
-def load_clips(source: str | Path, names: list[str] | None = None) -> ClipLibrary:
-    """Every gesture clip in `source` (optionally only the named stems), sorted by name."""
-    paths = sorted(Path(source).glob("*.bvh"))
+def load_clips(source: str | Path, names: list[str] | None = None, max_take: int | None = None) -> ClipLibrary:
+    """Every gesture clip under `source` (a folder of clips, or a clone of the dataset's repository,
+    searched recursively), optionally only the named stems or takes up to `max_take`, sorted by name."""
+    paths = sorted(Path(source).rglob("*.bvh"), key=lambda p: p.name)
     if names is not None:
         paths = [p for p in paths if p.stem in set(names)]
     skeleton, clips = None, []
     for path in paths:
         parsed = parse_clip_name(path.stem)
         gesture = clip_class(parsed[0]) if parsed else None
-        if gesture is None:
+        if gesture is None or (max_take is not None and not (parsed[2].isdigit() and int(parsed[2]) <= max_take)):
             continue
         bvh = read_bvh(path)
         if skeleton is None:
