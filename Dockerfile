@@ -14,22 +14,18 @@
 # build can reach the registry to look it up.
 ARG PYTHON_IMAGE=python:3.11.11-slim-bookworm
 
-# --- build: the gRPC stubs and every wheel the runtime needs ---------------------------------
+# --- build: the project's wheel, with its gRPC stubs, and every wheel the runtime needs ---------
 FROM ${PYTHON_IMAGE} AS build
 WORKDIR /src
-# grpcio-tools generates the stubs; nothing else is needed to build. (torch is not: the
-# default model's ONNX graphs are committed in model_store/, exported beforehand.)
-RUN pip install --no-cache-dir grpcio-tools==1.86.0
-COPY pyproject.toml README.md ./
+COPY pyproject.toml setup.py README.md ./
 COPY proto/ proto/
 COPY bodyformer/ bodyformer/
 COPY service/ service/
-# service/_generated/ is git-ignored build output; the wheel carries it, and an installed
-# service (no proto/ beside it) uses it as it is. The constraints pin grpcio and protobuf to
-# the versions that generated the stubs (generated code checks the runtime's version).
-RUN python -c "from service import protos; protos.generate()" \
- && pip freeze > /tmp/constraints.txt \
- && pip wheel --no-cache-dir --constraint /tmp/constraints.txt --wheel-dir /wheels .
+# Building the wheel generates the stubs into it (setup.py) with the grpcio-tools pinned in
+# pyproject.toml's [build-system]; pip installs that in an isolated build environment, so it
+# never reaches /wheels. (torch is not needed either: the default model's ONNX graphs are
+# committed in model_store/, exported beforehand.)
+RUN pip wheel --no-cache-dir --wheel-dir /wheels .
 
 # --- runtime: no torch, no compilers, no build tools -----------------------------------------
 FROM ${PYTHON_IMAGE} AS runtime
@@ -50,10 +46,11 @@ RUN groupadd --system --gid 10001 bodyformer \
       --shell /usr/sbin/nologin bodyformer
 
 # Installed from the build stage's wheels only (--no-index): the image holds exactly the
-# versions built there. The bind mount keeps the wheels themselves out of every layer.
+# versions built there. The bind mount keeps the wheels themselves out of every layer. The
+# build fails if torch or grpcio-tools got in through a dependency.
 RUN --mount=type=bind,from=build,source=/wheels,target=/wheels \
     pip install --no-cache-dir --no-index --find-links /wheels /wheels/bodyformer-*.whl \
- && python -c "import importlib.util, sys; sys.exit(importlib.util.find_spec('torch') is not None)"
+ && python -c "import importlib.util as u, sys; sys.exit(u.find_spec('torch') is not None or u.find_spec('grpc_tools') is not None)"
 
 # The default model store, read-only for the service user. No VOLUME instruction on purpose:
 # it would copy the store into a new anonymous volume on every `docker run`, and Kubernetes

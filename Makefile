@@ -7,8 +7,9 @@ PYTEST_ARGS ?=
 
 .PHONY: serve test venv venv-train system-deps deploy-tools render load-test clean
 
-# Serving dependencies only: the service never needs torch.
-$(BIN)/bodyformer: pyproject.toml
+# Serving dependencies only: the service never needs torch. Installing generates the gRPC stubs
+# (setup.py), so a changed proto reinstalls.
+$(BIN)/bodyformer: pyproject.toml setup.py proto/bodyformer/v1/gesture.proto
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --upgrade --quiet pip
 	$(BIN)/pip install --quiet -e .

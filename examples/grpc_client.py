@@ -9,9 +9,7 @@ import sys
 
 import grpc
 
-from service.protos import load
-
-gesture_pb2, gesture_pb2_grpc = load()  # stubs generated from proto/bodyformer/v1/gesture.proto
+from service.protos import gesture_pb2, gesture_pb2_grpc  # generated from proto/bodyformer/v1/gesture.proto
 
 
 def main(audio_path: str, words_path: str, target: str = "localhost:50051") -> None:

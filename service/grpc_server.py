@@ -16,15 +16,15 @@ from grpc_health.v1.health import aio as health_aio
 from grpc_reflection.v1alpha import reflection
 
 from bodyformer.speech.words import Word
-from service import protos
 from service.dataplane import DataPlane
 from service.errors import ServiceError, as_service_error, grpc_code
 from service.logs import RequestContext, request_id
 from service.messages import FrameChunk, GenerateRequest, ModelInfo, Motion, MotionHeader, StreamEnd
+from service.protos import gesture_pb2 as pb
+from service.protos import gesture_pb2_grpc as pb_grpc
 from service.settings import Settings
 
 log = logging.getLogger(__name__)
-pb, pb_grpc = protos.load()
 SERVICE_NAME = pb.DESCRIPTOR.services_by_name["GestureService"].full_name
 _ENCODINGS = {pb.AUDIO_ENCODING_UNSPECIFIED: "container", pb.AUDIO_ENCODING_PCM_S16LE: "pcm_s16le",
               pb.AUDIO_ENCODING_PCM_F32LE: "pcm_f32le"}

@@ -1,6 +1,7 @@
 """Helpers for the deployment tests (a module of its own, like tests/service/servicekit.py:
 several test folders have a conftest.py, so `from conftest import` would be ambiguous): the
-tools (helm, hadolint, kubernetes-validate), the chart render, a free port, a server process.
+tools (helm, hadolint, kubernetes-validate), the chart render, a clean copy of the build's sources,
+a free port, a server process.
 
 The tools come from deploy/install-tools.sh. Missing, a test skips on a developer's machine
 and fails under CI (CI=true), so CI cannot go green without having run them.
@@ -38,6 +39,23 @@ def tool(name: str) -> str:
     if os.environ.get("CI"):
         pytest.fail(message)
     pytest.skip(message)
+
+
+# What a build of the package reads (the Dockerfile's build stage copies the same): setup.py and
+# proto/ make the gRPC stubs.
+BUILD_SOURCES = ["pyproject.toml", "setup.py", "README.md", "proto", "bodyformer", "service"]
+
+
+def copy_build_sources(dest: Path) -> Path:
+    """A clean copy of BUILD_SOURCES in `dest`: no caches, and no stubs from an earlier install."""
+    dest.mkdir(parents=True)
+    for name in BUILD_SOURCES:
+        source = ROOT / name
+        if source.is_dir():
+            shutil.copytree(source, dest / name, ignore=shutil.ignore_patterns("__pycache__", "*.pyc", "_generated"))
+        else:
+            shutil.copy2(source, dest / name)
+    return dest
 
 
 def helm_template(*args: str) -> str:

@@ -38,10 +38,12 @@ def test_multi_stage_with_a_pinned_slim_python():
     assert froms == ["FROM ${PYTHON_IMAGE} AS build", "FROM ${PYTHON_IMAGE} AS runtime"]
 
 
-def test_build_stage_generates_the_stubs_and_builds_the_wheel():
+def test_build_stage_builds_the_wheel_whose_build_generates_the_stubs():
     build = " ".join(stages()[0])
-    assert "protos.generate()" in build
+    assert "setup.py" in build  # its build_py generates the stubs
     assert "pip wheel" in build
+    # grpcio-tools comes from [build-system] into pip's isolated build environment, never /wheels
+    assert "grpcio-tools" not in build and "--no-build-isolation" not in build
 
 
 def test_runtime_stage():
@@ -49,6 +51,7 @@ def test_runtime_stage():
     joined = "\n".join(runtime)
     assert "torch" not in re.sub(r"find_spec\('torch'\)", "", joined), "the runtime stage must not install torch"
     assert "find_spec('torch')" in joined  # the build fails if torch got in through a dependency
+    assert "find_spec('grpc_tools')" in joined  # or grpcio-tools, a build requirement only
     user = [line.split()[1] for line in runtime if line.startswith("USER ")]
     assert user and not user[-1].startswith(("0", "root")), user
     exposed = {port for line in runtime if line.startswith("EXPOSE ") for port in line.split()[1:]}

@@ -1,7 +1,7 @@
-"""The image's steps, outside Docker (no Docker engine runs here): the build stage's stub
-generation and wheel, the runtime stage's install into a fresh environment without extras
-(hence without torch), then `bodyformer serve` from it over the model store the image bakes in,
-configured through the environment as the image and the chart configure it.
+"""The image's steps, outside Docker (no Docker engine runs here): the build stage's wheel, whose
+build generates the gRPC stubs, the runtime stage's install into a fresh environment without
+extras (hence without torch and grpcio-tools), then `bodyformer serve` from it over the model
+store the image bakes in, configured through the environment as the image and the chart configure it.
 
 Keep in step with the Dockerfile. It reuses pip's cache; from a warm cache it takes about a
 minute on two cores.
@@ -16,18 +16,14 @@ import subprocess
 import sys
 import urllib.request
 import venv
+import zipfile
 from pathlib import Path
 
 import grpc
 import pytest
 from grpc_health.v1 import health_pb2, health_pb2_grpc
 
-from deploykit import ROOT, free_port, stop, wait_http
-
-# service/protos.py's build stamps: they only mean something beside proto/, never installed.
-STAMPS = {"gesture.proto.sha256", ".lock"}
-# What the Dockerfile's build stage copies (COPY lines), proto/ included for the stubs.
-COPIED = ["pyproject.toml", "README.md", "proto", "bodyformer", "service"]
+from deploykit import ROOT, copy_build_sources, free_port, stop, wait_http
 
 
 def healthcheck_command() -> list[str]:
@@ -43,19 +39,18 @@ def has_model(store: Path) -> bool:
 
 @pytest.mark.slow
 def test_runtime_install_serves_without_extras(tmp_path):
-    # Build stage: a clean copy of the sources, the gRPC stubs generated into it.
-    src = tmp_path / "src"
-    src.mkdir()
-    for name in COPIED:
-        source = ROOT / name
-        if source.is_dir():
-            shutil.copytree(source, src / name, ignore=shutil.ignore_patterns("__pycache__", "*.pyc", "_generated"))
-        else:
-            shutil.copy2(source, src / name)
-    subprocess.run([sys.executable, "-c", "from service import protos; protos.generate()"], cwd=src, check=True)
-    assert (src / "service" / "_generated" / "gesture_pb2.py").exists()
-    # The Dockerfile pins grpcio and protobuf to the generator's versions with `pip freeze`;
-    # the generator here is this environment's grpcio-tools, so its versions are the constraints.
+    # Build stage: a clean copy of the sources, built into a wheel in pip's isolated build
+    # environment, where grpcio-tools ([build-system] requires) generates the gRPC stubs.
+    src = copy_build_sources(tmp_path / "src")
+    wheels = tmp_path / "wheels"
+    build = subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--disable-pip-version-check",
+                            "--no-deps", "--wheel-dir", str(wheels), str(src)],
+                           capture_output=True, text=True, timeout=900)
+    assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-3000:]
+    (wheel,) = wheels.glob("bodyformer-*.whl")
+    assert "service/_generated/gesture_pb2_grpc.py" in zipfile.ZipFile(wheel).namelist()
+    assert not (src / "service" / "_generated").exists(), "the stubs belong in the wheel, not the sources"
+    # The runtime gets the versions this environment tested (and pip's cache holds).
     frozen = subprocess.run([sys.executable, "-m", "pip", "freeze", "--exclude-editable"],
                             capture_output=True, text=True, check=True).stdout
     constraints = tmp_path / "constraints.txt"
@@ -67,18 +62,20 @@ def test_runtime_install_serves_without_extras(tmp_path):
     venv.EnvBuilder(with_pip=True).create(env_dir)
     python = env_dir / "bin" / "python"
     install = subprocess.run([str(python), "-m", "pip", "install", "--quiet", "--disable-pip-version-check",
-                              "--constraint", str(constraints), str(src)],
+                              "--constraint", str(constraints), str(wheel)],
                              capture_output=True, text=True, timeout=900)
     assert install.returncode == 0, install.stdout[-3000:] + install.stderr[-3000:]
-    # The runtime has no torch (the Dockerfile's install step checks the same).
-    probe = subprocess.run([str(python), "-c", "import importlib.util as u; print(u.find_spec('torch') is None)"],
-                           capture_output=True, text=True, check=True)
-    assert probe.stdout.strip() == "True", "torch got into the runtime dependencies"
+    # The runtime has no torch, and no grpcio-tools (the stubs came in the wheel); the
+    # Dockerfile's install step checks the same.
+    for module, package in (("torch", "torch"), ("grpc_tools", "grpcio-tools")):
+        probe = subprocess.run([str(python), "-c", f"import importlib.util as u; print(u.find_spec({module!r}) is None)"],
+                               capture_output=True, text=True, check=True)
+        assert probe.stdout.strip() == "True", f"{package} got into the runtime dependencies"
     # Every file of the packages made it into the wheel (static files need package-data).
     site = next((env_dir / "lib").glob("python3*/site-packages"))
     missing = [str(path.relative_to(src)) for package in ("bodyformer", "service")
                for path in sorted((src / package).rglob("*"))
-               if path.is_file() and path.name not in STAMPS and not (site / path.relative_to(src)).exists()]
+               if path.is_file() and not (site / path.relative_to(src)).exists()]
     assert not missing, f"not installed (add them to [tool.setuptools.package-data] in pyproject.toml): {missing}"
     shutil.rmtree(src)  # the installed service must not lean on the source tree
 
