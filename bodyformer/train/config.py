@@ -42,6 +42,9 @@ class TrainConfig(DictConfig):
     # each further pass feeds the previous pass's output (a deeper rollout)
     scheduled_sampling: float = 0.0
     scheduled_sampling_passes: int = 1
+    # this share of training windows loses its word vectors (as a request without word timings
+    # arrives), so the voice alone must move the body
+    word_dropout: float = 0.0
     # weigh each joint's loss terms by its share of the motion's variance ("variance"), rather than
     # every z-scored channel alike ("channel"), so the arms outweigh the nearly still legs
     joint_weighting: str = "channel"
@@ -77,11 +80,12 @@ TRAIN_CONFIGS = {
     "small": TrainConfig(batch_size=8, lr=1e-3, magnitude_weight=1.0, motion_dropout_fraction=0.6),
     # demo v4: v3's schedule with the latent weighed in ELBO units and sampled where the posterior
     # lives, trained partly on its own outputs, the arms' loss weighed by their motion, word vectors
-    # whose PCA is fitted on word types, and checkpoints chosen on free-running validation
+    # whose PCA is fitted on word types, a quarter of the windows without words, and checkpoints
+    # chosen on free-running validation
     "small-v4": TrainConfig(batch_size=8, lr=1e-3, magnitude_weight=1.0, motion_dropout_fraction=0.6,
                             kl_units="elements", free_bits=8.0, prior_fit="aggregate", scheduled_sampling=0.5,
                             scheduled_sampling_passes=1, joint_weighting="variance", word_pca_fit="types",
-                            free_run_every=3),
+                            word_dropout=0.25, free_run_every=3),
     "medium": TrainConfig(),
     "tiny": TrainConfig(batch_size=4, epochs_pretrain=1, epochs=2, lr_pretrain=1e-3, lr=1e-3, log_every=1),
 }

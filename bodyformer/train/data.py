@@ -65,6 +65,15 @@ def spec_augment(speech: torch.Tensor, max_fraction: float) -> torch.Tensor:
     return speech.masked_fill(drop, 0.0)
 
 
+def drop_words(speech: torch.Tensor, p: float, no_words: torch.Tensor) -> torch.Tensor:
+    """Whole windows of speech [B,T,59] with probability p lose their word columns: they become
+    `no_words` [32], the normalised value of the zero vector a request without word timings gets,
+    so the model learns to gesture from the voice alone."""
+    dropped = torch.rand(speech.shape[0], 1, 1, device=speech.device) < p  # [B,1,1]
+    words = torch.where(dropped, no_words.expand_as(speech[..., N_MELS:]), speech[..., N_MELS:])
+    return torch.cat([speech[..., :N_MELS], words], dim=-1)
+
+
 def frame_dropout(poses: torch.Tensor, p: float) -> torch.Tensor:
     """Zero whole frames of the decoder's pose inputs [B,T,6J] with probability p (no rescaling:
     a zero frame is the mean pose, a missing-input signal rather than a scaled one)."""

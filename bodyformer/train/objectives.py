@@ -8,7 +8,7 @@ import torch.nn.functional as F
 
 from bodyformer.nn import BodyFormer
 from bodyformer.train.config import TrainConfig
-from bodyformer.train.data import corrupt_frames, frame_dropout, spec_augment
+from bodyformer.train.data import corrupt_frames, drop_words, frame_dropout, spec_augment
 from bodyformer.train.losses import gaussian_kl, kl_term, magnitude_loss, masked_mse, weighted_mse
 
 Batch = dict[str, torch.Tensor]
@@ -52,16 +52,20 @@ class CrossModalObjective(nn.Module):
     decoder's pose inputs. With scheduled sampling, part of those inputs are the model's own
     earlier output, and the magnitude loss sees what the model makes from them."""
 
-    def __init__(self, model: BodyFormer, config: TrainConfig, joint_weights: torch.Tensor | None = None):
+    def __init__(self, model: BodyFormer, config: TrainConfig, joint_weights: torch.Tensor | None = None,
+                 no_words: torch.Tensor | None = None):
         super().__init__()
         self.model = model
         self.config = config
         self.register_buffer("joint_weights", joint_weights, persistent=False)
+        self.register_buffer("no_words", no_words, persistent=False)  # [32], see train.data.drop_words
 
     def forward(self, batch: Batch, kl_weight: float, motion_dropout: float,
                 sampled_share: float = 0.0) -> dict[str, torch.Tensor]:
         c, m = self.config, self.model
         speech, mode, mode_time, motion = batch["speech"], batch["mode"], batch["mode_time"], batch["motion"]
+        if c.word_dropout > 0:
+            speech = drop_words(speech, c.word_dropout, self.no_words)
         speech = spec_augment(speech, c.spec_augment_max)
         mu, logvar = m.posterior_params(motion, mode, mode_time)  # [B,d] each
         eta = mu + torch.exp(0.5 * logvar) * torch.randn_like(mu)  # reparameterised draw from q

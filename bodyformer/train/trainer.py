@@ -17,6 +17,7 @@ from torch.nn.parallel import DistributedDataParallel
 from torch.utils.data import DataLoader, DistributedSampler
 from tqdm import tqdm
 
+from bodyformer.constants import N_MELS
 from bodyformer.nn import BodyFormer, BodyFormerConfig
 from bodyformer.train.checkpoint import load_checkpoint, save_checkpoint
 from bodyformer.train.config import TrainConfig
@@ -88,6 +89,9 @@ class Trainer:
         self.best_epoch = -1
         self.motion_std = torch.as_tensor(np.asarray(data.stats.motion_std), dtype=torch.float32).to(self.device)
         self.joint_weights = joint_variance_weights(self.motion_std) if config.joint_weighting == "variance" else None
+        stats = data.stats
+        self.no_words = torch.as_tensor(-np.asarray(stats.speech_mean)[N_MELS:] / np.asarray(stats.speech_std)[N_MELS:],
+                                        dtype=torch.float32).to(self.device)
         arms = [j for j, name in enumerate(data.joint_names) if "Arm" in name or "Hand" in name]
         self.arm_joints = arms or list(range(len(data.joint_names)))
 
@@ -120,7 +124,7 @@ class Trainer:
     def _run_phase(self, phase: str, epochs: int, state: dict | None) -> dict:
         c = self.config
         objective = (PretrainObjective(self.model, c) if phase == PRETRAIN
-                     else CrossModalObjective(self.model, c, self.joint_weights))
+                     else CrossModalObjective(self.model, c, self.joint_weights, self.no_words))
         objective.to(self.device)
         loader = self._loader(self.data.train, shuffle=True)
         total_steps = max(epochs * len(loader), 1)

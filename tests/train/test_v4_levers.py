@@ -11,7 +11,8 @@ import torch
 from bodyformer.nn import MODEL_CONFIGS, BodyFormer
 from bodyformer.train.checkpoint import load_checkpoint
 from bodyformer.train.config import TRAIN_CONFIGS
-from bodyformer.train.data import training_data
+from bodyformer.constants import N_MELS
+from bodyformer.train.data import drop_words, training_data
 from bodyformer.train.losses import joint_variance_weights, kl_term, scheduled_sampling_share, weighted_mse
 from bodyformer.train.objectives import aggregate_posterior, free_running
 from bodyformer.train.trainer import Trainer
@@ -20,7 +21,7 @@ torch.set_num_threads(1)
 
 V4_LEVERS = {k: v for k, v in TRAIN_CONFIGS["small-v4"].to_dict().items()
              if k in ("kl_units", "free_bits", "prior_fit", "scheduled_sampling", "scheduled_sampling_passes",
-                      "joint_weighting", "free_run_every")}
+                      "joint_weighting", "word_dropout", "free_run_every")}
 
 
 def test_kl_in_elbo_units_and_free_bits():
@@ -48,6 +49,15 @@ def test_scheduled_sampling_share_ramps_with_the_dropout_annealing():
     assert scheduled_sampling_share(0, 100, 0.5) == 0.0
     assert scheduled_sampling_share(50, 100, 0.5) == pytest.approx(0.25)
     assert scheduled_sampling_share(500, 100, 0.5) == 0.5
+
+
+def test_dropped_words_look_like_a_request_without_word_timings():
+    speech = torch.randn(200, 5, 59)
+    no_words = torch.full((59 - N_MELS,), -0.7)  # the normalised zero vector
+    out = drop_words(speech, 0.25, no_words)
+    dropped = (out[:, :, N_MELS:] == -0.7).all(dim=(1, 2))
+    assert 20 < int(dropped.sum()) < 80  # about a quarter of the windows, whole windows only
+    assert torch.equal(out[~dropped], speech[~dropped]) and torch.equal(out[:, :, :N_MELS], speech[:, :, :N_MELS])
 
 
 def test_aggregate_posterior_moment_matches_the_posteriors(windows):
