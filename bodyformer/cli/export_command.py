@@ -2,7 +2,8 @@
 
 Writes a complete model version directory: ONNX graphs, prior, normalisation, word PCA, reference
 skeleton, manifest and model card. The word PCA and skeleton come from the training corpus
-(`<corpus>/word_pca.npz`, the first BVH of its train split) unless given one by one.
+(the run's own `word_pca.npz` beside the checkpoint, else `<corpus>/word_pca.npz`; the first BVH of
+its train split) unless given one by one.
 """
 from __future__ import annotations
 
@@ -17,7 +18,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, required=True, help="version directory: model_store/NAME/VERSION")
     parser.add_argument("--name", help="model name (default: the folder above --out)")
     parser.add_argument("--corpus", type=Path, help="the training corpus: its word_pca.npz and a skeleton BVH")
-    parser.add_argument("--word-pca", type=Path, help="word PCA .npz (default <corpus>/word_pca.npz)")
+    parser.add_argument("--word-pca", type=Path, help="word PCA .npz (default: the one the run trained with, "
+                                                      "<checkpoint dir>/word_pca.npz, else <corpus>/word_pca.npz)")
     parser.add_argument("--skeleton", type=Path, help="a BVH with the model's joints (default: from --corpus)")
     parser.add_argument("--seed-frames", type=int, help="window overlap in frames (default: a tenth of the window)")
     parser.add_argument("--training-data", default="", help="what the model was trained on, for the manifest")
@@ -33,7 +35,9 @@ def run(args: argparse.Namespace) -> int:
     from bodyformer.train.checkpoint import load_model
 
     model, state = load_model(args.checkpoint)
-    word_pca = args.word_pca or (args.corpus / "word_pca.npz" if args.corpus else None)
+    run_pca = args.checkpoint.parent / "word_pca.npz"  # `bodyformer train` keeps the run's PCA there
+    word_pca = args.word_pca or (run_pca if run_pca.is_file() else None) or \
+        (args.corpus / "word_pca.npz" if args.corpus else None)
     skeleton = args.skeleton or (min(args.corpus.glob("train/*.bvh"), default=None) if args.corpus else None)
     if word_pca is None or skeleton is None:
         raise CommandError("give --corpus (the training corpus), or both --word-pca and --skeleton")

@@ -30,3 +30,11 @@ def test_export_command_writes_a_loadable_version(tmp_path):
     manifest = ModelManifest.load(out)
     assert (manifest.name, manifest.version, manifest.joint_names) == ("demo", 2, joints.names)
     assert read_bvh(out / "skeleton.bvh").num_frames == 1
+    assert np.array_equal(np.load(out / "word_pca.npz")["components"], np.load(corpus / "word_pca.npz")["components"])
+
+    # a run's own PCA (bodyformer train keeps it beside the checkpoint) wins over the corpus's
+    run_pca = WordPCA.fit(np.random.default_rng(1).standard_normal((100, 384)), WORD_DIM)
+    run_pca.save(tmp_path / "word_pca.npz")
+    out = tmp_path / "store" / "demo" / "3"
+    assert main(["export", "--checkpoint", str(tmp_path / "best.pt"), "--out", str(out), "--corpus", str(corpus)]) == 0
+    assert np.allclose(np.load(out / "word_pca.npz")["components"], run_pca.components)
