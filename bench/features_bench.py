@@ -2,8 +2,8 @@
 
     .venv/bin/python bench/features_bench.py [--repeats 30] [--threads 1]
 
-The speech is the espeak-ng fixture (tests/fixtures/speech) repeated to 15 s with its word
-timings; the PCA is a random 384 -> 32 basis, which costs the same as a fitted one. Prints the
+The speech is the committed example (examples/speech.wav, examples/speech_words.json) repeated
+to 15 s with its word timings; the PCA is a random 384 -> 32 basis, which costs the same as a fitted one. Prints the
 median and 90th percentile of each stage; the target is a median under 50 ms for the whole.
 """
 from __future__ import annotations
@@ -30,15 +30,15 @@ from bodyformer.speech.text_encoder import TextEncoder  # noqa: E402
 from bodyformer.speech.words import Word, parse_words  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-FIXTURES = ROOT / "tests" / "fixtures" / "speech"
+EXAMPLES = ROOT / "examples"
 SECONDS = 15.0
 TARGET_MS = 50.0
 
 
 def speech(seconds: float) -> tuple[np.ndarray, list[Word]]:
-    """The fixture clip repeated to `seconds`, with the words that fit."""
-    clip = decode_audio((FIXTURES / "speech_16k.wav").read_bytes(), AUDIO_RATE)
-    clip_words = parse_words((FIXTURES / "words.tsv").read_bytes())
+    """The example clip repeated to `seconds`, with the words that fit."""
+    clip = decode_audio((EXAMPLES / "speech.wav").read_bytes(), AUDIO_RATE)
+    clip_words = parse_words((EXAMPLES / "speech_words.json").read_bytes(), "speech_words.json")
     copies = int(np.ceil(seconds * AUDIO_RATE / len(clip)))
     length = len(clip) / AUDIO_RATE
     words = [Word(w.word, w.start + k * length, w.end + k * length) for k in range(copies) for w in clip_words]

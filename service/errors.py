@@ -1,7 +1,7 @@
 """Domain errors and the one table that maps each to an HTTP status and a gRPC code.
 
 The FastAPI exception handlers and the gRPC servicer both read `STATUS`, so the two
-transports cannot disagree about an error (tests/service/test_errors.py checks them live).
+transports cannot disagree about an error (a test checks, live, that both transports agree).
 Every error a client can cause is a `ServiceError` with a 4xx status; anything else is a bug
 and becomes `InternalError` (500 / INTERNAL) without its details leaking out.
 """

@@ -5,7 +5,7 @@ flight, so U <= max_concurrent_generations is a sustained closed-loop load that 
 error, and U = 2x that is an overload where the only failure allowed is 429.
 
 Configured by environment (run_load_test.py sets these):
-  LOAD_CLIP      5s | 15s              (tests/fixtures/speech/speech_16k.wav, 5.9 s; tests/fixtures/load/speech_15s.wav)
+  LOAD_CLIP      5s | 15s              (bench/load/clips/speech_5s.wav, 5.9 s; clips/speech_15s.wav)
   LOAD_SAMPLES   num_samples, e.g. 1 or 4
   LOAD_MODEL     model name (default: "default")
   LOAD_FORMAT    json | bvh (default json)

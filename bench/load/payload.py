@@ -9,10 +9,10 @@ import urllib.request
 import uuid
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
-CLIPS = {  # real espeak-ng speech with exact word timings
-    "5s": (ROOT / "tests/fixtures/speech/speech_16k.wav", ROOT / "tests/fixtures/load/words_5s.json"),  # 5.906 s
-    "15s": (ROOT / "tests/fixtures/load/speech_15s.wav", ROOT / "tests/fixtures/load/words_15s.json"),  # 15.0 s
+CLIPS_DIR = Path(__file__).resolve().parent / "clips"
+CLIPS = {  # real espeak-ng speech with exact word timings (clips/make_clips.py)
+    "5s": (CLIPS_DIR / "speech_5s.wav", CLIPS_DIR / "words_5s.json"),  # 5.906 s
+    "15s": (CLIPS_DIR / "speech_15s.wav", CLIPS_DIR / "words_15s.json"),  # 15.0 s
 }
 
 

@@ -4,8 +4,8 @@
     .venv/bin/python bench/load/run_load_test.py --quick    # a short one, ~1 min
 
 It starts `bodyformer serve` as its own process on free loopback ports (so its RSS is the
-server's alone), with the default model of model_store/ when there is one, else a tiny random
-model exported into a temporary store (it says which). Then, per transport:
+server's alone), with the default model of model_store/ (the repository ships model_store/demo)
+or the store --model-store names. Then, per transport:
 
 - sustained: C = max_concurrent_generations clients sending back to back (a closed loop at
   the server's capacity) for 5 s and 15 s clips at N = 1 and N = 4; must see zero errors and
@@ -31,7 +31,6 @@ import signal
 import socket
 import subprocess
 import sys
-import tempfile
 import threading
 import time
 import urllib.request
@@ -64,24 +63,8 @@ def default_store() -> Path | None:
     return store if found else None
 
 
-def tiny_store(directory: Path, in_process: bool = False) -> Path:
-    """A store with one tiny random-weights model, as the service tests make it; exported in a
-    child process (torch's export chatter stays out of the table) unless `in_process` (pytest,
-    where torch is usually imported already)."""
-    store = directory / "model_store"
-    store.mkdir(parents=True, exist_ok=True)
-    (store / "text-encoders").symlink_to(ROOT / "model_store" / "text-encoders", target_is_directory=True)
-    if in_process:
-        from modelkit import export_random_model  # tests/modelkit.py, on pytest's path
-        export_random_model(store / "demo" / "1", name="demo")
-        return store
-    code = ("import sys; sys.path.insert(0, 'tests'); from modelkit import export_random_model; "
-            "export_random_model(sys.argv[1], name='demo')")
-    done = subprocess.run([str(PYTHON), "-c", code, str(store / "demo" / "1")], cwd=ROOT, capture_output=True,
-                          text=True, timeout=300)
-    if done.returncode != 0:
-        raise RuntimeError(f"export_random_model failed:\n{done.stderr[-2000:]}")
-    return store
+NO_MODEL = ("model_store/ has no model, only text encoders: restore the one the repository ships "
+            "(git checkout -- model_store/demo), export one (bodyformer export), or pass --model-store")
 
 
 class Server:
@@ -328,14 +311,12 @@ QUICK = Plan([("5s", 1), ("15s", 4)], 6, [("5s", 4)], 6, 3)
 def run(plan: Plan, out: Path, store: Path | None = None, max_concurrent: int = 4, inference_threads: int = 2,
         thresholds: Thresholds | None = None, log=print) -> dict:
     thresholds = thresholds or Thresholds()
-    out.mkdir(parents=True, exist_ok=True)
-    scratch = Path(tempfile.mkdtemp(prefix="bodyformer-load-"))
     which = "given"
     if store is None:
-        store = default_store()
-        which = "model_store/ (default model)"
+        store, which = default_store(), "model_store/ (default model)"
     if store is None:
-        store, which = tiny_store(scratch), "tiny random model (export_random_model): model_store/ has none"
+        raise SystemExit(NO_MODEL)
+    out.mkdir(parents=True, exist_ok=True)
     ghz = find_ghz() if plan.grpc else None
     server = Server(store, out / "server.log", max_concurrent, inference_threads)
     results: list[Result] = []
@@ -394,7 +375,6 @@ def run(plan: Plan, out: Path, store: Path | None = None, max_concurrent: int = 
             memory_failures.append(f"RSS grew {memory['growth_mib']:.0f} MiB (bound {thresholds.rss_growth_mib:.0f})")
     finally:
         code = server.stop()
-        shutil.rmtree(scratch, ignore_errors=True)
     report = {"model": model, "ghz": ghz, "max_concurrent_generations": max_concurrent,
               "inference_threads": inference_threads, "solo_p50_ms": {f"{c} N={n}": v for (c, n), v in solo.items()},
               "p95_bounds_ms": {f"{c} N={n}": v for (c, n), v in bounds.items()},
@@ -441,7 +421,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--quick", action="store_true", help="the short version (CI): fewer scenarios, 6 s each")
     parser.add_argument("--seconds", type=float, help="seconds per sustained scenario (full: 20)")
-    parser.add_argument("--model-store", type=Path, help="default: model_store/ if it has a model, else a tiny one")
+    parser.add_argument("--model-store", type=Path, help="default: model_store/ (it ships model_store/demo)")
     parser.add_argument("--max-concurrent", type=int, default=4, help="the server's max_concurrent_generations")
     parser.add_argument("--inference-threads", type=int, default=2)
     parser.add_argument("--no-grpc", action="store_true", help="skip the ghz scenarios")

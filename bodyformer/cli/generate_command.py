@@ -24,7 +24,7 @@ def run(args: argparse.Namespace) -> int:
     import json
 
     from bodyformer.runtime.model import GestureModel
-    from bodyformer.runtime.output import to_bvh, to_json_frames
+    from bodyformer.runtime.output import to_json_frames
     from bodyformer.speech.audio import decode_audio
     from bodyformer.speech.words import parse_words
 
@@ -39,8 +39,11 @@ def run(args: argparse.Namespace) -> int:
     for i, rotations in enumerate(generation.rotations):
         path = stem.parent / f"{stem.name}_{i}.{args.format}"
         if args.format == "bvh":
-            path.write_text(to_bvh(model.skeleton, rotations, m.fps))
+            path.write_text(model.bvh(rotations))
         else:
+            # Not model.quaternions(): it gives float32 (the service's answers), and rounding those to
+            # 6 decimals differs in the last digit from rounding the float64 quaternions this file
+            # has always held (about 1 value in 120), so the JSON would change.
             path.write_text(json.dumps({"model": m.name, "version": m.version, "fps": m.fps, "seed": generation.seeds[i],
                                         "joints": list(m.joint_names), "parents": list(m.parents),
                                         "frames": to_json_frames(rotations)}))

@@ -23,6 +23,7 @@ if importlib.util.find_spec("locust") is None or importlib.util.find_spec("psuti
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "bench" / "load"))
 import run_load_test as load  # noqa: E402
+from modelkit import export_random_model  # noqa: E402
 
 SECONDS = 5.0
 CONCURRENT, THREADS = 4, 2
@@ -35,9 +36,26 @@ def out(tmp_path_factory) -> Path:
     return tmp_path_factory.mktemp("load")
 
 
+def tiny_store(directory: Path) -> Path:
+    """A store with one tiny random-weights model, "demo", beside the committed text encoders."""
+    store = directory / "model_store"
+    store.mkdir(parents=True, exist_ok=True)
+    (store / "text-encoders").symlink_to(ROOT / "model_store" / "text-encoders", target_is_directory=True)
+    export_random_model(store / "demo" / "1", name="demo")
+    return store
+
+
+def test_without_a_model_the_run_stops_and_says_how_to_get_one(tmp_path, monkeypatch):
+    monkeypatch.setattr(load, "default_store", lambda: None)
+    with pytest.raises(SystemExit) as stopped:
+        load.run(load.QUICK, tmp_path / "out")
+    assert "no model" in str(stopped.value) and "model_store/demo" in str(stopped.value)
+    assert "\n" not in str(stopped.value) and not (tmp_path / "out").exists()
+
+
 @pytest.fixture(scope="module")
 def server(out: Path):
-    store = load.tiny_store(out, in_process=True)
+    store = tiny_store(out)
     live = load.Server(store, out / "server.log", CONCURRENT, THREADS)
     try:
         live.wait_ready()
