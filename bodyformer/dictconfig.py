@@ -19,3 +19,24 @@ class DictConfig:
 
     def with_(self, **changes) -> Self:
         return replace(self, **changes)
+
+    def with_settings(self, settings: list[str]) -> Self:
+        """The config with `KEY=VALUE` settings (command-line text) applied, each value read as its
+        field's type; an unknown key or a value of the wrong type is a ValueError naming it."""
+        types = {f.name: type(getattr(self, f.name)) for f in fields(self)}
+        changes = {}
+        for setting in settings:
+            key, sep, text = setting.partition("=")
+            if not sep or key not in types:
+                raise ValueError(f"{setting!r}: expected KEY=VALUE with KEY one of {', '.join(sorted(types))}")
+            kind = types[key]
+            if kind is bool:
+                if text.lower() not in ("true", "false", "1", "0"):
+                    raise ValueError(f"{key}={text}: expected true or false")
+                changes[key] = text.lower() in ("true", "1")
+            else:
+                try:
+                    changes[key] = kind(text)
+                except ValueError:
+                    raise ValueError(f"{key}={text}: expected a {kind.__name__}") from None
+        return self.with_(**changes)

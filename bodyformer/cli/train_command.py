@@ -22,6 +22,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--epochs-pretrain", type=int, help="phase-1 epochs (intra-modal pre-training)")
     parser.add_argument("--epochs", type=int, help="phase-2 epochs (cross-modal learning)")
     parser.add_argument("--batch-size", type=int)
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="any TrainConfig field (train/config.py), e.g. --set scheduled_sampling=1.0; repeatable")
     parser.add_argument("--resume", action="store_true", help="continue from RUN_DIR/last.pt, with its configs")
     parser.add_argument("--seed", type=int)
     parser.add_argument("--device", choices=("cpu", "cuda"), help="default: cuda when available")
@@ -58,6 +60,13 @@ def _configs(args: argparse.Namespace, pose_dim: int, window: int):
     overrides = {"epochs_pretrain": args.epochs_pretrain, "epochs": args.epochs, "batch_size": args.batch_size,
                  "seed": args.seed}
     train_config = train_config.with_(**{k: v for k, v in overrides.items() if v is not None})
+    if args.set and args.resume and last.exists():
+        raise CommandError("--set does not apply to --resume: the run continues with the configs it started with")
+    if args.set:
+        try:
+            train_config = train_config.with_settings(args.set)
+        except ValueError as error:
+            raise CommandError(f"--set {error}") from None
     if model_config.pose_dim != pose_dim:
         raise CommandError(f"the corpus has pose_dim {pose_dim}, the run in {args.out} {model_config.pose_dim}: "
                            "train into a new --out, or resume on the corpus it was started on")

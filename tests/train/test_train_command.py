@@ -49,6 +49,18 @@ def test_ablation_switches_reach_the_configs(windows_dir, tmp_path):
     assert "pretrain" not in (run / "log.jsonl").read_text()
 
 
+def test_set_changes_any_train_config_field_and_refuses_what_it_cannot_read(windows_dir, tmp_path, capsys):
+    run = tmp_path / "run"
+    assert _train(windows_dir, run, "--set", "scheduled_sampling=0.75", "--set", "joint_weighting=variance",
+                  "--set", "pretrain=false") == 0
+    config = json.loads((run / "config.json").read_text())["train"]
+    assert (config["scheduled_sampling"], config["joint_weighting"], config["pretrain"]) == (0.75, "variance", False)
+    for wrong in ("scheduled_sampling=lots", "no_such_field=1", "pretrain=maybe"):
+        assert _train(windows_dir, tmp_path / "other", "--set", wrong) == 2
+        assert wrong.split("=")[0] in capsys.readouterr().err
+    assert _train(windows_dir, run, "--resume", "--set", "scheduled_sampling=1.0") == 2
+
+
 @pytest.mark.slow
 def test_train_from_a_built_corpus(tmp_path):
     from bodyformer.data.corpus_builder import CorpusConfig, build_corpus
