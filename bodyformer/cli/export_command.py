@@ -22,19 +22,29 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                                                       "<checkpoint dir>/word_pca.npz, else <corpus>/word_pca.npz)")
     parser.add_argument("--skeleton", type=Path, help="a BVH with the model's joints (default: from --corpus)")
     parser.add_argument("--seed-frames", type=int, help="window overlap in frames (default: a tenth of the window)")
+    parser.add_argument("--prior-scale", type=float, default=1.0,
+                        help="multiply the prior's standard deviation by this (chosen on validation), so that "
+                             "temperature 1 samples the spread that served best; recorded in the manifest")
     parser.add_argument("--training-data", default="", help="what the model was trained on, for the manifest")
     parser.add_argument("--licence", default=None,
                         help="the licence the training data puts on the model (default: the demo corpus's CC BY-NC 4.0)")
 
 
 def run(args: argparse.Namespace) -> int:
+    import math
+
     import numpy as np
+    import torch
 
     from bodyformer.export.version_dir import ModelFacts, write_version_dir
     from bodyformer.motion.bvh import read_bvh
     from bodyformer.train.checkpoint import load_model
 
     model, state = load_model(args.checkpoint)
+    if args.prior_scale <= 0:
+        raise CommandError(f"--prior-scale {args.prior_scale}: must be positive")
+    with torch.no_grad():
+        model.prior.logvar += 2 * math.log(args.prior_scale)  # std x scale
     run_pca = args.checkpoint.parent / "word_pca.npz"  # `bodyformer train` keeps the run's PCA there
     word_pca = args.word_pca or (run_pca if run_pca.is_file() else None) or \
         (args.corpus / "word_pca.npz" if args.corpus else None)
@@ -46,7 +56,8 @@ def run(args: argparse.Namespace) -> int:
         normalisation={k: np.asarray(v) for k, v in state["normalisation"].items()},
         word_pca=word_pca, skeleton=read_bvh(skeleton), joint_names=tuple(state["joint_names"]),
         training_data=args.training_data or (f"corpus {args.corpus}" if args.corpus else ""),
-        evaluation={"best_val": state.get("best_val")}, seed_frames=args.seed_frames,
+        evaluation={"best_val": state.get("best_val"), "prior": state.get("prior_fit", "learned"),
+                    "prior_scale": args.prior_scale}, seed_frames=args.seed_frames,
         **({"licence": args.licence} if args.licence else {}))
     manifest = write_version_dir(model, facts, args.out)
     print(f"wrote {args.out}: {manifest.name} v{manifest.version}, {manifest.num_joints} joints, "

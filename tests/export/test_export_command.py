@@ -38,3 +38,11 @@ def test_export_command_writes_a_loadable_version(tmp_path):
     out = tmp_path / "store" / "demo" / "3"
     assert main(["export", "--checkpoint", str(tmp_path / "best.pt"), "--out", str(out), "--corpus", str(corpus)]) == 0
     assert np.allclose(np.load(out / "word_pca.npz")["components"], run_pca.components)
+
+    # --prior-scale narrows the served prior: its std is the checkpoint's times the scale
+    out = tmp_path / "store" / "demo" / "4"
+    assert main(["export", "--checkpoint", str(tmp_path / "best.pt"), "--out", str(out), "--corpus", str(corpus),
+                 "--prior-scale", "0.5"]) == 0
+    std = np.exp(0.5 * np.load(out / "prior.npz")["logvar"])
+    assert np.allclose(std, 0.5 * np.exp(0.5 * model.prior.logvar.detach().numpy()), rtol=1e-5)
+    assert ModelManifest.load(out).evaluation["prior_scale"] == 0.5
