@@ -41,12 +41,13 @@ def test_features_take_the_default_models_word_pca(bodyformer):
 def test_bench_runs_on_the_default_model(bodyformer):
     result = bodyformer("bench", "--seconds", "1", "--samples", "1", "--repeats", "1")
     assert result.returncode == 0, result.stderr
-    assert result.stdout.startswith("model demo v3:")
+    newest = max(int(p.name) for p in (ROOT / "model_store" / "demo").iterdir() if p.name.isdigit())
+    assert result.stdout.startswith(f"model demo v{newest}:")  # the default: demo's highest version
 
 
 def test_an_unknown_version_names_the_ones_there(bodyformer):
     line = one_line_error(bodyformer("generate", SPEECH, "--model", "demo@7", "-o", "out"))
-    assert line == "bodyformer generate: model 'demo@7' not found: demo has versions 1, 2, 3"
+    assert line == "bodyformer generate: model 'demo@7' not found: demo has versions 3, 4"
 
 
 def test_evaluate_resolves_the_default_model_before_reading_the_corpus(bodyformer):

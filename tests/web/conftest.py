@@ -1,4 +1,5 @@
-"""Fixtures for the browser tests of the page at `/`: the real service on a random-weight model,
+"""Fixtures for the browser tests of the page at `/`: the real service on a random-weight model (and,
+for the README screenshot, on the repository's default model),
 and headless Debian Chromium driven by Playwright (from PyPI; never Playwright's own browser).
 
 The page's static files are built by `cd web && npm ci && npm run build` into service/static/
@@ -70,10 +71,21 @@ def browser():
         browser.close()
 
 
-@pytest.fixture()
-def page(browser, web_server):
+@pytest.fixture(scope="session")
+def default_model_server():
+    """The real service over the repository's own model_store/: the default model, as a user meets it."""
+    from servicekit import LiveServer, settings_for
+
+    live = LiveServer(settings_for(ROOT / "model_store"))
+    live.wait_ready()
+    yield live
+    live.stop()
+
+
+def _open_page(browser, server):
+    """A fresh browser page on the server's `/`, once the model list has loaded; JavaScript errors fail the test."""
     context = browser.new_context(viewport={"width": 1280, "height": 1000}, accept_downloads=True,
-                                  base_url=f"http://127.0.0.1:{web_server.port}")
+                                  base_url=f"http://127.0.0.1:{server.port}")
     page = context.new_page()
     errors: list[str] = []
     page.on("pageerror", lambda error: errors.append(str(error)))
@@ -82,3 +94,13 @@ def page(browser, web_server):
     yield page
     context.close()
     assert not errors, f"JavaScript errors on the page: {errors}"
+
+
+@pytest.fixture()
+def page(browser, web_server):
+    yield from _open_page(browser, web_server)
+
+
+@pytest.fixture()
+def default_model_page(browser, default_model_server):
+    yield from _open_page(browser, default_model_server)

@@ -19,6 +19,7 @@ ROOT = Path(__file__).resolve().parents[2]
 N = 3
 SEED = 11
 SCREENSHOT = ROOT / "docs" / "images" / "web-ui.png"
+SCREENSHOT_SECONDS = 6.2  # examples/speech.wav: after "come here" (5.3 s), while the samples gesture
 
 
 def generate(page, audio=SPEECH / "speech_16k.wav", words=SPEECH / "words_whisper.json", n=N, seed=SEED):
@@ -87,8 +88,6 @@ def test_samples_play_in_sync_and_download(page, web_server, tmp_path):
     page.wait_for_selector("#tooltip:not([hidden])")
     name, _, sample = page.inner_text("#tooltip").partition(" · ")
     assert name in answer_joints(page) and sample == "sample 2"  # the Head or a joint in front of it
-    SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
-    page.screenshot(path=str(SCREENSHOT), full_page=True)
 
     # The BVH download is the server's and parses; it is sample 2's motion.
     answer = web_server.rest.post("/v1/models/default/generate", files={
@@ -167,3 +166,17 @@ def test_word_labels_never_overlap_on_long_speech(page, web_server):
         assert len(labels) >= 10, (width, labels)  # words of 0.27 s are wide enough to read at this zoom
         ordered = sorted(labels, key=lambda label: label["left"])
         assert all(a["right"] <= b["left"] for a, b in zip(ordered, ordered[1:])), ordered
+
+
+def test_the_default_model_on_the_page_for_the_readme_screenshot(default_model_page):
+    """The README's screenshot: the repository's default model (its highest demo version) on the
+    example speech, three samples, at a moment inside the gesture that "come here" calls for."""
+    page = default_model_page
+    generate(page, audio=ROOT / "examples" / "speech.wav", words=ROOT / "examples" / "speech_words.json", seed=1)
+    assert page.evaluate("document.body.dataset.state") == "ready", page.inner_text("#error")
+    answer = page.evaluate("({model: window.bodyformer.page.answer.model, version: window.bodyformer.page.answer.version})")
+    newest = max(int(p.name) for p in (ROOT / "model_store" / answer["model"]).iterdir() if p.name.isdigit())
+    assert answer["version"] == newest
+    seek(page, SCREENSHOT_SECONDS)
+    SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(SCREENSHOT), full_page=True)
