@@ -79,12 +79,14 @@ TRAIN_CONFIGS = {
     # validation FGD from 116 to 105 (demo v3's card)
     "small": TrainConfig(batch_size=8, lr=1e-3, magnitude_weight=1.0, motion_dropout_fraction=0.6),
     # demo v4: v3's schedule with the latent weighed in ELBO units and sampled where the posterior
-    # lives, trained partly on its own outputs, the arms' loss weighed by their motion, word vectors
+    # lives, trained on its own outputs (all pose inputs by the end of the ramp, two passes deep:
+    # on validation this moved SS from 10.5 to 14.3 cm/frame and FGD from 104 to 86 against 0.5 and
+    # one pass, same seed), the arms' loss weighed by their motion, word vectors
     # whose PCA is fitted on word types, a quarter of the windows without words, and checkpoints
     # chosen on free-running validation
     "small-v4": TrainConfig(batch_size=8, lr=1e-3, magnitude_weight=1.0, motion_dropout_fraction=0.6,
-                            kl_units="elements", free_bits=8.0, prior_fit="aggregate", scheduled_sampling=0.5,
-                            scheduled_sampling_passes=1, joint_weighting="variance", word_pca_fit="types",
+                            kl_units="elements", free_bits=8.0, prior_fit="aggregate", scheduled_sampling=1.0,
+                            scheduled_sampling_passes=2, joint_weighting="variance", word_pca_fit="types",
                             word_dropout=0.25, free_run_every=3),
     "medium": TrainConfig(),
     "tiny": TrainConfig(batch_size=4, epochs_pretrain=1, epochs=2, lr_pretrain=1e-3, lr=1e-3, log_every=1),
