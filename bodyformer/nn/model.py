@@ -371,21 +371,30 @@ class BodyFormer(nn.Module):
         learned prior with its spread scaled by `temperature`, using `generator` for reproducibility.
         seed_motion [S,6J] (normalised), e.g. the previous window's last frames, fixes the first S output
         frames so the decoder continues from them. Returns normalised poses [N,T,6J]."""
-        T = speech.shape[0]
         memory, eta = self._sampling_inputs(speech, mode, mode_time, num_samples, temperature, generator)
-        cross_kv = self.cross_kv(memory)  # [L,2,N,H,T,dh]
-        self_kv = self.empty_self_kv(num_samples)
-        prev = self.start_pose.expand(num_samples, -1)  # [N,6J]
+        return self.decode_free_running(memory, mode.expand(num_samples, -1), mode_time.expand(num_samples, -1),
+                                        eta, seed_motion)
+
+    @torch.no_grad()
+    def decode_free_running(self, memory: torch.Tensor, mode: torch.Tensor, mode_time: torch.Tensor,
+                            eta: torch.Tensor, seed_motion: torch.Tensor | None = None) -> torch.Tensor:
+        """The decoder on its own outputs, one step at a time with a key/value cache, from the start
+        pose: memory [B,T,d] (encoded speech), mode [B,T] int, mode_time [B,T], eta [B,d]; seed_motion
+        [S,6J] fixes the first S outputs. Returns normalised poses [B,T,6J]. `sample` for one window,
+        and free-running validation for a batch of them."""
+        B, T = mode.shape
+        cross_kv = self.cross_kv(memory)  # [L,2,B,H,T,dh]
+        self_kv = self.empty_self_kv(B)
+        prev = self.start_pose.expand(B, -1)  # [B,6J]
         poses = []
         for t in range(T):
-            position = torch.full((num_samples,), float(t), device=speech.device)
-            pose, self_kv = self.decode_step(prev, position, mode[t].expand(num_samples),
-                                             mode_time[t].expand(num_samples), eta, cross_kv, self_kv)
+            position = torch.full((B,), float(t), device=memory.device)
+            pose, self_kv = self.decode_step(prev, position, mode[:, t], mode_time[:, t], eta, cross_kv, self_kv)
             if seed_motion is not None and t < seed_motion.shape[0]:
-                pose = seed_motion[t].expand(num_samples, -1)
+                pose = seed_motion[t].expand(B, -1)
             poses.append(pose)
             prev = pose
-        return torch.stack(poses, dim=1)  # [N,T,6J]
+        return torch.stack(poses, dim=1)  # [B,T,6J]
 
     @torch.no_grad()
     def sample_without_cache(self, speech: torch.Tensor, mode: torch.Tensor, mode_time: torch.Tensor,

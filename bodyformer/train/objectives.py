@@ -111,17 +111,8 @@ def aggregate_posterior(model: BodyFormer, batches: list[Batch]) -> tuple[torch.
 def free_running(model: BodyFormer, batch: Batch, eta: torch.Tensor) -> torch.Tensor:
     """Poses [B,T,6J] generated on the model's own outputs, as served: the encoder once, then the
     decoder one step at a time from the start pose with its key/value cache; eta [B,d]."""
-    speech, mode, mode_time = batch["speech"], batch["mode"], batch["mode_time"]
-    B, T = mode.shape
-    cross_kv = model.cross_kv(model.encode(speech, mode, mode_time))
-    self_kv = model.empty_self_kv(B)
-    prev = model.start_pose.expand(B, -1)
-    poses = []
-    for t in range(T):
-        position = torch.full((B,), float(t), device=speech.device)
-        prev, self_kv = model.decode_step(prev, position, mode[:, t], mode_time[:, t], eta, cross_kv, self_kv)
-        poses.append(prev)
-    return torch.stack(poses, dim=1)
+    memory = model.encode(batch["speech"], batch["mode"], batch["mode_time"])
+    return model.decode_free_running(memory, batch["mode"], batch["mode_time"], eta)
 
 
 def arm_speed_by_mode(poses: torch.Tensor, mode: torch.Tensor, motion_std: torch.Tensor,

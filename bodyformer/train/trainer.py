@@ -89,9 +89,9 @@ class Trainer:
         self.best_epoch = -1
         self.motion_std = torch.as_tensor(np.asarray(data.stats.motion_std), dtype=torch.float32).to(self.device)
         self.joint_weights = joint_variance_weights(self.motion_std) if config.joint_weighting == "variance" else None
-        stats = data.stats
-        self.no_words = torch.as_tensor(-np.asarray(stats.speech_mean)[N_MELS:] / np.asarray(stats.speech_std)[N_MELS:],
-                                        dtype=torch.float32).to(self.device)
+        # the normalised value of the zero word vector a request without word timings gets
+        words_mean, words_std = np.asarray(data.stats.speech_mean)[N_MELS:], np.asarray(data.stats.speech_std)[N_MELS:]
+        self.no_words = torch.as_tensor(-words_mean / words_std, dtype=torch.float32).to(self.device)
         arms = [j for j, name in enumerate(data.joint_names) if "Arm" in name or "Hand" in name]
         self.arm_joints = arms or list(range(len(data.joint_names)))
 
