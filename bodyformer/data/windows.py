@@ -39,6 +39,13 @@ class TrainingWindows:
     fps: int
     recording_ids: tuple[str, ...]  # [N]
     starts: np.ndarray  # [N] int64, the window's first frame in its recording
+    # [N, T] bool: the frame lies inside a labelled gesture clip (preparation to retraction); all
+    # False where the corpus has no gesture labels (or in windows saved before the field existed)
+    gesture: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.gesture is None:
+            object.__setattr__(self, "gesture", np.zeros(self.mode.shape, dtype=bool))
 
     def __len__(self) -> int:
         return len(self.speech)
@@ -46,7 +53,7 @@ class TrainingWindows:
     def save(self, path: str | Path) -> None:
         np.savez(path, speech=self.speech, mode=self.mode, mode_time=self.mode_time, motion=self.motion,
                  joint_names=np.array(self.joint_names), parents=self.parents, fps=np.int64(self.fps),
-                 recording_ids=np.array(self.recording_ids), starts=self.starts)
+                 recording_ids=np.array(self.recording_ids), starts=self.starts, gesture=self.gesture)
 
     @classmethod
     def load(cls, path: str | Path) -> TrainingWindows:
@@ -54,7 +61,8 @@ class TrainingWindows:
             return cls(speech=data["speech"], mode=data["mode"], mode_time=data["mode_time"],
                        motion=data["motion"], joint_names=tuple(data["joint_names"].tolist()),
                        parents=data["parents"], fps=int(data["fps"]),
-                       recording_ids=tuple(data["recording_ids"].tolist()), starts=data["starts"])
+                       recording_ids=tuple(data["recording_ids"].tolist()), starts=data["starts"],
+                       gesture=data["gesture"] if "gesture" in data else None)
 
 
 @dataclass(frozen=True)
@@ -140,6 +148,16 @@ def motion_sixd(bvh: BVH) -> np.ndarray:
     return matrix_to_sixd(rotations).reshape(len(rotations), -1).astype(np.float32)
 
 
+def gesture_mask(recording: Recording, num_frames: int, fps: int) -> np.ndarray:
+    """[num_frames] bool: inside one of the recording's labelled gesture clips (its stroke where the
+    clip is not labelled); all False without labels."""
+    mask = np.zeros(num_frames, dtype=bool)
+    for gesture in recording.gesture_frames(num_frames, fps) or ():
+        first, stop = gesture.clip or gesture.stroke
+        mask[first:stop] = True
+    return mask
+
+
 def training_window_starts(num_frames: int, length: int, hop: int) -> list[int]:
     """Starts of full training windows of `length` frames every `hop` frames, plus one flush with the
     end so the tail is not lost; none for a shorter recording. (Decoding windows, which overlap by a
@@ -160,7 +178,7 @@ def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturize
     recordings = read_corpus(corpus, split)
     if not recordings:
         raise FileNotFoundError(f"no recordings in the {split} split of {corpus}")
-    speech, mode, mode_time, motion, ids, starts = [], [], [], [], [], []
+    speech, mode, mode_time, motion, gesture, ids, starts = [], [], [], [], [], [], []
     skeleton = None
     for recording in tqdm(recordings, desc=f"windows {split}", unit="rec", disable=not progress):
         features, modes, times = recording_features(recording, featurizer, key)
@@ -171,12 +189,14 @@ def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturize
             raise ValueError(f"{recording.motion_path}: its skeleton differs from the first recording's")
         sixd = motion_sixd(bvh)
         frames = min(len(features), len(sixd))  # a GENEA BVH may end a frame before its audio
+        in_gesture = gesture_mask(recording, frames, featurizer.fps)
         for start in training_window_starts(frames, length, hop):
             stop = start + length
             speech.append(features[start:stop])
             mode.append(modes[start:stop])
             mode_time.append(times[start:stop])
             motion.append(sixd[start:stop])
+            gesture.append(in_gesture[start:stop])
             ids.append(recording.id)
             starts.append(start)
     joints = skeleton.num_joints
@@ -187,4 +207,5 @@ def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturize
         motion=np.stack(motion) if motion else np.zeros((0, length, joints * 6), np.float32),
         joint_names=skeleton.names, parents=skeleton.parents.astype(np.int64), fps=featurizer.fps,
         recording_ids=tuple(ids), starts=np.array(starts, dtype=np.int64),
+        gesture=np.stack(gesture) if gesture else np.zeros((0, length), bool),
     )

@@ -48,6 +48,10 @@ class TrainConfig(DictConfig):
     # weigh each joint's loss terms by its share of the motion's variance ("variance"), rather than
     # every z-scored channel alike ("channel"), so the arms outweigh the nearly still legs
     joint_weighting: str = "channel"
+    # frames inside a labelled gesture clip weigh this many times the others in the MSE and
+    # magnitude terms (weights rescaled to mean 1): about a third of the demo corpus's frames, and
+    # the only ones the words predict (1: every frame alike; no effect without gesture labels)
+    gesture_weight: float = 1.0
     # the word PCA is fitted on every word token ("tokens", the paper) or on the mean vector of each
     # word type ("types"), so that frequent neutral words do not take the leading components
     word_pca_fit: str = "tokens"

@@ -18,21 +18,23 @@ def stats_to_tensors(stats: NormalisationStats) -> dict[str, torch.Tensor]:
 
 
 class WindowDataset(Dataset):
-    """Normalised windows: speech [N,T,59], mode [N,T] int, mode_time [N,T], motion [N,T,6J]."""
+    """Normalised windows: speech [N,T,59], mode [N,T] int, mode_time [N,T], motion [N,T,6J], and
+    gesture [N,T] bool (inside a labelled gesture clip)."""
 
     def __init__(self, speech: np.ndarray, mode: np.ndarray, mode_time: np.ndarray, motion: np.ndarray,
-                 stats: NormalisationStats):
+                 gesture: np.ndarray, stats: NormalisationStats):
         self.speech = torch.as_tensor((speech - stats.speech_mean) / stats.speech_std, dtype=torch.float32)
         self.mode = torch.as_tensor(mode, dtype=torch.long)
         self.mode_time = torch.as_tensor(mode_time, dtype=torch.float32)
         self.motion = torch.as_tensor((motion - stats.motion_mean) / stats.motion_std, dtype=torch.float32)
+        self.gesture = torch.as_tensor(gesture, dtype=torch.bool)
 
     def __len__(self) -> int:
         return self.speech.shape[0]
 
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
         return {"speech": self.speech[i], "mode": self.mode[i], "mode_time": self.mode_time[i],
-                "motion": self.motion[i]}
+                "motion": self.motion[i], "gesture": self.gesture[i]}
 
 
 def corrupt_frames(x: torch.Tensor, ratio: float, noise_ratio: float) -> tuple[torch.Tensor, torch.Tensor]:
@@ -94,12 +96,12 @@ class TrainingData:
 
 def _select(windows: TrainingWindows, keep: np.ndarray) -> TrainingWindows:
     return replace(windows, speech=windows.speech[keep], mode=windows.mode[keep], mode_time=windows.mode_time[keep],
-                   motion=windows.motion[keep], recording_ids=tuple(np.asarray(windows.recording_ids)[keep]),
+                   motion=windows.motion[keep], gesture=windows.gesture[keep], recording_ids=tuple(np.asarray(windows.recording_ids)[keep]),
                    starts=windows.starts[keep])
 
 
 def _dataset(windows: TrainingWindows, stats: NormalisationStats) -> WindowDataset:
-    return WindowDataset(windows.speech, windows.mode, windows.mode_time, windows.motion, stats)
+    return WindowDataset(windows.speech, windows.mode, windows.mode_time, windows.motion, windows.gesture, stats)
 
 
 def training_data(train: TrainingWindows, val: TrainingWindows | None = None, val_fraction: float = 0.1,

@@ -17,25 +17,31 @@ def masked_mse(pred: torch.Tensor, target: torch.Tensor, frames: torch.Tensor,
     return (err.sum(-1) * frames).sum() / (frames.sum() * width).clamp(min=1.0)
 
 
-def weighted_mse(pred: torch.Tensor, target: torch.Tensor, joint_weights: torch.Tensor | None = None) -> torch.Tensor:
+def weighted_mse(pred: torch.Tensor, target: torch.Tensor, joint_weights: torch.Tensor | None = None,
+                 frame_weights: torch.Tensor | None = None) -> torch.Tensor:
     """Mean squared error over [B,T,6J]; with joint_weights [J] (mean 1) each joint's 6 channels
-    count by its weight."""
+    count by its weight, with frame_weights [B,T] (mean 1) each frame by its own."""
     err = (pred - target) ** 2
     if joint_weights is not None:
         err = err * joint_weights.repeat_interleave(6)
+    if frame_weights is not None:
+        err = err * frame_weights.unsqueeze(-1)
     return err.mean()
 
 
-def magnitude_loss(pred: torch.Tensor, target: torch.Tensor, joint_weights: torch.Tensor | None = None) -> torch.Tensor:
+def magnitude_loss(pred: torch.Tensor, target: torch.Tensor, joint_weights: torch.Tensor | None = None,
+                   frame_weights: torch.Tensor | None = None) -> torch.Tensor:
     """L_m: squared difference of each joint's velocity norm ||z_t - z_{t-1}|| (6D per joint),
-    predicted against ground truth, averaged over frames and joints (weighted by joint_weights [J],
-    mean 1, when given). pred/target [B,T,6J]."""
+    predicted against ground truth, averaged over frames and joints (weighted by joint_weights [J]
+    and by the later frame's frame_weights [B,T], each mean 1, when given). pred/target [B,T,6J]."""
     B, T, P = pred.shape
     vel_pred = (pred[:, 1:] - pred[:, :-1]).view(B, T - 1, P // 6, 6).norm(dim=-1)  # [B,T-1,J]
     vel_true = (target[:, 1:] - target[:, :-1]).view(B, T - 1, P // 6, 6).norm(dim=-1)
     err = (vel_pred - vel_true) ** 2
     if joint_weights is not None:
         err = err * joint_weights
+    if frame_weights is not None:
+        err = err * frame_weights[:, 1:].unsqueeze(-1)
     return err.mean()
 
 
@@ -45,6 +51,13 @@ def joint_variance_weights(motion_std: torch.Tensor) -> torch.Tensor:
     that the arms move and the legs barely do."""
     variance = (motion_std.float() ** 2).view(-1, 6).mean(-1)
     return variance / variance.mean()
+
+
+def gesture_frame_weights(gesture: torch.Tensor, weight: float) -> torch.Tensor:
+    """[B,T] weights, mean 1 over the batch: a frame inside a labelled gesture [B,T] (bool) weighs
+    `weight` times one outside, so the loss budget goes where the words predict the motion."""
+    weights = 1.0 + (weight - 1.0) * gesture.float()
+    return weights / weights.mean()
 
 
 def kl_term(kl_per_window: torch.Tensor, units: str, latent_dim: int, elements: int, free_bits: float) -> torch.Tensor:

@@ -9,7 +9,7 @@ import torch.nn.functional as F
 from bodyformer.nn import BodyFormer
 from bodyformer.train.config import TrainConfig
 from bodyformer.train.data import corrupt_frames, drop_words, frame_dropout, spec_augment
-from bodyformer.train.losses import gaussian_kl, kl_term, magnitude_loss, masked_mse, weighted_mse
+from bodyformer.train.losses import gaussian_kl, gesture_frame_weights, kl_term, magnitude_loss, masked_mse, weighted_mse
 
 Batch = dict[str, torch.Tensor]
 
@@ -73,8 +73,9 @@ class CrossModalObjective(nn.Module):
         if sampled_share > 0:
             prev = self._own_inputs(speech, mode, mode_time, prev, eta.detach(), motion_dropout, sampled_share)
         pred = m(speech, mode, mode_time, frame_dropout(prev, motion_dropout), eta)  # [B,T,6J]
-        mse = weighted_mse(pred, motion, self.joint_weights)
-        magnitude = magnitude_loss(pred, motion, self.joint_weights)
+        frames = gesture_frame_weights(batch["gesture"], c.gesture_weight) if c.gesture_weight != 1.0 else None
+        mse = weighted_mse(pred, motion, self.joint_weights, frames)
+        magnitude = magnitude_loss(pred, motion, self.joint_weights, frames)
         kl_window = gaussian_kl(mu, logvar, m.prior.mu, m.prior.logvar)  # [B] nats
         kl = kl_term(kl_window, c.kl_units, mu.shape[-1], motion.shape[1] * motion.shape[2], c.free_bits)
         loss = mse + c.magnitude_weight * magnitude + kl_weight * kl

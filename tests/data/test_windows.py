@@ -52,7 +52,7 @@ def test_windows_shapes_and_cache(corpus, featurizer, tmp_path):
     windows.save(tmp_path / "w.npz")
     loaded = TrainingWindows.load(tmp_path / "w.npz")
     assert loaded.joint_names == windows.joint_names and np.array_equal(loaded.motion, windows.motion)
-    assert loaded.recording_ids == windows.recording_ids
+    assert loaded.recording_ids == windows.recording_ids and np.array_equal(loaded.gesture, windows.gesture)
 
     stats = normalisation_stats(windows)
     assert stats.speech_std.shape == (SPEECH_DIM,) and stats.motion_std.min() >= 1e-2
@@ -68,3 +68,31 @@ def test_stale_cache_is_recomputed(corpus, featurizer):
     training_windows(corpus, "val", other, length=200, hop=100, progress=False)
     with np.load(cache) as data:
         assert str(data["key"]) == featurizer_key(other)
+
+
+def test_windows_mark_the_frames_of_each_labelled_gesture_clip(corpus, featurizer):
+    windows = training_windows(corpus, "train", featurizer, length=200, hop=100, progress=False)
+    recording = read_corpus(corpus, "train")[0]
+    frames = recording.gesture_frames(10_000)
+    window = next(i for i, rid in enumerate(windows.recording_ids) if rid == recording.id)
+    start = int(windows.starts[window])
+    expected = np.zeros(200, dtype=bool)
+    for gesture in frames:
+        first, stop = gesture.clip or gesture.stroke
+        expected[max(first - start, 0):max(stop - start, 0)] = True
+    assert expected.any() and not expected.all()  # the window holds gesture and idle frames
+    assert np.array_equal(windows.gesture[window], expected)
+
+
+def test_windows_saved_before_the_gesture_mask_load_with_none_marked(corpus, featurizer, tmp_path):
+    windows = training_windows(corpus, "train", featurizer, length=200, hop=100, progress=False)
+    fields = {k: v for k, v in np.load(_saved(windows, tmp_path)).items() if k != "gesture"}
+    np.savez(tmp_path / "old.npz", **fields)
+    old = TrainingWindows.load(tmp_path / "old.npz")
+    assert old.gesture.shape == old.mode.shape and not old.gesture.any()
+
+
+def _saved(windows: TrainingWindows, directory) -> str:
+    path = str(directory / "new.npz")
+    windows.save(path)
+    return path

@@ -19,7 +19,8 @@ def make_windows(clips: int = 3, per_clip: int = 4, frames: int = 16, joints: in
         mode_time=np.tile(t, (n, 1)), motion=motion,
         joint_names=tuple(f"j{i}" for i in range(joints)), parents=np.arange(-1, joints - 1), fps=20,
         recording_ids=tuple(f"clip{c}" for c in range(clips) for _ in range(per_clip)),
-        starts=np.tile(np.arange(per_clip) * frames, clips))
+        starts=np.tile(np.arange(per_clip) * frames, clips),
+        gesture=np.tile(np.arange(frames) >= frames // 2, (n, 1)))
 
 
 @pytest.fixture

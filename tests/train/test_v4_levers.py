@@ -13,7 +13,8 @@ from bodyformer.train.checkpoint import load_checkpoint
 from bodyformer.train.config import TRAIN_CONFIGS
 from bodyformer.constants import N_MELS
 from bodyformer.train.data import drop_words, training_data
-from bodyformer.train.losses import joint_variance_weights, kl_term, scheduled_sampling_share, weighted_mse
+from bodyformer.train.losses import (gesture_frame_weights, joint_variance_weights, kl_term, magnitude_loss,
+                                     scheduled_sampling_share, weighted_mse)
 from bodyformer.train.objectives import aggregate_posterior, free_running
 from bodyformer.train.trainer import Trainer
 
@@ -43,6 +44,23 @@ def test_joint_weights_follow_variance_and_weigh_the_mse():
     pred, target = torch.zeros(1, 1, 12), torch.cat([torch.zeros(6), torch.ones(6)]).view(1, 1, 12)
     assert weighted_mse(pred, target).item() == pytest.approx(0.5)
     assert weighted_mse(pred, target, weights).item() == pytest.approx(0.5 * 0.4)  # error on the still joint
+
+
+def test_gesture_frames_take_the_loss_budget():
+    gesture = torch.tensor([[True, False, False, False]])
+    weights = gesture_frame_weights(gesture, 3.0)
+    assert torch.allclose(weights, torch.tensor([[2.0, 2 / 3, 2 / 3, 2 / 3]]))  # 3:1, mean 1
+    target = torch.zeros(1, 4, 6)
+    on_gesture, off_gesture = target.clone(), target.clone()
+    on_gesture[0, 0], off_gesture[0, 1] = 1.0, 1.0  # the same error, on a gesture frame or not
+    assert weighted_mse(on_gesture, target, None, weights) == pytest.approx(3 * weighted_mse(off_gesture, target, None, weights))
+    assert weighted_mse(on_gesture, target) == weighted_mse(off_gesture, target)  # without: alike
+    moving = torch.zeros(1, 4, 6)
+    moving[0, 1:, 0] = torch.tensor([1.0, 2.0, 3.0])  # moves at 1 a frame from frame 1 on
+    late = moving.clone()
+    late[0, 1] = 0.0  # the move into frame 1 (no gesture) is lost, and frame 2's (none either) doubled
+    assert magnitude_loss(late, moving, None, weights).item() == pytest.approx(
+        (2 / 3 * 1 + 2 / 3 * 1) / 3)
 
 
 def test_scheduled_sampling_share_ramps_with_the_dropout_annealing():
@@ -86,7 +104,7 @@ def test_free_running_is_the_served_sampling(windows):
 def test_v4_levers_train_and_export_the_aggregate_prior(windows, tmp_path):
     data = training_data(windows, val_fraction=0.34, seed=0)
     model_config = MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16)
-    config = TRAIN_CONFIGS["tiny"].with_(**(V4_LEVERS | {"free_run_every": 1}))
+    config = TRAIN_CONFIGS["tiny"].with_(**(V4_LEVERS | {"free_run_every": 1, "gesture_weight": 3.0}))
     summary = Trainer(model_config, config, data, tmp_path).fit()
     val = summary["val"]
     assert {"free_speed_NS", "free_speed_SS", "free_speed_LS", "free_diversity", "kl_window"} <= set(val)
