@@ -18,6 +18,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--num-samples", type=int, default=4, help="samples per test recording")
     parser.add_argument("--ablation", action="append", default=[], metavar="NAME=MODEL", type=parse_ablation,
                         help="another exported model (as --model) to evaluate beside the main one (repeatable)")
+    parser.add_argument("--seed-run", action="append", default=[], metavar="NAME=MODEL", type=parse_ablation,
+                        help="the main model's recipe trained with another seed (repeatable): the report adds "
+                             "each figure's mean and range over the main model and these")
     parser.add_argument("--name", default="BodyFormer", help="the main model's name in the tables")
     parser.add_argument("--without-words", action="store_true",
                         help="also evaluate the main model sent the audio alone, as a request without word "
@@ -55,10 +58,11 @@ def run(args: argparse.Namespace) -> int:
 
     torch.set_num_threads(args.threads)
     ablations = {name: model_generator(model, args) for name, model in args.ablation}
+    seeds = {name: model_generator(model, args) for name, model in args.seed_run}
     if args.without_words:
         ablations[f"{args.name}, speech without words"] = model_generator(args.model, args, with_words=False)
     config = EvaluationConfig(corpus=args.corpus, out=args.out, num_samples=args.num_samples, seed=args.seed,
                               split=args.split, limit=args.limit, fgd_stem=args.fgd or DEFAULT_STEM)
-    report = run_evaluation(config, (args.name, model_generator(args.model, args)), ablations)
+    report = run_evaluation(config, (args.name, model_generator(args.model, args)), ablations, seeds=seeds)
     print(f"wrote {report}")
     return 0

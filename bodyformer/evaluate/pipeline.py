@@ -70,9 +70,10 @@ def sanity_figures(fgd: FGD, classifier: GestureClassifier | None, train: list[E
 
 
 def run_evaluation(config: EvaluationConfig, model: tuple[str, MotionGenerator],
-                   ablations: dict[str, MotionGenerator] | None = None, log=print) -> Path:
-    """Evaluate the model, its ablations and the baselines; returns the report's path. Semantic
-    accuracy is measured only on a corpus with gesture labels."""
+                   ablations: dict[str, MotionGenerator] | None = None, log=print,
+                   seeds: dict[str, MotionGenerator] | None = None) -> Path:
+    """Evaluate the model, its other training seeds, its ablations and the baselines; returns the
+    report's path. Semantic accuracy is measured only on a corpus with gesture labels."""
     test = load_split(config.corpus, config.split, config.limit)
     train = load_split(config.corpus, "train")
     labelled = all(r.gestures is not None for r in train + test)
@@ -81,7 +82,7 @@ def run_evaluation(config: EvaluationConfig, model: tuple[str, MotionGenerator],
     fgd = load_or_train_fgd(config.fgd_stem, train, config.fgd_epochs, log)
     classifier = train_classifier(train, config.seed) if labelled else None
     truth = ground_truth_result(test, fgd, classifier)
-    generators = {model[0]: model[1], **(ablations or {}),
+    generators = {model[0]: model[1], **(seeds or {}), **(ablations or {}),
                   "Unmatch": unmatched_generator(test), "Unmatch, train motion": unmatched_generator(test, train),
                   "Mean pose": mean_pose_generator(train)}
     systems = []
@@ -99,4 +100,4 @@ def run_evaluation(config: EvaluationConfig, model: tuple[str, MotionGenerator],
              "motion: real train-split motion paired with this speech, the FGD a generator reaches by "
              "replaying real motion it has seen. Mean pose: the train split's mean pose, held still."]
     return write_report(config.out, systems, truth, test, sanity_figures(fgd, classifier, train, test, config.seed),
-                        notes)
+                        notes, seeds=1 + len(seeds or {}))

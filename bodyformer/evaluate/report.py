@@ -17,6 +17,7 @@ from bodyformer.constants import FPS, MODE_NAMES  # noqa: E402
 from bodyformer.evaluate.evaluation import SystemResult  # noqa: E402
 from bodyformer.evaluate.ground_truth import EvaluationRecording  # noqa: E402
 from bodyformer.evaluate.holds import ONE_HANDED_CLASSES, RAISED_CM, STILL_CM_PER_S  # noqa: E402
+from bodyformer.evaluate.seeds import seed_spreads  # noqa: E402
 
 REPORT_FILE = "REPORT.md"
 RESULTS_FILE = "results.json"
@@ -36,14 +37,19 @@ def _percent(value: float) -> str:
 
 
 def write_report(out_dir: Path, systems: list[SystemResult], truth: SystemResult,
-                 test: list[EvaluationRecording], sanity: dict[str, float], notes: list[str]) -> Path:
+                 test: list[EvaluationRecording], sanity: dict[str, float], notes: list[str],
+                 seeds: int = 1) -> Path:
     """Write REPORT.md, its plots and results.json into out_dir; `systems` come first as the model
-    then others."""
+    then others. With `seeds` > 1 the first `seeds` systems are one recipe's training seeds, and
+    the report adds each figure's mean and range over them."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     plot_velocity(truth, systems, out_dir / VELOCITY_PLOT)
     plot_trajectories(truth, systems[0], test, out_dir / TRAJECTORY_PLOT)
     lines = ["# BodyFormer evaluation", "", *notes, ""]
+    spreads = seed_spreads(systems[:seeds]) if seeds > 1 else []
+    if spreads:
+        lines += _seeds_section(systems[:seeds], spreads)
     lines += ["## MAJE, FGD and diversity (paper tables 1-2)", "",
               "| system | MAJE (mm) | FGD | diversity (mm) |", "| --- | --- | --- | --- |"]
     for s in [truth, *systems]:
@@ -66,9 +72,24 @@ def write_report(out_dir: Path, systems: list[SystemResult], truth: SystemResult
     path = out_dir / REPORT_FILE
     path.write_text("\n".join(lines))
     results = {"systems": [_system_figures(s) for s in [truth, *systems]],
+               "over_seeds": {"seeds": [s.name for s in systems[:seeds]] if spreads else [],
+                              "figures": {x.figure: {"mean": _finite(x.mean), "min": _finite(x.low),
+                                                     "max": _finite(x.high), "per_seed": [_finite(v) for v in x.values]}
+                                          for x in spreads}},
                "sanity": {key: _finite(value) for key, value in sanity.items()}, "notes": notes}
     (out_dir / RESULTS_FILE).write_text(json.dumps(results, indent=1) + "\n")
     return path
+
+
+def _seeds_section(seeds: list[SystemResult], spreads) -> list[str]:
+    lines = [f"## Over {len(seeds)} training seeds of one recipe", "",
+             "The same recipe trained with different seeds: each figure's mean and range, then each seed's.", "",
+             "| figure | mean | range | " + " | ".join(s.name for s in seeds) + " |",
+             "| --- | --- | --- |" + " --- |" * len(seeds)]
+    for x in spreads:
+        lines.append(f"| {x.figure} | {_number(x.mean, 1)} | {_number(x.low, 1)} to {_number(x.high, 1)} | "
+                     + " | ".join(_number(v, 1) for v in x.values) + " |")
+    return lines + [""]
 
 
 def _semantic_section(everyone: list[SystemResult]) -> list[str]:

@@ -49,9 +49,13 @@ def test_unmatch_pairs_speech_with_other_motion_from_the_split_or_the_pool(tiny_
 def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
     config = EvaluationConfig(corpus=tiny_corpus, out=tmp_path / "report", num_samples=3,
                               fgd_stem=tmp_path / "ae", fgd_epochs=3)
-    report = run_evaluation(config, ("Fake", noisy_truth), log=lambda *_: None)
+    def another_seed(recording, num_samples, seed):  # the same fake recipe, trained with another seed
+        return noisy_truth(recording, num_samples, seed + 100)
+
+    report = run_evaluation(config, ("Fake", noisy_truth), log=lambda *_: None, seeds={"Fake, seed 1": another_seed})
     text = report.read_text()
-    for heading in ("MAJE", "Summed velocity norm", "Semantic gesture accuracy", "Holds and handedness",
+    for heading in ("Over 2 training seeds of one recipe", "| Fake | Fake, seed 1 |",
+                    "MAJE", "Summed velocity norm", "Semantic gesture accuracy", "Holds and handedness",
                     "| Unmatch |", "| Unmatch, train motion |", "| Mean pose |"):
         assert heading in text
     assert (tmp_path / "report" / VELOCITY_PLOT).stat().st_size > 0
@@ -64,6 +68,11 @@ def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
     assert "classifier accuracy on the test split's true stroke spans" in results["sanity"]
     assert set(truth["longest_hold_s"]) == {"still", "raised"}  # values: tests/evaluate/test_holds.py
     assert set(truth["handedness"]) == {"left", "right", "both", "none", "varied", "gestures"}
+    fgds = [s["fgd"] for s in results["systems"][1:3]]
+    assert fgds[0] != fgds[1]  # two seeds, two figures
+    spread = results["over_seeds"]["figures"]["FGD"]
+    assert results["over_seeds"]["seeds"] == ["Fake", "Fake, seed 1"] and spread["per_seed"] == fgds
+    assert spread["mean"] == pytest.approx(np.mean(fgds)) and (spread["min"], spread["max"]) == (min(fgds), max(fgds))
 
 
 def test_the_cli_writes_the_report_with_ablations(tiny_corpus, tmp_path, monkeypatch):
@@ -72,8 +81,10 @@ def test_the_cli_writes_the_report_with_ablations(tiny_corpus, tmp_path, monkeyp
     monkeypatch.setattr(command, "model_generator", lambda path, args, with_words=True: noisy_truth)
     out = tmp_path / "cli"
     assert main(["evaluate", "--model", "m", "--corpus", str(tiny_corpus), "--out", str(out),
-                 "--num-samples", "2", "--ablation", "w/o M=x", "--without-words", "--fgd", str(tmp_path / "ae")]) == 0
+                 "--num-samples", "2", "--ablation", "w/o M=x", "--seed-run", "seed 1=y", "--without-words",
+                 "--fgd", str(tmp_path / "ae")]) == 0
     assert "| w/o M |" in (out / "REPORT.md").read_text()
+    assert "| figure | mean | range | BodyFormer | seed 1 |" in (out / "REPORT.md").read_text()
     assert "| BodyFormer, speech without words |" in (out / "REPORT.md").read_text()
 
 
