@@ -161,7 +161,7 @@ def gesture_mask(recording: Recording, num_frames: int, fps: int) -> np.ndarray:
 def training_window_starts(num_frames: int, length: int, hop: int) -> list[int]:
     """Starts of full training windows of `length` frames every `hop` frames, plus one flush with the
     end so the tail is not lost; none for a shorter recording. (Decoding windows, which overlap by a
-    seed and may end short, are runtime.model.decoding_window_starts.)"""
+    seed and may end short, are runtime.decoding.decoding_window_starts.)"""
     if num_frames < length:
         return []
     starts = list(range(0, num_frames - length + 1, hop))

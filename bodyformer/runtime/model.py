@@ -5,12 +5,8 @@ features (preprocess) -> generate (predict) -> quaternions / bvh (postprocess).
 
 Generation: the N samples run as one batch. Sample i draws its noise eta from
 `numpy.random.default_rng(seed + i)` scaled by `temperature`, so a seed fixes its motion byte for
-byte whatever N is. Audio longer than the window is decoded in windows that overlap by
-`seed_frames`: each window re-encodes its own speech; the first half of the overlap is fed to the
-decoder as the previous window's poses (teacher forcing), so it continues the motion instead of
-starting over, and over the second half the output fades linearly from the previous window's poses
-to the new window's, so the small jump where the decoder takes over is spread out.
-eta stays the same across a sample's windows.
+byte whatever N is. Audio longer than the window is decoded in overlapping windows
+(runtime.decoding, which live streams share: runtime.live).
 """
 from __future__ import annotations
 
@@ -21,8 +17,10 @@ from typing import Iterator
 import numpy as np
 
 from bodyformer.motion.bvh import BVH, read_bvh
+from bodyformer.runtime.decoding import WindowedDecoder, WindowInputs
+from bodyformer.runtime.live import LiveGeneration
 from bodyformer.runtime.manifest import ModelFileError, ModelManifest
-from bodyformer.runtime.output import sixd_to_rotations, to_bvh, to_quaternions
+from bodyformer.runtime.output import AnimationFiles, sixd_to_rotations, to_bvh, to_quaternions
 from bodyformer.runtime.sessions import StepDecoder, create_session
 from bodyformer.speech.features import SpeechFeatures, SpeechFeaturizer
 from bodyformer.speech.pca import WordPCA
@@ -48,16 +46,6 @@ def _load_npz(path: Path, keys: tuple[str, ...]) -> dict[str, np.ndarray]:
             return {key: data[key].astype(np.float32) for key in keys}
     except (OSError, ValueError, KeyError) as error:
         raise ModelFileError(path, f"unreadable or lacks {keys}: {error}") from None
-
-
-def decoding_window_starts(num_frames: int, window: int, seed_frames: int) -> list[int]:
-    """First frame of each decoding window: windows of `window` frames, each overlapping the one
-    before by `seed_frames`, until one reaches the end; the last may be shorter (unlike
-    data.windows.training_window_starts, whose windows are all full)."""
-    starts, hop = [0], window - seed_frames
-    while starts[-1] + window < num_frames:
-        starts.append(starts[-1] + hop)
-    return starts
 
 
 class GestureModel:
@@ -92,6 +80,8 @@ class GestureModel:
             raise ModelFileError(d / "skeleton.bvh", str(error)) from None
         if self.skeleton.skeleton.names != m.joint_names:
             raise ModelFileError(d / "skeleton.bvh", "its joints are not the manifest's joint_names")
+        self.animation_files = AnimationFiles(self.skeleton, m.humanoid_bones, sixd_to_rotations(self._norm["motion_mean"]),
+                                              m.fps, f"{m.name}-v{m.version}")
         self._featurizer = self._open_featurizer()
         self._encoder = create_session(d / m.graphs["encoder"].file, self.threads)
         self._decoder = create_session(d / m.graphs["decoder_step"].file, self.threads, profile_prefix)
@@ -129,6 +119,10 @@ class GestureModel:
             raise RuntimeError(f"model {self.manifest.name}/{self.manifest.version} is not loaded")
         return self._featurizer
 
+    @property
+    def featurizer(self) -> SpeechFeaturizer:
+        return self._require_featurizer()
+
     def features(self, audio: np.ndarray, words: list[Word] | None = None) -> SpeechFeatures:
         """Speech features of mono float32 audio at manifest.audio_rate (+ word timings)."""
         return self._require_featurizer().compute(audio, words)
@@ -146,48 +140,48 @@ class GestureModel:
                           for i in range(num_samples)])
         return (self._prior_mu + np.float32(temperature) * self._prior_std * noise).astype(np.float32)
 
+    def step_decoder(self, num_samples: int) -> StepDecoder:
+        """A StepDecoder for `num_samples` samples over this model's window."""
+        m = self.manifest
+        return StepDecoder(self._require()[1], num_samples, m.network.n_decoder_layers, m.network.n_heads,
+                           m.head_dim, m.window_frames, m.pose_dim, m.latent_dim, self.growing_cache)
+
+    def windowed_decoder(self, inputs: WindowInputs, num_samples: int, seed: int, temperature: float,
+                         chunk_frames: int, lookahead: int | None = None) -> WindowedDecoder:
+        """The decoding state of one generation whose encoder inputs come from `inputs`."""
+        if num_samples < 1 or chunk_frames < 1:
+            raise ValueError("num_samples and chunk_frames must be at least 1")
+        m = self.manifest
+        return WindowedDecoder(self._require()[0], self.step_decoder(num_samples),
+                               self.sample_eta(num_samples, seed, temperature), inputs, m.window_frames,
+                               m.seed_frames, chunk_frames, lookahead)
+
     def generate_stream(self, features: SpeechFeatures, num_samples: int = 1, seed: int = 0,
                         temperature: float = 1.0, chunk_frames: int = 20) -> Iterator[MotionChunk]:
         """Decode and yield MotionChunks of at most `chunk_frames` frames as they are made."""
-        encoder, session = self._require()
-        m = self.manifest
+        self._require()
         T = len(features.features)
         if T == 0:
             raise ValueError("no frames to generate: the audio is shorter than one frame")
-        if num_samples < 1 or chunk_frames < 1:
-            raise ValueError("num_samples and chunk_frames must be at least 1")
         speech = self.normalised_speech(features)[None]  # [1,T,59]
         mode = features.mode.astype(np.int64)[None]  # [1,T]
         mode_time = features.mode_time.astype(np.float32)[None]
-        eta = self.sample_eta(num_samples, seed, temperature)
-        decoder = StepDecoder(session, num_samples, m.network.n_decoder_layers, m.network.n_heads, m.head_dim,
-                              m.window_frames, m.pose_dim, m.latent_dim, self.growing_cache)
-        poses = np.zeros((num_samples, T, m.pose_dim), np.float32)  # normalised, the decoder's own space
-        forced, blend = m.seed_frames - m.seed_frames // 2, m.seed_frames // 2
-        starts = decoding_window_starts(T, m.window_frames, m.seed_frames)
-        emitted = 0
-        for w, start in enumerate(starts):
-            stop = min(start + m.window_frames, T)
-            final = stop if w == len(starts) - 1 else stop - blend  # the rest waits for the crossfade
-            decoder.start(encoder.run(None, {"speech": speech[:, start:stop], "mode": mode[:, start:stop],
-                                             "mode_time": mode_time[:, start:stop]}), eta)
-            for frame in range(start, stop):
-                pose = decoder.step(int(mode[0, frame]), float(mode_time[0, frame]))
-                k = frame - start
-                if w > 0 and k < forced:  # a seed frame: feed the pose already sent
-                    decoder.force(poses[:, frame])
-                    continue
-                if w > 0 and k < m.seed_frames:  # fade from the previous window's frames to this one's
-                    a = (k - forced + 1) / (blend + 1)
-                    poses[:, frame] = (1 - a) * poses[:, frame] + a * pose
-                else:
-                    poses[:, frame] = pose
-                if frame < final and (frame + 1 - emitted == chunk_frames or frame + 1 == final):
-                    yield self._chunk(poses, emitted, frame + 1)
-                    emitted = frame + 1
 
-    def _chunk(self, poses: np.ndarray, start: int, stop: int) -> MotionChunk:
-        sixd = poses[:, start:stop] * self._norm["motion_std"] + self._norm["motion_mean"]  # [N,t,6J]
+        def inputs(start: int, stop: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            return speech[:, start:stop], mode[:, start:stop], mode_time[:, start:stop]
+
+        decoder = self.windowed_decoder(inputs, num_samples, seed, temperature, chunk_frames)
+        for start, poses in decoder.decode(T, T, T):
+            yield self.motion_chunk(start, poses)
+
+    def live(self, source_rate: int, num_samples: int = 1, seed: int = 0, temperature: float = 1.0,
+             lookahead_seconds: float = 0.5, chunk_frames: int = 20) -> LiveGeneration:
+        """A generation fed audio (mono float32 at `source_rate`) and words as they arrive."""
+        return LiveGeneration(self, source_rate, num_samples, seed, temperature, lookahead_seconds, chunk_frames)
+
+    def motion_chunk(self, start: int, poses: np.ndarray) -> MotionChunk:
+        """Normalised poses [N,t,6J] (the decoder's own space) from frame `start` as rotations."""
+        sixd = poses * self._norm["motion_std"] + self._norm["motion_mean"]  # [N,t,6J]
         return MotionChunk(start, sixd_to_rotations(sixd))
 
     def generate(self, features: SpeechFeatures, num_samples: int = 1, seed: int = 0,
@@ -207,3 +201,11 @@ class GestureModel:
     def bvh(self, rotations: np.ndarray) -> str:
         """One sample's rotations [T, J, 3, 3] as BVH text on this model's reference skeleton."""
         return to_bvh(self.skeleton, rotations, self.manifest.fps)
+
+    def glb(self, rotations: np.ndarray, seeds: list[int], extras: dict) -> bytes:
+        """Samples' rotations [N, T, J, 3, 3] as one glTF binary, one animation per sample."""
+        return self.animation_files.glb(rotations, seeds, extras)
+
+    def vrma(self, rotations: np.ndarray, seed: int, extras: dict) -> bytes:
+        """One sample's rotations [T, J, 3, 3] as VRM Animation 1.0; ValueError for a non-humanoid skeleton."""
+        return self.animation_files.vrma(rotations, seed, extras)

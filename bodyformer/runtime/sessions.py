@@ -66,7 +66,7 @@ class StepDecoder:
     """decoder_step.onnx run frame by frame for one batch of N samples over windows of at most W frames.
 
     Call `start(cross, eta)` at the beginning of each window, then `step(mode, mode_time)` once per
-    frame; `force(pose)` replaces the pose fed to the next step (teacher forcing of seed frames).
+    frame (`set_memory(cross)` between steps where the window's encoding changes); `force(pose)` replaces the pose fed to the next step (teacher forcing of seed frames).
     `growing_cache` says the graph's cache axis is dynamic (see the module docstring)."""
 
     def __init__(self, session: ort.InferenceSession, num_samples: int, layers: int, heads: int,
@@ -115,13 +115,18 @@ class StepDecoder:
     def start(self, cross: list[np.ndarray], eta: np.ndarray) -> None:
         """Begin a window: the encoder's outputs (per layer cross keys [1,H,dh,T], values [1,H,T,dh])
         and eta [N,d]. The old cache is masked, so nothing is cleared; a grown one shrinks back."""
-        self._cross = [np.ascontiguousarray(a, dtype=np.float32) for a in cross]
-        for name, array in zip(self._cross_names, self._cross):
-            _bind(self._binding, name, array)
+        self.set_memory(cross)
         self._eta[...] = eta
         if self.cache_length != self._first_length:
             self._resize_cache(self._first_length)
         self.position = 0
+
+    def set_memory(self, cross: list[np.ndarray]) -> None:
+        """Attend from the next step on to new encoder outputs for the same window (a live stream's
+        window re-encoded with the audio that arrived since); the cache and position stay."""
+        self._cross = [np.ascontiguousarray(a, dtype=np.float32) for a in cross]
+        for name, array in zip(self._cross_names, self._cross):
+            _bind(self._binding, name, array)
 
     def step(self, mode: int, mode_time: float) -> np.ndarray:
         """Decode the frame at the current position (with that frame's mode and mode time); returns

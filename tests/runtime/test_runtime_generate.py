@@ -1,7 +1,8 @@
 import numpy as np
 import pytest
 
-from bodyformer.runtime.model import decoding_window_starts
+from bodyformer.runtime.decoding import decoding_window_starts
+from motionchecks import assert_joins_without_seams
 
 
 def test_shapes_and_seeds(model, features):
@@ -50,14 +51,9 @@ def test_long_audio_joins_without_a_seam(model, features):
     m = model.manifest
     frames = 8 * m.window_frames
     rotations = model.generate(features(frames, seed=1), 8, seed=0).rotations
-    speed = np.linalg.norm(np.diff(rotations, axis=1).reshape(8, frames - 1, -1), axis=-1)  # [N,T-1]
     starts = decoding_window_starts(frames, m.window_frames, m.seed_frames)[1:]
     assert len(starts) >= 5
-    # every frame step inside an overlap, where one window hands over to the next
-    seams = np.unique(np.concatenate([np.arange(s - 1, s + m.seed_frames) for s in starts]))
-    elsewhere = np.setdiff1d(np.arange(frames - 1), seams)
-    assert speed[:, seams].mean() < 1.25 * speed[:, elsewhere].mean()
-    assert speed[:, seams].max() < 1.5 * np.percentile(speed[:, elsewhere], 99)
+    assert_joins_without_seams(rotations, starts, m.seed_frames)
 
 
 def test_empty_features_are_refused(model, features):

@@ -1,0 +1,135 @@
+"""Live generation: speech fed as it arrives gives every frame once, after its lookahead, without
+seams; fed everything first it gives what a whole clip gives."""
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import soundfile as sf
+from scipy.signal import resample_poly
+
+from bodyformer.nn.config import TINY
+from bodyformer.runtime.decoding import decoding_window_starts
+from bodyformer.runtime.model import GestureModel
+from bodyformer.speech.streaming import StreamingResampler
+from bodyformer.speech.words import Word, WordTimingError
+from modelkit import export_random_model
+from motionchecks import assert_joins_without_seams
+
+SPEECH = Path(__file__).parents[1] / "fixtures" / "speech"
+CHUNK_SECONDS = 0.1
+
+
+@pytest.fixture(scope="module")
+def speech():
+    audio, rate = sf.read(SPEECH / "speech_16k.wav", dtype="float32")
+    words = [Word(w["word"], w["start"], w["end"]) for w in json.loads((SPEECH / "words_whisper.json").read_text())]
+    return audio, rate, words
+
+
+@pytest.fixture(scope="module")
+def one_window_model(tmp_path_factory):
+    """A window longer than the speech fixture: features of a range are then the whole clip's."""
+    directory = tmp_path_factory.mktemp("store") / "random" / "1"
+    export_random_model(directory, TINY.with_(window=160))
+    model = GestureModel(directory)
+    model.load()
+    return model
+
+
+def stream(model, audio, rate, words, lookahead=0.5, num_samples=1, seed=3, chunk_frames=4):
+    """Feed 100 ms chunks, each word once its end has arrived; the chunks out, with the samples
+    that had arrived when each came out."""
+    live = model.live(rate, num_samples, seed, 1.0, lookahead, chunk_frames)
+    pending, out = list(words or []), []
+    step = int(CHUNK_SECONDS * rate)
+    for i in range(0, len(audio), step):
+        live.add_audio(audio[i:i + step])
+        while pending and pending[0].end <= (i + step) / rate:
+            live.add_word(pending.pop(0))
+        out += [(chunk, live.speech.samples, False) for chunk in live.advance()]
+    live.end()
+    out += [(chunk, live.speech.samples, True) for chunk in live.advance()]
+    assert live.done
+    return out
+
+
+@pytest.mark.parametrize("with_words", [True, False])
+def test_fed_everything_first_it_makes_the_whole_clip_motion(one_window_model, speech, with_words):
+    audio, rate, words = speech
+    model = one_window_model
+    live = model.live(rate, 2, 7, 1.0, 0.5, 5)
+    live.add_audio(audio)
+    for word in words if with_words else []:
+        live.add_word(word)
+    live.end()
+    streamed = np.concatenate([c.rotations for c in live.advance()], axis=1)
+    whole = model.generate(model.features(audio, words if with_words else None), 2, 7).rotations
+    assert streamed.tobytes() == whole.tobytes()
+
+
+@pytest.mark.parametrize("lookahead", [0.25, 1.0])
+def test_every_frame_comes_once_after_its_lookahead(model, speech, lookahead):
+    audio, rate, words = speech
+    out = stream(model, audio, rate, words, lookahead)
+    starts = [chunk.start_frame for chunk, _, _ in out]
+    lengths = [chunk.rotations.shape[1] for chunk, _, _ in out]
+    assert starts == list(np.cumsum([0] + lengths[:-1]))
+    assert sum(lengths) == -(-len(audio) * 20 // rate)
+    assert max(lengths) <= 4
+    fps, hop = 20, rate // 20
+    for chunk, samples, ended in out:
+        last = chunk.start_frame + chunk.rotations.shape[1] - 1
+        if not ended:  # the frame's own audio and its lookahead had arrived
+            assert samples >= (last + 1 + round(lookahead * fps)) * hop
+    window_tail = model.manifest.seed_frames // 2
+    # a frame waits for its lookahead, or for the next window's crossfade at a window's end
+    late = [c for c, samples, ended in out if not ended and
+            samples > (c.start_frame + c.rotations.shape[1] + round(lookahead * fps) + window_tail + 2) * hop]
+    assert not late
+
+
+def test_streamed_long_speech_joins_windows_without_a_seam(model, speech):
+    audio, rate, words = speech
+    long_audio = np.tile(audio, 3)
+    seconds = len(audio) / rate
+    long_words = [Word(w.word, w.start + k * seconds, w.end + k * seconds) for k in range(3) for w in words]
+    rotations = np.concatenate([c.rotations for c, _, _ in stream(model, long_audio, rate, long_words,
+                                                                  num_samples=4)], axis=1)
+    m = model.manifest
+    starts = decoding_window_starts(rotations.shape[1], m.window_frames, m.seed_frames)[1:]
+    assert len(starts) >= 5
+    assert_joins_without_seams(rotations, starts, m.seed_frames)
+
+
+def test_other_rates_are_resampled_as_they_arrive(model):
+    audio, rate = sf.read(SPEECH / "speech_22k.wav", dtype="float32")
+    out = stream(model, audio, rate, None)
+    assert sum(c.rotations.shape[1] for c, _, _ in out) == -(-len(audio) * 20 // rate)
+
+
+@pytest.mark.parametrize("source_rate", [22050, 44100, 48000, 8000])
+def test_streaming_resampler_matches_resampling_at_once(source_rate):
+    audio = np.random.default_rng(0).standard_normal(source_rate).astype(np.float32)
+    resampler = StreamingResampler(source_rate, 16000)
+    pieces, position = [], 0
+    for size in np.random.default_rng(1).integers(1, 3000, 200):
+        pieces.append(resampler.push(audio[position:position + size]))
+        position += size
+        if position >= len(audio):
+            break
+    pieces.append(resampler.finish())
+    whole = resample_poly(audio, *(np.array([16000, source_rate]) // np.gcd(16000, source_rate)))
+    streamed = np.concatenate(pieces)
+    assert len(streamed) == len(whole)
+    np.testing.assert_allclose(streamed, whole, atol=1e-5)
+
+
+def test_words_must_come_in_time_order(model):
+    live = model.live(16000)
+    live.add_word(Word("hello", 0.5, 0.9))
+    with pytest.raises(WordTimingError) as error:
+        live.add_word(Word("there", 0.2, 0.4))
+    assert error.value.index == 1
+    with pytest.raises(WordTimingError):
+        live.add_word(Word("again", 1.2, 1.1))
