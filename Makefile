@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 # pytest's arguments, e.g. `make test PYTEST_ARGS="tests/motion -x"`
 PYTEST_ARGS ?=
 
-.PHONY: serve test venv venv-train system-deps deploy-tools render load-test clean
+.PHONY: serve test venv venv-train venv-blender web-deps system-deps deploy-tools render load-test clean
 
 # Serving dependencies only: the service never needs torch. Installing generates the gRPC stubs
 # (setup.py), so a changed proto reinstalls.
@@ -23,6 +23,22 @@ $(VENV)/.train-installed: $(BIN)/bodyformer
 	touch $@
 
 venv-train: $(VENV)/.train-installed
+
+# Blender as a Python module (bpy from PyPI) for the GLB import test: its own venv, since bpy
+# pins numpy < 2 and the project's venv has numpy 2.
+BLENDER_VENV := .venv-blender
+$(BLENDER_VENV)/.installed:
+	$(PYTHON) -m venv $(BLENDER_VENV)
+	$(BLENDER_VENV)/bin/pip install --quiet bpy==5.0.1
+	touch $@
+
+venv-blender: $(BLENDER_VENV)/.installed
+
+# The page's npm packages: three-vrm for the avatar tests, the Khronos glTF validator.
+web/node_modules/.package-lock.json: web/package-lock.json
+	cd web && npm ci --no-audit --no-fund
+
+web-deps: web/node_modules/.package-lock.json
 
 # espeak-ng makes the demo corpus and the speech fixtures; Debian's Chromium runs the page tests.
 system-deps:
@@ -46,8 +62,8 @@ load-test: venv-train system-deps deploy-tools
 render:
 	bash deploy/render.sh
 
-test: venv-train system-deps deploy-tools
+test: venv-train venv-blender web-deps system-deps deploy-tools
 	$(BIN)/pytest $(PYTEST_ARGS)
 
 clean:
-	rm -rf $(VENV) .pytest_cache
+	rm -rf $(VENV) $(BLENDER_VENV) .pytest_cache

@@ -1,4 +1,4 @@
-"""Forward kinematics: local joint rotations -> global joint positions."""
+"""Forward kinematics: local joint rotations -> global joint positions and rotations."""
 
 import numpy as np
 
@@ -14,13 +14,21 @@ def forward_kinematics(skeleton: Skeleton, rotations: np.ndarray, root_positions
     if translations is None:
         translations = skeleton.offsets
     translations = np.broadcast_to(translations, rotations.shape[:-1])  # [..., J, 3]
-    world_rot = np.empty_like(rotations)
+    world_rot = global_rotations(skeleton, rotations)
     positions = np.empty(rotations.shape[:-1])
-    world_rot[..., 0, :, :] = rotations[..., 0, :, :]
     positions[..., 0, :] = root_positions
     for j in range(1, skeleton.num_joints):  # parents come first, so they are already done
         p = skeleton.parents[j]
         local = np.einsum("...ab,...b->...a", world_rot[..., p, :, :], translations[..., j, :])
         positions[..., j, :] = positions[..., p, :] + local
-        world_rot[..., j, :, :] = world_rot[..., p, :, :] @ rotations[..., j, :, :]
     return positions
+
+
+def global_rotations(skeleton: Skeleton, rotations: np.ndarray) -> np.ndarray:
+    """World rotations [..., J, 3, 3] of each joint from local rotations [..., J, 3, 3]."""
+    rotations = np.asarray(rotations, dtype=np.float64)
+    world_rot = np.empty_like(rotations)
+    world_rot[..., 0, :, :] = rotations[..., 0, :, :]
+    for j in range(1, skeleton.num_joints):
+        world_rot[..., j, :, :] = world_rot[..., skeleton.parents[j], :, :] @ rotations[..., j, :, :]
+    return world_rot

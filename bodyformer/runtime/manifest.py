@@ -11,6 +11,8 @@ import json
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
+from bodyformer.motion.humanoid import check_humanoid_bones, humanoid_bones_from_names
+
 MANIFEST_FILE = "model.json"
 # Everything a version directory holds besides the manifest and the graphs it names.
 REQUIRED_FILES = ("prior.npz", "normalisation.npz", "word_pca.npz", "skeleton.bvh", "MODEL_CARD.md")
@@ -72,7 +74,7 @@ class Network:
 # BodyFormerConfig's fields that are not Network's, and the manifest field or property stating each
 STATED_ELSEWHERE = {"d_model": "latent_dim", "window": "window_frames", "pose_dim": "pose_dim",
                     "speech_dim": "speech_dim"}
-_OPTIONAL = {"training_data", "licence", "evaluation", "created"}
+_OPTIONAL = {"training_data", "licence", "evaluation", "created", "humanoid_bones"}
 
 
 @dataclass(frozen=True)
@@ -95,6 +97,13 @@ class ModelManifest:
     licence: str = ""
     evaluation: dict = field(default_factory=dict)
     created: str = ""
+    # each joint's VRM 1.0 humanoid bone name, "" for none; manifests written before it had one
+    # get it from the joint names (motion.humanoid)
+    humanoid_bones: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        if not self.humanoid_bones:
+            object.__setattr__(self, "humanoid_bones", humanoid_bones_from_names(self.joint_names))
 
     @property
     def num_joints(self) -> int:
@@ -138,6 +147,7 @@ class ModelManifest:
                 **{k: v for k, v in values.items() if k in known},
                 "joint_names": tuple(values["joint_names"]),
                 "parents": tuple(int(p) for p in values["parents"]),
+                "humanoid_bones": tuple(values.get("humanoid_bones", ())),
                 "graphs": {k: GraphSpec.from_dict(v) for k, v in values["graphs"].items()},
                 "network": Network(**values["network"]),
             })
@@ -150,6 +160,10 @@ class ModelManifest:
         path = directory / MANIFEST_FILE
         if len(self.parents) != len(self.joint_names):
             raise ModelFileError(path, "joint_names and parents differ in length")
+        try:
+            check_humanoid_bones(self.joint_names, self.humanoid_bones)
+        except ValueError as error:
+            raise ModelFileError(path, f"humanoid_bones: {error}") from None
         if str(self.version) != directory.name:
             raise ModelFileError(path, f"version {self.version} is not the directory name {directory.name!r}")
         if not 0 <= self.seed_frames < self.window_frames:
