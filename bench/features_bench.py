@@ -27,7 +27,8 @@ from bodyformer.speech.mel import log_mel, num_frames  # noqa: E402
 from bodyformer.speech.modes import speaking_modes, split_utterances  # noqa: E402
 from bodyformer.speech.pca import WordPCA  # noqa: E402
 from bodyformer.speech.text_encoder import TextEncoder  # noqa: E402
-from bodyformer.speech.words import Word, parse_words  # noqa: E402
+from bodyformer.speech.word_formats import parse_words  # noqa: E402
+from bodyformer.speech.words import Word  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"

@@ -23,6 +23,7 @@ from typing import TypeVar
 import numpy as np
 
 from bodyformer.constants import MODE_NAMES
+from bodyformer.speech.align import AlignmentError, TranscriptAligner, words_for_audio
 from bodyformer.speech.audio import AudioError, decode_audio, decode_pcm
 from bodyformer.speech.features import SpeechFeatures
 from bodyformer.speech.words import WordTimingError
@@ -44,6 +45,7 @@ class DataPlane:
         self.registry = registry
         self.metrics = metrics
         self._pool = InferencePool(settings, metrics)
+        self._aligner = TranscriptAligner()  # for requests with a transcript instead of word timings
         self._draining = False
         self._closed = False
         self._listeners: list[Callable[[], None]] = []
@@ -208,13 +210,17 @@ class DataPlane:
 
     def _prepare(self, model: ServedModel, request: GenerateRequest,
                  ctx: RequestContext) -> tuple[SpeechFeatures, MotionHeader]:
-        """Decode, compute features (which checks the words against the audio): (features, header)."""
+        """Decode, fit the word timings to the audio (or align the transcript to it), compute the
+        features: (features, header)."""
         manifest = model.manifest
         audio = self._decode(request, manifest.audio_rate)
         seconds = len(audio) / manifest.audio_rate
         ctx.audio_seconds = round(seconds, 3)
         try:
-            features = model.features(audio, request.words or None)
+            fitted = words_for_audio(audio, manifest.audio_rate, request.words, request.transcript, self._aligner)
+            features = model.features(audio, fitted.words if fitted else None)
+        except AlignmentError as error:
+            raise InvalidInput(str(error), "transcript") from None
         except WordTimingError as error:
             raise words_invalid(error) from None
         if len(features.features) == 0:
@@ -226,7 +232,8 @@ class DataPlane:
             has_words=bool(features.has_words), seeds=[seed + i for i in range(request.num_samples)],
             total_frames=int(len(features.features)), audio_seconds=seconds,
             modes=[MODE_NAMES[m] for m in features.mode],
-            words=[{"word": w.word, "start": w.start, "end": w.end} for w in features.words])
+            words=[{"word": w.word, "start": w.start, "end": w.end} for w in features.words],
+            warnings=fitted.warnings if fitted else [], words_format=fitted.format if fitted else "")
         return features, header
 
     def _decode(self, request: GenerateRequest, rate: int) -> np.ndarray:
@@ -244,6 +251,8 @@ class DataPlane:
             raise ShuttingDown()
         ctx.samples = request.num_samples
         check_parameters(request, self.settings)
+        if request.words is not None and request.transcript is not None:
+            raise InvalidInput("send word timings or a transcript, not both", "transcript")
         lease = self.registry.acquire(request.model)
         ctx.model, ctx.version = lease.version.name, lease.version.version
         return lease, Deadline.for_request(request, self.settings)

@@ -15,11 +15,11 @@ from grpc_health.v1 import health_pb2, health_pb2_grpc
 from grpc_health.v1.health import aio as health_aio
 from grpc_reflection.v1alpha import reflection
 
-from bodyformer.speech.words import Word
+from bodyformer.speech.words import EngineWord, WordTimings
 from service.dataplane import DataPlane
-from service.errors import ServiceError, as_service_error, grpc_code
+from service.errors import InvalidInput, ServiceError, as_service_error, grpc_code
 from service.logs import RequestContext, request_id
-from service.messages import FrameChunk, GenerateRequest, ModelInfo, Motion, MotionHeader, StreamEnd
+from service.messages import FrameChunk, GenerateRequest, ModelInfo, Motion, MotionHeader, StreamEnd, parse_words_field
 from service.protos import gesture_pb2 as pb
 from service.protos import gesture_pb2_grpc as pb_grpc
 from service.settings import Settings
@@ -37,12 +37,23 @@ def to_request(message, context: grpc.aio.ServicerContext) -> GenerateRequest:
     encoding = _ENCODINGS.get(message.encoding, f"enum value {message.encoding}")
     return GenerateRequest(
         model=message.model or "default", audio=message.audio,
-        words=[Word(w.word, w.start, w.end) for w in message.words] or None,
+        words=request_words(message), transcript=message.transcript or None,
         num_samples=message.num_samples or 1,
         seed=message.seed if message.HasField("seed") else None,
         temperature=message.temperature if message.HasField("temperature") else 1.0,
         encoding=encoding, sample_rate=message.sample_rate or None,
         chunk_frames=message.chunk_frames or None, timeout=context.time_remaining())
+
+
+def request_words(message) -> WordTimings | None:
+    """A GenerateRequest's word timings: its Word messages, or a speech engine's output in words_data."""
+    if message.words and message.words_data:
+        raise InvalidInput("send words or words_data, not both", "words_data")
+    if message.words_data:
+        return parse_words_field(message.words_data, None, message.words_format or None)
+    if message.words:
+        return WordTimings("grpc-words", tuple(EngineWord(w.word, w.start, w.end) for w in message.words))
+    return None
 
 
 def model_message(info: ModelInfo):
@@ -61,7 +72,8 @@ def frames(quaternions: np.ndarray, start_frame: int, fps: float) -> list:
 
 def _header_fields(header: MotionHeader) -> dict:
     return dict(model=header.model, version=header.version, fps=header.fps, joints=header.joints,
-                parents=header.parents, has_words=header.has_words)
+                parents=header.parents, has_words=header.has_words, warnings=header.warnings,
+                words_format=header.words_format)
 
 
 def generate_response(motion: Motion):

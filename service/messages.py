@@ -2,13 +2,14 @@
 their wire formats to and from these, and the data plane sees nothing else."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Literal
 
 import numpy as np
 
-from bodyformer.speech.words import Word, WordTimingError, parse_words
+from bodyformer.speech.word_formats import UnknownWordFormat, read_word_timings
+from bodyformer.speech.words import WordTimingError, WordTimings
 from service.errors import InvalidInput
 from service.registry import ServedModel
 
@@ -22,7 +23,7 @@ class GenerateRequest:
 
     model: str  # "name", "name@version" or "default"
     audio: bytes
-    words: list[Word] | None = None
+    words: WordTimings | None = None  # as read; the data plane fits them to the audio
     num_samples: int = 1
     seed: int | None = None  # None: the server picks one and reports it
     temperature: float = 1.0
@@ -30,6 +31,7 @@ class GenerateRequest:
     sample_rate: int | None = None  # raw PCM only
     chunk_frames: int | None = None  # streams only; None: settings.stream_chunk_frames
     timeout: float | None = None  # the client's own deadline in seconds (gRPC); None: settings'
+    transcript: str | None = None  # instead of words: a plain transcript the data plane aligns to the audio
 
 
 @dataclass(frozen=True)
@@ -79,6 +81,8 @@ class MotionHeader:
     audio_seconds: float
     modes: list[str]  # per frame: NS, SS or LS
     words: list[dict]  # the word timings the features used: {word, start, end}
+    warnings: list[str] = field(default_factory=list)  # what was repaired in the word timings, one line each
+    words_format: str = ""  # the format they were read from ("transcript": aligned); empty without words
 
 
 @dataclass(frozen=True)
@@ -117,11 +121,15 @@ class StreamEnd:
 StreamEvent = MotionHeader | FrameChunk | StreamEnd
 
 
-def parse_words_field(data: bytes | str, filename: str | None = None) -> list[Word]:
-    """Word timings in any supported format, as InvalidInput(field="words") when unreadable."""
+def parse_words_field(data: bytes | str, filename: str | None = None,
+                      words_format: str | None = None) -> WordTimings:
+    """Word timings in any supported format (the one named, else detected), as
+    InvalidInput(field="words", or "words_format" for an unknown name) when unreadable."""
     try:
-        return parse_words(data, filename)
+        return read_word_timings(data, filename, words_format)
     except WordTimingError as error:
+        if isinstance(error, UnknownWordFormat):
+            raise InvalidInput(str(error), "words_format") from None
         raise words_invalid(error) from None
 
 

@@ -41,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
     from bodyformer.speech.modes import DEFAULT_PAUSE
     from bodyformer.speech.pca import WordPCA
     from bodyformer.speech.text_encoder import TextEncoder
-    from bodyformer.speech.words import parse_words
+    from bodyformer.speech.word_formats import parse_words
 
     if args.model and args.pca:
         raise CommandError("give --model or --pca, not both")

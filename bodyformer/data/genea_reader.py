@@ -19,7 +19,8 @@ from bodyformer.constants import AUDIO_RATE, FPS
 from bodyformer.motion.bvh import BVH, read_bvh
 from bodyformer.motion.resample import resample_bvh
 from bodyformer.speech.audio import decode_audio
-from bodyformer.speech.words import Word, parse_words
+from bodyformer.speech.word_formats import parse_words
+from bodyformer.speech.words import Word
 
 SPLITS = ("train", "val", "test")
 SPLIT_ALIASES = {"train": "train", "trn": "train", "training": "train", "val": "val", "valid": "val",
@@ -78,7 +79,7 @@ class Recording:
         return decode_audio(self.audio_path.read_bytes(), rate)
 
     def read_words(self) -> list[Word] | None:
-        """The transcript's word timings, in any format speech.words reads; None without one."""
+        """The transcript's word timings, in any format speech.word_formats reads; None without one."""
         if self.words_path is None:
             return None
         return parse_words(self.words_path.read_bytes(), self.words_path.name)

@@ -74,6 +74,10 @@ class GenerateParams(BaseModel):
     encoding: Literal["container", "pcm_s16le", "pcm_f32le"] = Field(
         "container", description="container: WAV/FLAC/OGG/MP3; or raw little-endian mono PCM")
     sample_rate: int | None = Field(None, description="raw PCM only")
+    words_format: str | None = Field(None, description="the format of `words` where detection could be wrong "
+                                                       "(e.g. json-milliseconds); absent: detected")
+    transcript: str | None = Field(None, description="instead of `words`: the plain text spoken, which the server "
+                                                     "aligns to the audio")
 
 
 class GenerateJSON(GenerateParams):
@@ -114,4 +118,8 @@ class GenerateOut(BaseModel):
     has_words: bool = Field(description="false when the request carried no word timings")
     modes: list[str] = Field(description="speaking mode of each frame: NS, SS or LS (from words or voice activity)")
     words: list[WordOut] = Field(description="the word timings used, in seconds")
+    words_format: str = Field(description='the format the word timings were read from ("transcript": aligned by '
+                                          'the server); empty without words')
+    warnings: list[str] = Field(description="what was repaired in the word timings, one line each; "
+                                            "also in the X-Word-Timing-Warnings header")
     samples: list[Sample]

@@ -1,9 +1,11 @@
-"""parse_words in every format, validate_words' messages, and the TSV round trip."""
+"""parse_words (a corpus's timings, which need no repair) in every format, validate_words' messages,
+and the TSV round trip."""
 from __future__ import annotations
 
 import pytest
 
-from bodyformer.speech.words import Word, WordTimingError, parse_words, validate_words, write_words_tsv
+from bodyformer.speech.word_formats import parse_words
+from bodyformer.speech.words import Word, WordTimingError, validate_words, write_words_tsv
 
 
 @pytest.mark.parametrize("name", ["words.tsv", "words_whisper.json", "words_object.json", "words_google.json",
@@ -45,7 +47,7 @@ def test_empty_json_list_is_no_words():
 
 
 @pytest.mark.parametrize("data, message", [
-    (b'[{"word": "hi", "start": 0.1}]', "word 0 ('hi') has no 'end' time"),
+    (b'[{"word": "hi", "start": 0.1}]', "word 0 ('hi') has no end time"),  # fit_words places it (for requests)
     (b'[{"start": 0.1, "end": 0.2}]', "word 0 has no 'word'"),
     (b'{"transcript": "hi"}', "needs a 'words' list"),
     (b'[{"word": "hi", "start": 0.1, "end": "soon"}]', "'end' is not a time"),

@@ -15,10 +15,11 @@ import zipfile
 from fastapi import APIRouter, Request, Response
 from starlette.datastructures import UploadFile
 
+from bodyformer.speech.words import WordTimings
 from service.api.deps import ContextDep, DataPlaneDep, parse_params
 from service.api.schemas import ErrorBody, GenerateJSON, GenerateMultipart, GenerateOut, GenerateParams
 from service.errors import InvalidInput
-from service.messages import GenerateRequest, Motion, parse_words_field
+from service.messages import GenerateRequest, Motion, MotionHeader, parse_words_field
 
 router = APIRouter(prefix="/v1/models", tags=["generate"])
 
@@ -39,14 +40,26 @@ async def generate(model: str, request: Request, dataplane: DataPlaneDep, ctx: C
     params, audio, words = await _read_body(request)
     generate_request = GenerateRequest(
         model=model, audio=audio, words=words, num_samples=params.num_samples, seed=params.seed,
-        temperature=params.temperature, encoding=params.encoding, sample_rate=params.sample_rate)
+        temperature=params.temperature, encoding=params.encoding, sample_rate=params.sample_rate,
+        transcript=params.transcript)
     encode = _encode_bvh if params.format == "bvh" else _encode_json
-    content, media_type, filename = await dataplane.generate(generate_request, ctx, encode)
-    headers = {"Content-Disposition": f'attachment; filename="{filename}"'} if filename else None
+    (content, media_type, filename), header = await dataplane.generate(
+        generate_request, ctx, lambda motion: (encode(motion), motion.header))
+    headers = _word_timing_headers(header)
+    if filename:
+        headers["Content-Disposition"] = f'attachment; filename="{filename}"'
     return Response(content, media_type=media_type, headers=headers)
 
 
-async def _read_body(request: Request) -> tuple[GenerateParams, bytes, list | None]:
+def _word_timing_headers(header: MotionHeader) -> dict[str, str]:
+    """What was read and repaired, on every answer: a BVH file or a zip has nowhere else to say it.
+    The warnings are a JSON list with non-ASCII escaped, as a header value must be."""
+    if not header.words_format:
+        return {}
+    return {"X-Words-Format": header.words_format, "X-Word-Timing-Warnings": json.dumps(header.warnings)}
+
+
+async def _read_body(request: Request) -> tuple[GenerateParams, bytes, WordTimings | None]:
     content_type = request.headers.get("content-type", "").split(";")[0].strip().lower()
     if content_type == "multipart/form-data":
         return await _read_multipart(request)
@@ -56,21 +69,22 @@ async def _read_body(request: Request) -> tuple[GenerateParams, bytes, list | No
                        "content-type")
 
 
-async def _read_multipart(request: Request) -> tuple[GenerateParams, bytes, list | None]:
+async def _read_multipart(request: Request) -> tuple[GenerateParams, bytes, WordTimings | None]:
     form = await request.form()
     audio = form.get("audio")
     if not isinstance(audio, UploadFile):
         raise InvalidInput("multipart field 'audio' must be a file", "audio")
+    fields = {k: v for k, v in form.items() if k not in ("audio", "words") and v != ""}
+    params = parse_params(GenerateParams, fields)
     words = form.get("words")
     if isinstance(words, UploadFile):
-        words = parse_words_field(await words.read(), words.filename)
+        words = parse_words_field(await words.read(), words.filename, params.words_format)
     elif words:
-        words = parse_words_field(words)
-    fields = {k: v for k, v in form.items() if k not in ("audio", "words") and v != ""}
-    return parse_params(GenerateParams, fields), await audio.read(), words or None
+        words = parse_words_field(words, None, params.words_format)
+    return params, await audio.read(), words or None
 
 
-async def _read_json(request: Request) -> tuple[GenerateParams, bytes, list | None]:
+async def _read_json(request: Request) -> tuple[GenerateParams, bytes, WordTimings | None]:
     try:
         body = json.loads(await request.body())
     except (json.JSONDecodeError, UnicodeDecodeError) as error:
@@ -84,7 +98,7 @@ async def _read_json(request: Request) -> tuple[GenerateParams, bytes, list | No
         raise InvalidInput("audio_base64 is not valid base64", "audio_base64") from None
     words = params.words
     if words is not None:  # a structure goes through the same parser as a file's text
-        words = parse_words_field(words if isinstance(words, str) else json.dumps(words))
+        words = parse_words_field(words if isinstance(words, str) else json.dumps(words), None, params.words_format)
     return GenerateParams(**params.model_dump(include=set(GenerateParams.model_fields))), audio, words or None
 
 
@@ -94,6 +108,7 @@ def _encode_json(motion: Motion) -> tuple[bytes, str, None]:
     quaternions = motion.quaternions.round(_JSON_DECIMALS)
     body = {"model": header.model, "version": header.version, "fps": header.fps, "joints": header.joints,
             "parents": header.parents, "has_words": header.has_words, "modes": header.modes, "words": header.words,
+            "words_format": header.words_format, "warnings": header.warnings,
             "samples": [{"seed": seed, "frames": quaternions[i].tolist()} for i, seed in enumerate(header.seeds)]}
     return json.dumps(body, separators=(",", ":")).encode(), "application/json", None
 

@@ -1,0 +1,87 @@
+"""Transcript alignment accuracy and time on espeak-ng speech whose true word times are known.
+
+    .venv/bin/python bench/align_bench.py [--corpus corpus/demo] [--split test] [--repeats 5]
+
+Each recording of the demo corpus's split is aligned from its words alone (the transcript, no
+times) by bodyformer.speech.align; prints the median and 90th percentile of |aligned start - true
+start| over every word the aligner placed, how many it could not place, and the time to align
+15 s of speech (the first 15 s of each recording, cut between words; median over recordings and
+repeats, after one warm-up call). Targets: median <= 50 ms, p90 <= 120 ms, < 0.5 s per 15 s.
+
+The demo corpus is built by `bodyformer corpus build` (README, "Train your own"); without one
+the script says so and stops.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from bodyformer.constants import AUDIO_RATE
+from bodyformer.data.genea_reader import Recording, read_corpus
+from bodyformer.speech.align import TranscriptAligner
+from bodyformer.speech.words import Word
+
+ROOT = Path(__file__).resolve().parents[1]
+SECONDS = 15.0
+TARGETS = {"median": 0.050, "p90": 0.120, "seconds per 15 s": 0.5}
+
+
+def first_seconds(audio: np.ndarray, words: list[Word], seconds: float) -> tuple[np.ndarray, list[Word]]:
+    """The audio up to the first gap between words after `seconds`, and the words inside it."""
+    inside = [word for word in words if word.end <= seconds]
+    later = [word for word in words if word.end > seconds]
+    cut = (inside[-1].end + later[0].start) / 2 if inside and later else seconds
+    return audio[:int(cut * AUDIO_RATE)], inside
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--corpus", type=Path, default=ROOT / "corpus" / "demo")
+    parser.add_argument("--split", default="test")
+    parser.add_argument("--repeats", type=int, default=5)
+    args = parser.parse_args()
+    recordings: list[Recording] = read_corpus(args.corpus, args.split) if args.corpus.is_dir() else []
+    recordings = [recording for recording in recordings if recording.words_path is not None]
+    if not recordings:
+        print(f"no recordings with word timings in {args.corpus}/{args.split}: build the demo corpus first, "
+              "e.g. `.venv/bin/bodyformer corpus build --source ../bandai-namco --out corpus/demo` (README, "
+              "'Train your own')", file=sys.stderr)
+        return 2
+    aligner = TranscriptAligner()
+    errors, unplaced, total_words, timings = [], 0, 0, []
+    for recording in recordings:
+        audio, words = recording.read_audio(AUDIO_RATE), recording.read_words()
+        aligned = aligner.align(audio, AUDIO_RATE, " ".join(word.word for word in words))
+        total_words += len(words)
+        for truth, word in zip(words, aligned.words):
+            if word.start is None:
+                unplaced += 1
+            else:
+                errors.append(abs(word.start - truth.start))
+        clip, clip_words = first_seconds(audio, words, SECONDS)
+        transcript = " ".join(word.word for word in clip_words)
+        for _ in range(args.repeats):
+            started = time.perf_counter()
+            aligner.align(clip, AUDIO_RATE, transcript)
+            timings.append((time.perf_counter() - started) * SECONDS / (len(clip) / AUDIO_RATE))
+    errors_ms = np.array(errors)
+    figures = {"median": float(np.median(errors_ms)), "p90": float(np.percentile(errors_ms, 90)),
+               "seconds per 15 s": float(np.median(timings))}
+    print(f"{len(recordings)} recordings of {args.corpus.name}/{args.split}, {total_words} words, "
+          f"{unplaced} not placed")
+    for name, value in figures.items():
+        unit = f"{value * 1000:.0f} ms" if name != "seconds per 15 s" else f"{value:.3f} s"
+        target = TARGETS[name]
+        verdict = "meets" if value <= target else "misses"
+        label = f"|aligned start - true start| {name}" if name != "seconds per 15 s" else "alignment time per 15 s"
+        print(f"{label}: {unit} ({verdict} the target of {target * 1000:.0f} ms)" if name != "seconds per 15 s"
+              else f"{label}: {unit} ({verdict} the target of {target} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

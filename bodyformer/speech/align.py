@@ -1,0 +1,115 @@
+"""A plain transcript aligned to its audio: pocketsphinx's forced alignment, with the US English
+acoustic model and pronouncing dictionary its wheel ships (nothing is downloaded, no GPU).
+
+The words come back as `WordTimings` in the transcript's own spelling ("Hello," keeps its comma);
+a word the dictionary cannot pronounce (a name, "2024") is left without times, so that
+bodyformer.speech.words.fit_words places it between its aligned neighbours and reports it.
+"""
+from __future__ import annotations
+
+import re
+import threading
+
+import numpy as np
+from scipy.signal import resample_poly
+
+from bodyformer.speech.words import EngineWord, FittedWords, WordTimings, fit_words
+
+ALIGN_RATE = 16_000  # the acoustic model's rate
+_FRAMES_PER_SECOND = 100  # pocketsphinx's frame rate (10 ms)
+_NOT_WORDS = ("<s>", "</s>", "<sil>")
+_EDGE_PUNCTUATION = re.compile(r"^[^\w']+|[^\w']+$")
+_ALTERNATIVE = re.compile(r"\(\d+\)$")  # the dictionary's second pronunciation of "read" is "read(2)"
+
+
+class AlignmentError(ValueError):
+    """A transcript that cannot be aligned to its audio; the message says what to check."""
+
+
+class TranscriptAligner:
+    """Aligns transcripts; safe to share between threads (one decoder per call in flight, kept
+    for the next call, since making one reads the acoustic model: about 0.2 s)."""
+
+    def __init__(self) -> None:
+        self._idle: list = []
+        self._lock = threading.Lock()
+
+    def align(self, audio: np.ndarray, rate: int, transcript: str) -> WordTimings:
+        """`transcript`'s words with their times in mono float32 `audio` at `rate` Hz."""
+        tokens = _tokens(transcript)
+        if not tokens:
+            raise AlignmentError("the transcript has no words")
+        decoder = self._take()
+        try:
+            spoken = [token for token in tokens if decoder.lookup_word(token[1])]
+            if not spoken:
+                raise AlignmentError("the aligner's English dictionary knows none of the transcript's words, "
+                                     "so they cannot be placed in the audio")
+            times = _align(decoder, _pcm16(audio, rate), [key for _, key in spoken])
+        finally:
+            self._give_back(decoder)
+        timed = {id(token): span for token, span in zip(spoken, times)}
+        words = tuple(EngineWord(text, *timed.get(id(token), (None, None))) for token in tokens for text in [token[0]])
+        unknown = [f"word {index} ({token[0]!r})" for index, token in enumerate(tokens) if id(token) not in timed]
+        notes = (f"the aligner's dictionary cannot pronounce {len(unknown)} word{'s' if len(unknown) > 1 else ''}, "
+                 f"placed between the aligned words around them instead: {', '.join(unknown)}",) if unknown else ()
+        return WordTimings("transcript", words, notes)
+
+    def _take(self):
+        with self._lock:
+            if self._idle:
+                return self._idle.pop()
+        from pocketsphinx import Decoder  # its model loads here, not when the service imports this module
+
+        # The default beams prune every path on accents far from the US English model (8 of the demo
+        # test split's 18 recordings, e.g. espeak-ng's en-029 voice) and the alignment fails; beams
+        # this wide keep a path to the transcript's end on all of them, at about 0.3 s per 15 s.
+        # Whole recordings are aligned at once, so the cepstral mean is the recording's (batch).
+        return Decoder(lm=None, samprate=ALIGN_RATE, bestpath=False, loglevel="FATAL", cmn="batch",
+                       beam=1e-200, pbeam=1e-200, wbeam=1e-200, maxhmmpf=-1, silprob=0.1)
+
+    def _give_back(self, decoder) -> None:
+        with self._lock:
+            self._idle.append(decoder)
+
+
+def _tokens(transcript: str) -> list[tuple[str, str]]:
+    """(text as written, dictionary key) per word; punctuation standing alone joins the word before."""
+    tokens: list[tuple[str, str]] = []
+    for text in transcript.split():
+        key = _EDGE_PUNCTUATION.sub("", text.lower())
+        if key:
+            tokens.append((text, key))
+        elif tokens:
+            tokens[-1] = (f"{tokens[-1][0]} {text}", tokens[-1][1])
+    return tokens
+
+
+def _pcm16(audio: np.ndarray, rate: int) -> bytes:
+    if rate != ALIGN_RATE:
+        divisor = np.gcd(rate, ALIGN_RATE)
+        audio = resample_poly(audio, ALIGN_RATE // divisor, rate // divisor)
+    return (np.clip(audio, -1.0, 1.0) * 32767).astype("<i2").tobytes()
+
+
+def _align(decoder, pcm: bytes, keys: list[str]) -> list[tuple[float, float]]:
+    """(start, end) in seconds of each of `keys`, spoken in this order in `pcm`."""
+    decoder.set_align_text(" ".join(keys))
+    decoder.start_utt()
+    decoder.process_raw(pcm, full_utt=True)
+    decoder.end_utt()
+    segments = [(_ALTERNATIVE.sub("", segment.word), segment.start_frame, segment.end_frame)
+                for segment in decoder.seg() if segment.word not in _NOT_WORDS]
+    if [word for word, _, _ in segments] != keys:
+        raise AlignmentError(f"the transcript could not be aligned to the audio (the aligner placed "
+                             f"{len(segments)} of its {len(keys)} words); check that it is what the audio says")
+    return [(first / _FRAMES_PER_SECOND, (last + 1) / _FRAMES_PER_SECOND) for _, first, last in segments]
+
+
+def words_for_audio(audio: np.ndarray, rate: int, words: WordTimings | None, transcript: str | None,
+                    aligner: TranscriptAligner) -> FittedWords | None:
+    """The words a request's features use, fitted to its audio: its word timings as read, or its
+    transcript aligned to the audio; None when it has neither (an empty word list is none)."""
+    if transcript is not None:
+        words = aligner.align(audio, rate, transcript)
+    return fit_words(words, len(audio) / rate) if words is not None and words.words else None
