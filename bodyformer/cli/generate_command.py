@@ -3,14 +3,19 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from bodyformer.cli.model_option import add_model_arguments, model_directory
+from bodyformer.speech.word_formats import WORD_FORMATS
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("audio", type=Path, help="WAV, FLAC, OGG or MP3 file")
-    parser.add_argument("--words", type=Path, help="word timings: JSON, TextGrid or TSV")
+    spoken = parser.add_mutually_exclusive_group()
+    spoken.add_argument("--words", type=Path, help="word timings in any format the service reads (README)")
+    spoken.add_argument("--transcript", help="the plain text spoken, which is aligned to the audio")
+    parser.add_argument("--words-format", choices=WORD_FORMATS, help="the format of --words; default: detected")
     add_model_arguments(parser)
     parser.add_argument("-n", "--num-samples", type=int, default=1)
     parser.add_argument("--seed", type=int, default=0, help="sample i uses seed + i")
@@ -26,13 +31,18 @@ def run(args: argparse.Namespace) -> int:
     from bodyformer.runtime.model import GestureModel
     from bodyformer.runtime.output import to_json_frames
     from bodyformer.speech.audio import decode_audio
-    from bodyformer.speech.words import parse_words
+    from bodyformer.speech.align import TranscriptAligner, words_for_audio
+    from bodyformer.speech.word_formats import read_word_timings
 
     model = GestureModel(model_directory(args), args.threads)
     model.load()
     m = model.manifest
     audio = decode_audio(args.audio.read_bytes(), m.audio_rate, None)
-    words = parse_words(args.words.read_bytes(), args.words.name) if args.words else None
+    timings = read_word_timings(args.words.read_bytes(), args.words.name, args.words_format) if args.words else None
+    fitted = words_for_audio(audio, m.audio_rate, timings, args.transcript, TranscriptAligner())
+    for warning in fitted.warnings if fitted else []:
+        print(f"word timings: {warning}", file=sys.stderr)
+    words = fitted.words if fitted else None
     generation = model.generate(model.features(audio, words), args.num_samples, args.seed, args.temperature)
     stem = args.out.with_suffix("") if args.out.suffix in (".bvh", ".json") else args.out
     stem.parent.mkdir(parents=True, exist_ok=True)

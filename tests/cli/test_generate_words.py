@@ -1,0 +1,36 @@
+"""generate --words in an engine's format and --transcript, as a user runs them."""
+from __future__ import annotations
+
+import json
+
+from bodyformer.motion import read_bvh
+from clikit import ROOT, one_line_error
+
+SPEECH = ROOT / "tests" / "fixtures" / "speech"
+
+
+def test_an_engine_file_and_its_repairs(bodyformer, tmp_path):
+    result = bodyformer("generate", str(SPEECH / "speech_16k.wav"), "--words",
+                        str(SPEECH / "words" / "polly_speech_marks.jsonl"), "-o", "polly")
+    assert result.returncode == 0, result.stderr
+    assert read_bvh(bodyformer.cwd / "polly_0.bvh").fps == 20
+    zero = tmp_path / "whisper.json"
+    zero.write_text(json.dumps([{"word": " I", "start": 0.4, "end": 0.4}, {"word": " see", "start": 0.4, "end": 0.9}]))
+    result = bodyformer("generate", str(SPEECH / "speech_16k.wav"), "--words", str(zero), "-o", "zero")
+    assert result.returncode == 0, result.stderr
+    assert result.stderr == ("word timings: gave 1 word of zero length time shared with their neighbours: "
+                             "word 0 ('I')\n")
+
+
+def test_a_transcript_is_aligned(bodyformer):
+    result = bodyformer("generate", str(SPEECH / "speech_16k.wav"), "--transcript",
+                        "hello there goodbye my friend see you tomorrow", "--format", "json", "-o", "aligned")
+    assert result.returncode == 0, result.stderr
+    assert json.loads((bodyformer.cwd / "aligned_0.json").read_text())["frames"]
+
+
+def test_words_that_cannot_be_right_are_one_line(bodyformer, tmp_path):
+    late = tmp_path / "late.json"
+    late.write_text(json.dumps([{"word": "hello", "start": 0.4, "end": 9.8}]))
+    line = one_line_error(bodyformer("generate", str(SPEECH / "speech_16k.wav"), "--words", str(late), "-o", "x"))
+    assert line == "bodyformer generate: word 0 ('hello') ends at 9.80 s, after the audio ends at 5.91 s"
