@@ -21,7 +21,7 @@ from typing import TypeVar
 from bodyformer.speech.audio import PCM_ENCODINGS
 from service.errors import DeadlineExceeded, InvalidInput, PayloadTooLarge, ShuttingDown, TooManyRequests
 from service.logs import RequestContext
-from service.messages import MAX_SEED, GenerateRequest
+from service.messages import MAX_SEED, GenerateRequest, LiveStart
 from service.metrics import Metrics
 from service.registry import Lease
 from service.settings import Settings
@@ -36,6 +36,27 @@ def check_parameters(request: GenerateRequest, settings: Settings) -> None:
         raise InvalidInput("no audio: send a WAV, FLAC, OGG or MP3 file (or raw PCM with its encoding)", "audio")
     if len(request.audio) > s.max_request_bytes:
         raise PayloadTooLarge(f"audio is {len(request.audio)} bytes; the limit is {s.max_request_bytes}", "audio")
+    check_sampling(request, settings)
+    if request.timeout is not None and request.timeout <= 0:
+        raise DeadlineExceeded("the request's deadline had already passed when it arrived")
+
+
+def check_live_start(start: LiveStart, settings: Settings) -> None:
+    """A live stream's parameters; InvalidInput naming the field at fault."""
+    if start.encoding not in PCM_ENCODINGS:
+        raise InvalidInput(f"a live stream carries raw PCM: use pcm_s16le or pcm_f32le, not {start.encoding!r}",
+                           "encoding")
+    check_sampling(start, settings)
+    limit = settings.max_lookahead_seconds
+    if start.lookahead_seconds is not None and not (math.isfinite(start.lookahead_seconds)
+                                                    and 0 < start.lookahead_seconds <= limit):
+        raise InvalidInput(f"lookahead_seconds must be above 0 and at most {limit:g}; got {start.lookahead_seconds}",
+                           "lookahead_seconds")
+
+
+def check_sampling(request: GenerateRequest | LiveStart, settings: Settings) -> None:
+    """The parameters a generation and a live stream share."""
+    s = settings
     if request.encoding not in ("container", *PCM_ENCODINGS):
         raise InvalidInput(f"unknown encoding {request.encoding!r}; use container, pcm_s16le or pcm_f32le",
                            "encoding")
@@ -51,8 +72,6 @@ def check_parameters(request: GenerateRequest, settings: Settings) -> None:
                            "temperature")
     if request.chunk_frames is not None and not 1 <= request.chunk_frames <= 10_000:
         raise InvalidInput(f"chunk_frames must be 1 to 10000; got {request.chunk_frames}", "chunk_frames")
-    if request.timeout is not None and request.timeout <= 0:
-        raise DeadlineExceeded("the request's deadline had already passed when it arrived")
 
 
 @dataclass(frozen=True)

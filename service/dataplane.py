@@ -30,8 +30,9 @@ from bodyformer.speech.words import WordTimingError
 from service.admission import Deadline, InferencePool, check_parameters
 from service.errors import InvalidInput, ShuttingDown
 from service.logs import RequestContext
-from service.messages import (MAX_SEED, FrameChunk, GenerateRequest, Limits, ModelInfo, Motion, MotionHeader,
-                              StreamEnd, StreamEvent, VersionInfo, words_invalid)
+from service.live import LiveStreams
+from service.messages import (MAX_SEED, FrameChunk, GenerateRequest, Limits, LiveEvent, LiveStart, ModelInfo, Motion,
+                              MotionHeader, StreamEnd, StreamEvent, VersionInfo, words_invalid)
 from service.metrics import Metrics
 from service.registry import Lease, ModelEntry, ModelVersion, Registry, ServedModel, State
 from service.settings import Settings
@@ -45,6 +46,7 @@ class DataPlane:
         self.registry = registry
         self.metrics = metrics
         self._pool = InferencePool(settings, metrics)
+        self.live_streams = LiveStreams(settings, registry, metrics)
         self._aligner = TranscriptAligner()  # for requests with a transcript instead of word timings
         self._draining = False
         self._closed = False
@@ -100,12 +102,14 @@ class DataPlane:
     def begin_shutdown(self) -> None:
         """SIGTERM: readiness goes false at once; requests in flight carry on."""
         self._draining = True
+        self.live_streams.begin_shutdown()
         self._changed()
 
     def close(self) -> None:
         """After the transports have drained: finish the pool, close every model."""
         self._draining = self._closed = True
         self._pool.close()
+        self.live_streams.close()
         self.registry.unload_all()
         self._changed()
 
@@ -191,6 +195,13 @@ class DataPlane:
                         return
             finally:
                 stop.set()
+
+    def generate_live(self, start: LiveStart, events: AsyncIterator[LiveEvent],
+                      ctx: RequestContext) -> AsyncIterator[StreamEvent]:
+        """A live stream (service/live.py): a MotionHeader, FrameChunks as the audio allows, a StreamEnd."""
+        if self._closed:
+            raise ShuttingDown()
+        return self.live_streams.run(start, events, ctx)
 
     def _stream(self, model: ServedModel, request: GenerateRequest, ctx: RequestContext,
                 stop: threading.Event) -> Iterator[StreamEvent]:

@@ -67,6 +67,13 @@ class TooManyRequests(ServiceError):
         self.retry_after = retry_after
 
 
+class TooManyStreams(ServiceError):
+    code = "too_many_streams"
+
+    def __init__(self, limit: int) -> None:
+        super().__init__(f"the server is already serving {limit} live streams; retry later or on another replica")
+
+
 class DeadlineExceeded(ServiceError):
     code = "deadline_exceeded"
 
@@ -92,6 +99,7 @@ STATUS: dict[type[ServiceError], tuple[HTTPStatus, grpc.StatusCode]] = {
     ModelNotReady: (HTTPStatus.SERVICE_UNAVAILABLE, grpc.StatusCode.UNAVAILABLE),
     PayloadTooLarge: (HTTPStatus.REQUEST_ENTITY_TOO_LARGE, grpc.StatusCode.RESOURCE_EXHAUSTED),
     TooManyRequests: (HTTPStatus.TOO_MANY_REQUESTS, grpc.StatusCode.RESOURCE_EXHAUSTED),
+    TooManyStreams: (HTTPStatus.TOO_MANY_REQUESTS, grpc.StatusCode.RESOURCE_EXHAUSTED),
     DeadlineExceeded: (HTTPStatus.GATEWAY_TIMEOUT, grpc.StatusCode.DEADLINE_EXCEEDED),
     ShuttingDown: (HTTPStatus.SERVICE_UNAVAILABLE, grpc.StatusCode.UNAVAILABLE),
     InternalError: (HTTPStatus.INTERNAL_SERVER_ERROR, grpc.StatusCode.INTERNAL),

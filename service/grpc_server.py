@@ -6,7 +6,7 @@ from __future__ import annotations
 import asyncio
 import contextvars
 import logging
-from collections.abc import Awaitable, Callable
+from collections.abc import AsyncIterator, Awaitable, Callable
 from dataclasses import asdict
 
 import grpc
@@ -15,11 +15,12 @@ from grpc_health.v1 import health_pb2, health_pb2_grpc
 from grpc_health.v1.health import aio as health_aio
 from grpc_reflection.v1alpha import reflection
 
-from bodyformer.speech.words import EngineWord, WordTimings
+from bodyformer.speech.words import EngineWord, Word, WordTimings
 from service.dataplane import DataPlane
 from service.errors import InvalidInput, ServiceError, as_service_error, grpc_code
 from service.logs import RequestContext, request_id
-from service.messages import FrameChunk, GenerateRequest, ModelInfo, Motion, MotionHeader, StreamEnd, parse_words_field
+from service.messages import (FrameChunk, GenerateRequest, LiveAudio, LiveEnd, LiveEvent, LiveStart, LiveWord, ModelInfo,
+                              Motion, MotionHeader, StreamEnd, StreamEvent, parse_words_field)
 from service.protos import gesture_pb2 as pb
 from service.protos import gesture_pb2_grpc as pb_grpc
 from service.settings import Settings
@@ -97,21 +98,65 @@ class GestureServicer(pb_grpc.GestureServiceServicer):
         return await self.dataplane.generate(to_request(request, context), _current.get(), generate_response)
 
     async def GenerateStream(self, request, context):
-        fps = 0.0
-        async for event in self.dataplane.generate_stream(to_request(request, context), _current.get()):
-            if isinstance(event, MotionHeader):
-                fps = event.fps
-                yield pb.GenerateStreamResponse(header=pb.StreamHeader(
-                    **_header_fields(event), seeds=event.seeds, total_frames=event.total_frames,
-                    audio_seconds=event.audio_seconds))
-            elif isinstance(event, FrameChunk):
-                for sample, quaternions in enumerate(event.quaternions):
-                    yield pb.GenerateStreamResponse(chunk=pb.MotionChunk(
-                        sample=sample, frames=frames(quaternions, event.start_frame, fps)))
-            elif isinstance(event, StreamEnd):
-                yield pb.GenerateStreamResponse(status=pb.StreamStatus(
-                    code=grpc.StatusCode.OK.value[0], message="OK", frames=event.frames,
-                    compute_seconds=event.compute_seconds))
+        async for response in stream_responses(self.dataplane.generate_stream(to_request(request, context),
+                                                                              _current.get())):
+            yield response
+
+    async def GenerateLive(self, request_iterator, context):
+        first = await anext(request_iterator, None)
+        if first is None or first.WhichOneof("event") != "start":
+            raise InvalidInput("a live stream's first event must be `start` (a LiveStart)", "start")
+        events = live_events(request_iterator)
+        async for response in stream_responses(self.dataplane.generate_live(to_live_start(first.start), events,
+                                                                            _current.get())):
+            yield response
+
+
+def to_live_start(message) -> LiveStart:
+    return LiveStart(
+        model=message.model or "default", encoding=_ENCODINGS.get(message.encoding, f"enum value {message.encoding}"),
+        sample_rate=message.sample_rate or None, num_samples=message.num_samples or 1,
+        seed=message.seed if message.HasField("seed") else None,
+        temperature=message.temperature if message.HasField("temperature") else 1.0,
+        lookahead_seconds=message.lookahead_seconds or None, chunk_frames=message.chunk_frames or None)
+
+
+async def live_events(requests) -> AsyncIterator[LiveEvent]:
+    """The LiveRequests after the start as data plane events; InvalidInput naming the field at fault."""
+    async for request in requests:
+        kind = request.WhichOneof("event")
+        if kind == "audio":
+            yield LiveAudio(request.audio)
+        elif kind == "word":
+            if not request.word.word.strip():
+                raise InvalidInput("a word event needs the word's text", "word")
+            yield LiveWord(Word(request.word.word, request.word.start, request.word.end))
+        elif kind == "end":
+            yield LiveEnd()
+            return
+        elif kind == "start":
+            raise InvalidInput("a live stream has one `start`, its first event", "start")
+        else:
+            raise InvalidInput("a LiveRequest sets one of start, audio, word or end", "event")
+
+
+async def stream_responses(events: AsyncIterator[StreamEvent]):
+    """A stream's header, chunks and end as GenerateStreamResponses (GenerateStream and GenerateLive)."""
+    fps = 0.0
+    async for event in events:
+        if isinstance(event, MotionHeader):
+            fps = event.fps
+            yield pb.GenerateStreamResponse(header=pb.StreamHeader(
+                **_header_fields(event), seeds=event.seeds, total_frames=event.total_frames,
+                audio_seconds=event.audio_seconds))
+        elif isinstance(event, FrameChunk):
+            for sample, quaternions in enumerate(event.quaternions):
+                yield pb.GenerateStreamResponse(chunk=pb.MotionChunk(
+                    sample=sample, frames=frames(quaternions, event.start_frame, fps)))
+        elif isinstance(event, StreamEnd):
+            yield pb.GenerateStreamResponse(status=pb.StreamStatus(
+                code=grpc.StatusCode.OK.value[0], message="OK", frames=event.frames,
+                compute_seconds=event.compute_seconds))
 
 
 class ServiceInterceptor(grpc.aio.ServerInterceptor):
@@ -137,19 +182,21 @@ class ServiceInterceptor(grpc.aio.ServerInterceptor):
 
             return grpc.unary_unary_rpc_method_handler(unary, handler.request_deserializer,
                                                        handler.response_serializer)
-        inner_stream = handler.unary_stream
+        # a server stream answers one request (GenerateStream) or a stream of them (GenerateLive)
+        inner_stream = handler.stream_stream or handler.unary_stream
 
-        async def stream(request, context):
+        async def stream(request_or_iterator, context):
             ctx = await _begin(method, context)
             try:
-                async for response in inner_stream(request, context):
+                async for response in inner_stream(request_or_iterator, context):
                     yield response
             except BaseException as error:
                 await _fail(ctx, context, error)
             ctx.emit("ok", grpc.StatusCode.OK.name)
 
-        return grpc.unary_stream_rpc_method_handler(stream, handler.request_deserializer,
-                                                    handler.response_serializer)
+        make_handler = grpc.stream_stream_rpc_method_handler if handler.stream_stream else \
+            grpc.unary_stream_rpc_method_handler
+        return make_handler(stream, handler.request_deserializer, handler.response_serializer)
 
 
 async def _begin(method: str, context: grpc.aio.ServicerContext) -> RequestContext:
@@ -235,4 +282,3 @@ class GrpcServer:
         """Refuse new calls, let calls in flight (streams included) finish within `grace`."""
         await self.health.enter_graceful_shutdown()
         await self.server.stop(grace)
-

@@ -9,7 +9,7 @@ from typing import Literal
 import numpy as np
 
 from bodyformer.speech.word_formats import UnknownWordFormat, read_word_timings
-from bodyformer.speech.words import WordTimingError, WordTimings
+from bodyformer.speech.words import Word, WordTimingError, WordTimings
 from service.errors import InvalidInput
 from service.registry import ServedModel
 
@@ -32,6 +32,38 @@ class GenerateRequest:
     chunk_frames: int | None = None  # streams only; None: settings.stream_chunk_frames
     timeout: float | None = None  # the client's own deadline in seconds (gRPC); None: settings'
     transcript: str | None = None  # instead of words: a plain transcript the data plane aligns to the audio
+
+
+@dataclass(frozen=True)
+class LiveStart:
+    """A live stream's first event: what a GenerateRequest says, less the audio, which follows."""
+
+    model: str
+    encoding: Encoding  # raw PCM only
+    sample_rate: int | None
+    num_samples: int = 1
+    seed: int | None = None
+    temperature: float = 1.0
+    lookahead_seconds: float | None = None  # None: settings.live_lookahead_seconds
+    chunk_frames: int | None = None  # None: settings.live_chunk_frames
+
+
+@dataclass(frozen=True)
+class LiveAudio:
+    data: bytes  # PCM in the start's encoding; a sample may be split across chunks
+
+
+@dataclass(frozen=True)
+class LiveWord:
+    word: Word  # seconds from the stream's first sample
+
+
+@dataclass(frozen=True)
+class LiveEnd:
+    pass
+
+
+LiveEvent = LiveAudio | LiveWord | LiveEnd
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,7 @@ from service.errors import InvalidInput, ModelNotFound, ModelNotReady
 if TYPE_CHECKING:  # names for the annotations only (runtime.model would load onnxruntime here)
     import numpy as np
 
+    from bodyformer.runtime.live import LiveGeneration
     from bodyformer.runtime.model import Generation, MotionChunk
     from bodyformer.speech.features import SpeechFeatures
     from bodyformer.speech.words import Word
@@ -67,6 +68,9 @@ class ServedModel(Protocol):
 
     def generate_stream(self, features: SpeechFeatures, num_samples: int, seed: int, temperature: float,
                         chunk_frames: int) -> Iterator[MotionChunk]: ...
+
+    def live(self, source_rate: int, num_samples: int, seed: int, temperature: float, lookahead_seconds: float,
+             chunk_frames: int) -> LiveGeneration: ...
 
     def quaternions(self, rotations: np.ndarray) -> np.ndarray: ...
 

@@ -48,6 +48,16 @@ class Settings(BaseSettings):
     onnx_threads: int = Field(1, gt=0)
     stream_chunk_frames: int = Field(10, gt=0)  # 0.5 s at 20 fps
 
+    # Live streams (GenerateLive, the /live WebSocket): held at once (beyond it RESOURCE_EXHAUSTED / 429),
+    # how long one may go without sending anything, the lookahead a start without one gets and the
+    # most a start may ask for, and the longest stream.
+    max_live_streams: int = Field(16, gt=0)
+    live_idle_timeout_seconds: float = Field(10.0, gt=0)
+    live_lookahead_seconds: float = Field(0.5, gt=0)
+    max_lookahead_seconds: float = Field(5.0, gt=0)
+    max_live_seconds: float = Field(3600.0, gt=0)
+    live_chunk_frames: int = Field(2, gt=0)  # frames go out as soon as they are made: 0.1 s at 20 fps
+
     # On SIGTERM: readiness goes false, then in-flight requests and streams get this long.
     shutdown_grace_seconds: float = Field(30.0, ge=0)
     log_level: str = "INFO"

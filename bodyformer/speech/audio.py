@@ -16,6 +16,11 @@ _PCM_DTYPES = {"pcm_s16le": np.dtype("<i2"), "pcm_f32le": np.dtype("<f4")}
 PCM_ENCODINGS = tuple(_PCM_DTYPES)
 
 
+def pcm_sample_bytes(encoding: str) -> int:
+    """Bytes per sample of a raw PCM encoding (one of PCM_ENCODINGS)."""
+    return _PCM_DTYPES[encoding].itemsize
+
+
 class AudioError(ValueError):
     """The audio cannot be used: empty, not a supported format, damaged or too long."""
 

@@ -1,0 +1,215 @@
+"""Live streams (GenerateLive and the /live WebSocket): speech in as it is spoken, frames out as soon as
+their lookahead has arrived (bodyformer.runtime.live).
+
+A stream is a LiveStart, then audio chunks and words in any order, then a LiveEnd; it answers
+with a MotionHeader (total_frames 0: not known yet), FrameChunks, and a StreamEnd. Each stream
+holds one of `max_live_streams` slots (TooManyStreams beyond it) and a lease on its model version
+from its start to its end. A stream that sends nothing for `live_idle_timeout_seconds` ends with
+DeadlineExceeded; a client that goes away frees its slot at once (the lease follows once the
+decoding step in flight, if any, is done). On SIGTERM every stream sends the frames its audio
+allows and ends with ShuttingDown.
+
+Decoding runs on the live threads, never on the event loop; each stream's events are handled in
+order, one decoding call per event, so audio sent faster than real time queues in the transport.
+"""
+from __future__ import annotations
+
+import asyncio
+import secrets
+import threading
+import time
+from collections.abc import AsyncIterator, Callable
+from concurrent.futures import Future, ThreadPoolExecutor
+from typing import TypeVar
+
+import numpy as np
+
+from bodyformer.speech.audio import AudioError, decode_pcm, pcm_sample_bytes
+from bodyformer.speech.words import WordTimingError
+from service.admission import check_live_start
+from service.errors import DeadlineExceeded, InvalidInput, PayloadTooLarge, ShuttingDown, TooManyStreams
+from service.logs import RequestContext
+from service.messages import (MAX_SEED, FrameChunk, LiveAudio, LiveEnd, LiveEvent, LiveStart, LiveWord, MotionHeader,
+                              StreamEnd, StreamEvent)
+from service.metrics import Metrics
+from service.registry import Registry, ServedModel
+from service.settings import Settings
+
+T = TypeVar("T")
+_CLOSING = object()  # what waiting for the next event returns once the server is shutting down
+
+
+class LiveStreams:
+    """The server's live streams: their slots, their decoding threads, and their ends on shutdown."""
+
+    def __init__(self, settings: Settings, registry: Registry, metrics: Metrics) -> None:
+        self.settings, self.registry, self.metrics = settings, registry, metrics
+        self._executor = ThreadPoolExecutor(settings.inference_threads, thread_name_prefix="live")
+        self._lock = threading.Lock()
+        self._open = 0
+        self._closing: dict[asyncio.Event, asyncio.AbstractEventLoop] = {}  # one per open stream
+        self._shutting_down = False
+
+    @property
+    def open_streams(self) -> int:
+        return self._open
+
+    def begin_shutdown(self) -> None:
+        """SIGTERM: refuse new streams; each open one sends what it can and ends."""
+        with self._lock:
+            self._shutting_down = True
+            closing = list(self._closing.items())
+        for event, loop in closing:
+            loop.call_soon_threadsafe(event.set)
+
+    def close(self) -> None:
+        self._executor.shutdown(wait=True)
+
+    async def run(self, start: LiveStart, events: AsyncIterator[LiveEvent],
+                  ctx: RequestContext) -> AsyncIterator[StreamEvent]:
+        """The answer to one live stream; `events` are what follows its start."""
+        with self.metrics.count_request(ctx):
+            check_live_start(start, self.settings)
+            ctx.samples = start.num_samples
+            closing = self._take_slot()
+            try:
+                lease = self.registry.acquire(start.model)
+            except BaseException:
+                self._free_slot(closing)
+                raise
+            stream = _LiveStream(self, start, lease.model, ctx)
+            try:
+                ctx.model, ctx.version = lease.version.name, lease.version.version
+                yield stream.header()
+                async for event in stream.answer(events, closing):
+                    yield event
+            finally:
+                self._free_slot(closing)
+                stream.after_work(lease.release)
+
+    def _take_slot(self) -> asyncio.Event:
+        closing = asyncio.Event()
+        with self._lock:
+            if self._shutting_down:
+                raise ShuttingDown()
+            if self._open >= self.settings.max_live_streams:
+                raise TooManyStreams(self.settings.max_live_streams)
+            self._open += 1
+            self._closing[closing] = asyncio.get_running_loop()
+        return closing
+
+    def _free_slot(self, closing: asyncio.Event) -> None:
+        with self._lock:
+            self._open -= 1
+            del self._closing[closing]
+
+    def submit(self, fn: Callable[[], T]) -> Future[T]:
+        """Run `fn` on a live thread."""
+        return self._executor.submit(fn)
+
+
+class _LiveStream:
+    """One stream's state: its generation, the bytes of a sample split across chunks, its clock."""
+
+    def __init__(self, streams: LiveStreams, start: LiveStart, model: ServedModel, ctx: RequestContext) -> None:
+        s = streams.settings
+        self._streams, self._start, self._model, self._ctx = streams, start, model, ctx
+        self._seed = start.seed if start.seed is not None else secrets.randbelow(MAX_SEED - start.num_samples)
+        self._generation = model.live(start.sample_rate, start.num_samples, self._seed, start.temperature,
+                                      start.lookahead_seconds or s.live_lookahead_seconds,
+                                      start.chunk_frames or s.live_chunk_frames)
+        self._sample_bytes = pcm_sample_bytes(start.encoding)
+        self._partial = b""  # the start of a sample whose other bytes come in the next chunk
+        self._received = 0  # samples at the source rate
+        self._compute = 0.0
+        self._work: Future | None = None
+
+    def header(self) -> MotionHeader:
+        m = self._model.manifest
+        return MotionHeader(model=self._ctx.model, version=m.version, fps=float(m.fps), joints=list(m.joint_names),
+                            parents=list(m.parents), has_words=False,
+                            seeds=[self._seed + i for i in range(self._start.num_samples)], total_frames=0,
+                            audio_seconds=0.0, modes=[], words=[])
+
+    async def answer(self, events: AsyncIterator[LiveEvent], closing: asyncio.Event) -> AsyncIterator[StreamEvent]:
+        idle = self._streams.settings.live_idle_timeout_seconds
+        while True:
+            event = await _next_event(events, closing, idle)
+            if event is _CLOSING:
+                for chunk in await self._step(LiveEnd()):
+                    yield chunk
+                raise ShuttingDown()
+            end = event is None or isinstance(event, LiveEnd)  # a client that half-closes has ended too
+            for chunk in await self._step(LiveEnd() if end else event):
+                yield chunk
+            if end:
+                frames = self._generation.frames_sent
+                self._ctx.frames = frames
+                self._ctx.audio_seconds = round(self._received / self._start.sample_rate, 3)
+                self._ctx.compute_seconds = round(self._compute, 4)
+                yield StreamEnd(frames, self._compute)
+                return
+
+    async def _step(self, event: LiveEvent) -> list[FrameChunk]:
+        self._work = self._streams.submit(lambda: self._apply(event))
+        return await asyncio.wrap_future(self._work)
+
+    def _apply(self, event: LiveEvent) -> list[FrameChunk]:
+        """On a live thread: take the event in, decode what it allows."""
+        started = time.perf_counter()
+        generation = self._generation
+        if isinstance(event, LiveAudio):
+            generation.add_audio(self._decode(event.data))
+        elif isinstance(event, LiveWord):
+            try:
+                generation.add_word(event.word)
+            except WordTimingError as error:
+                raise InvalidInput(f"word event: {error}", "word") from None
+        else:
+            if self._partial:
+                raise InvalidInput(f"the audio ends inside a sample: {len(self._partial)} bytes of a "
+                                   f"{self._sample_bytes}-byte sample", "audio")
+            generation.end()
+        chunks = [FrameChunk(c.start_frame, self._model.quaternions(c.rotations)) for c in generation.advance()]
+        self._compute += time.perf_counter() - started
+        return chunks
+
+    def _decode(self, data: bytes) -> np.ndarray:
+        data = self._partial + data
+        whole = len(data) - len(data) % self._sample_bytes
+        self._partial = data[whole:]
+        rate = self._start.sample_rate
+        try:
+            audio = decode_pcm(data[:whole], self._start.encoding, rate, rate)
+        except AudioError as error:
+            raise InvalidInput(str(error), "audio") from None
+        self._received += len(audio)
+        limit = self._streams.settings.max_live_seconds
+        if self._received > limit * rate:
+            raise PayloadTooLarge(f"the live stream's audio is over the limit of {limit:g} s", "audio")
+        return audio
+
+    def after_work(self, release: Callable[[], None]) -> None:
+        """Call `release` once no decoding of this stream is in flight."""
+        if self._work is None or self._work.done():
+            release()
+        else:
+            self._work.add_done_callback(lambda _: release())
+
+
+async def _next_event(events: AsyncIterator[LiveEvent], closing: asyncio.Event, idle: float):
+    """The next event; None when the client has half-closed, _CLOSING on shutdown; DeadlineExceeded
+    after `idle` seconds of nothing."""
+    reader = asyncio.ensure_future(anext(events, None))
+    closer = asyncio.ensure_future(closing.wait())
+    try:
+        done, _ = await asyncio.wait({reader, closer}, timeout=idle, return_when=asyncio.FIRST_COMPLETED)
+    finally:
+        closer.cancel()
+    if reader in done:
+        return reader.result()
+    reader.cancel()
+    if closer in done:
+        return _CLOSING
+    raise DeadlineExceeded(f"the live stream sent nothing for {idle:g} s; send audio (silence too) more often, "
+                           "or end the stream")
