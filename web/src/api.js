@@ -55,13 +55,15 @@ export async function getModel(model) {
 
 /**
  * POST /v1/models/{model}/generate, multipart.
- * request: {model, audio: Blob, audioName, words: Blob|null, wordsName, numSamples, seed, temperature}
+ * request: {model, audio: Blob, audioName, words: Blob|null, wordsName, transcript: string|null, numSamples,
+ *           seed, temperature}
  * format "json" answers the parsed JSON; "bvh" answers {text|blob, filename}.
  */
 export async function generate(request, format = "json") {
   const form = new FormData();
   form.append("audio", request.audio, request.audioName || "speech.wav");
   if (request.words) form.append("words", request.words, request.wordsName || "words.json");
+  if (request.transcript) form.append("transcript", request.transcript);
   form.append("num_samples", String(request.numSamples));
   if (request.seed !== null && request.seed !== undefined && request.seed !== "") form.append("seed", String(request.seed));
   if (request.temperature !== undefined && request.temperature !== "") form.append("temperature", String(request.temperature));

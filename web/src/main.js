@@ -166,6 +166,7 @@ $("request").addEventListener("submit", async (event) => {
     audioName: page.audio.name,
     words: page.words ? page.words.blob : null,
     wordsName: page.words ? page.words.name : null,
+    transcript: $("transcript").value.trim() || null,
     numSamples: parseInt($("num-samples").value, 10) || 1,
     seed: seedText === "" ? null : parseInt(seedText, 10),
     temperature: $("temperature").value.trim(),
@@ -208,7 +209,14 @@ function show(answer, key, rig) {
     segments = speakingModes(words, duration);
     note = "modes computed here from the word timings (0.5 s pause splits utterances)";
   } else note = answer.has_words ? "" : "no word timings: the service took modes from voice activity (not in the answer)";
-  $("timeline-note").textContent = note;
+  // where the word times came from, and what the service repaired in them
+  const source = answer.words_format === "transcript" ? "aligned by the service from the transcript"
+    : answer.words_format ? `read as ${answer.words_format}` : "";
+  $("timeline-note").textContent = source ? `${note}; word times ${source}` : note;
+  const warnings = answer.warnings || [];
+  $("word-warnings").replaceChildren(...warnings.map((line) => Object.assign(document.createElement("li"),
+                                                                             { textContent: line })));
+  $("word-warnings").hidden = warnings.length === 0;
   timeline.set(words, segments, duration);
   downloads(answer, key);
 }
