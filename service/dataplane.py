@@ -46,8 +46,8 @@ class DataPlane:
         self.registry = registry
         self.metrics = metrics
         self._pool = InferencePool(settings, metrics)
-        self.live_streams = LiveStreams(settings, registry, metrics)
         self._aligner = TranscriptAligner()  # for requests with a transcript instead of word timings
+        self.live_streams = LiveStreams(settings, registry, metrics)
         self._draining = False
         self._closed = False
         self._listeners: list[Callable[[], None]] = []
@@ -143,7 +143,8 @@ class DataPlane:
             parents=list(manifest.parents) if manifest else [], limits=self.limits(),
             versions=[VersionInfo(v.version, v.state.value, v.reason)
                       for v in sorted(entry.versions.values(), key=lambda v: v.version)],
-            licence=manifest.licence if manifest else "", training_data=manifest.training_data if manifest else "")
+            licence=manifest.licence if manifest else "", training_data=manifest.training_data if manifest else "",
+            humanoid_bones=list(manifest.humanoid_bones) if manifest else [])
 
     # --- generation ------------------------------------------------------------------------
     async def generate(self, request: GenerateRequest, ctx: RequestContext,
@@ -240,6 +241,7 @@ class DataPlane:
         header = MotionHeader(
             model=ctx.model, version=manifest.version, fps=float(manifest.fps),  # the store's name for it
             joints=list(manifest.joint_names), parents=list(manifest.parents),
+            humanoid_bones=list(manifest.humanoid_bones),
             has_words=bool(features.has_words), seeds=[seed + i for i in range(request.num_samples)],
             total_frames=int(len(features.features)), audio_seconds=seconds,
             modes=[MODE_NAMES[m] for m in features.mode],

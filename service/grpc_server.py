@@ -8,6 +8,7 @@ import contextvars
 import logging
 from collections.abc import AsyncIterator, Awaitable, Callable
 from dataclasses import asdict
+from functools import partial
 
 import grpc
 import numpy as np
@@ -20,7 +21,7 @@ from service.dataplane import DataPlane
 from service.errors import InvalidInput, ServiceError, as_service_error, grpc_code
 from service.logs import RequestContext, request_id
 from service.messages import (FrameChunk, GenerateRequest, LiveAudio, LiveEnd, LiveEvent, LiveStart, LiveWord, ModelInfo,
-                              Motion, MotionHeader, StreamEnd, StreamEvent, parse_words_field)
+                              Motion, MotionHeader, StreamEnd, StreamEvent, answer_format, parse_words_field)
 from service.protos import gesture_pb2 as pb
 from service.protos import gesture_pb2_grpc as pb_grpc
 from service.settings import Settings
@@ -73,7 +74,8 @@ def frames(quaternions: np.ndarray, start_frame: int, fps: float) -> list:
 
 def _header_fields(header: MotionHeader) -> dict:
     return dict(model=header.model, version=header.version, fps=header.fps, joints=header.joints,
-                parents=header.parents, has_words=header.has_words, warnings=header.warnings,
+                parents=header.parents, humanoid_bones=header.humanoid_bones, has_words=header.has_words,
+                warnings=header.warnings,
                 words_format=header.words_format)
 
 
@@ -82,6 +84,12 @@ def generate_response(motion: Motion):
     return pb.GenerateResponse(**_header_fields(header), samples=[
         pb.Sample(seed=seed, frames=frames(motion.quaternions[i], 0, header.fps))
         for i, seed in enumerate(header.seeds)])
+
+
+def file_response(motion: Motion, answer_format: str):
+    """format bvh, glb or vrma: the answer as a file, as REST sends it; no frames."""
+    answer = motion.file(answer_format)
+    return pb.GenerateResponse(**_header_fields(motion.header), file=answer.content, file_name=answer.name)
 
 
 class GestureServicer(pb_grpc.GestureServiceServicer):
@@ -95,7 +103,9 @@ class GestureServicer(pb_grpc.GestureServiceServicer):
         return model_message(self.dataplane.model_info(request.model or "default"))
 
     async def Generate(self, request, context):
-        return await self.dataplane.generate(to_request(request, context), _current.get(), generate_response)
+        chosen = answer_format(request.format)
+        encode = generate_response if chosen == "json" else partial(file_response, answer_format=chosen)
+        return await self.dataplane.generate(to_request(request, context), _current.get(), encode)
 
     async def GenerateStream(self, request, context):
         async for response in stream_responses(self.dataplane.generate_stream(to_request(request, context),
@@ -282,3 +292,4 @@ class GrpcServer:
         """Refuse new calls, let calls in flight (streams included) finish within `grace`."""
         await self.health.enter_graceful_shutdown()
         await self.server.stop(grace)
+

@@ -127,7 +127,7 @@ class _LiveStream:
     def header(self) -> MotionHeader:
         m = self._model.manifest
         return MotionHeader(model=self._ctx.model, version=m.version, fps=float(m.fps), joints=list(m.joint_names),
-                            parents=list(m.parents), has_words=False,
+                            parents=list(m.parents), humanoid_bones=list(m.humanoid_bones), has_words=False,
                             seeds=[self._seed + i for i in range(self._start.num_samples)], total_frames=0,
                             audio_seconds=0.0, modes=[], words=[])
 

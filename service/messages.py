@@ -2,9 +2,11 @@
 their wire formats to and from these, and the data plane sees nothing else."""
 from __future__ import annotations
 
+import io
+import zipfile
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Literal
+from typing import Literal, get_args
 
 import numpy as np
 
@@ -15,6 +17,10 @@ from service.registry import ServedModel
 
 Encoding = Literal["container", "pcm_s16le", "pcm_f32le"]  # container: WAV, FLAC, OGG or MP3
 MAX_SEED = 2**31 - 1  # sample i uses seed + i; kept small enough for every client's integers
+# json: quaternion frames; the others are files (bvh, and vrma with several samples, a zip of them)
+AnswerFormat = Literal["json", "bvh", "glb", "vrma"]
+FORMATS: tuple[str, ...] = get_args(AnswerFormat)
+_MEDIA_TYPES = {"bvh": "text/plain; charset=utf-8", "glb": "model/gltf-binary", "vrma": "model/gltf-binary"}
 
 
 @dataclass(frozen=True)
@@ -96,6 +102,7 @@ class ModelInfo:
     versions: list[VersionInfo]
     licence: str
     training_data: str
+    humanoid_bones: list[str] = field(default_factory=list)  # per joint its VRM 1.0 bone name, "" for none
 
 
 @dataclass(frozen=True)
@@ -115,6 +122,7 @@ class MotionHeader:
     words: list[dict]  # the word timings the features used: {word, start, end}
     warnings: list[str] = field(default_factory=list)  # what was repaired in the word timings, one line each
     words_format: str = ""  # the format they were read from ("transcript": aligned); empty without words
+    humanoid_bones: list[str] = field(default_factory=list)  # per joint its VRM 1.0 bone name, "" for none
 
 
 @dataclass(frozen=True)
@@ -134,6 +142,53 @@ class Motion:
     def bvh(self, sample: int) -> str:
         """One sample as BVH text on the model's reference skeleton."""
         return self.model.bvh(self.rotations[sample])
+
+    def extras(self) -> dict:
+        """What a glTF answer carries besides the motion (its scene's extras): the speech's words and modes."""
+        h = self.header
+        return {"model": h.model, "version": h.version, "fps": h.fps, "has_words": h.has_words, "words": h.words,
+                "modes": h.modes}
+
+    def file(self, answer_format: str) -> AnswerFile:
+        """The answer as a file: a BVH or VRMA per sample (with several, a zip of them), or one GLB
+        holding an animation per sample."""
+        h = self.header
+        stem = f"{h.model}-v{h.version}"
+        samples = f"seed{h.seeds[0]}" if len(h.seeds) == 1 else f"{len(h.seeds)}-samples"
+        if answer_format == "glb":
+            return AnswerFile(self.model.glb(self.rotations, h.seeds, self.extras()), _MEDIA_TYPES["glb"],
+                              f"{stem}-{samples}.glb")
+        files = [(f"{stem}-seed{seed}.{answer_format}", self._sample_file(answer_format, i))
+                 for i, seed in enumerate(h.seeds)]
+        if len(files) == 1:
+            return AnswerFile(files[0][1], _MEDIA_TYPES[answer_format], files[0][0])
+        buffer = io.BytesIO()
+        with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED) as archive:
+            for name, content in files:
+                archive.writestr(name, content)
+        return AnswerFile(buffer.getvalue(), "application/zip", f"{stem}-{samples}.zip")
+
+    def _sample_file(self, answer_format: str, sample: int) -> bytes:
+        if answer_format == "bvh":
+            return self.bvh(sample).encode()
+        try:
+            return self.model.vrma(self.rotations[sample], self.header.seeds[sample], self.extras())
+        except ValueError as error:  # a skeleton without the humanoid bones VRM needs
+            raise InvalidInput(str(error), "format") from None
+
+
+@dataclass(frozen=True)
+class AnswerFile:
+    content: bytes
+    media_type: str
+    name: str
+
+
+def answer_format(name: str) -> str:
+    """A requested answer format ("" is json), or InvalidInput naming the formats."""
+    if name in FORMATS or name == "":
+        return name or "json"
+    raise InvalidInput(f"format {name!r} is not one of {', '.join(FORMATS)}", "format")
 
 
 @dataclass(frozen=True)

@@ -76,6 +76,12 @@ class ServedModel(Protocol):
 
     def bvh(self, rotations: np.ndarray) -> str: ...
 
+    def glb(self, rotations: np.ndarray, seeds: list[int], extras: dict) -> bytes: ...
+
+    def vrma(self, rotations: np.ndarray, seed: int, extras: dict) -> bytes:
+        """Raises ValueError for a skeleton without the humanoid bones VRM requires."""
+        ...
+
 
 ModelFactory = Callable[..., ServedModel]  # factory(directory, threads=...), like GestureModel
 

@@ -5,6 +5,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from service.messages import AnswerFormat
+
 
 class ErrorBody(BaseModel):
     error: str = Field(description="machine-readable kind, e.g. invalid_input, model_not_found")
@@ -37,6 +39,8 @@ class ModelOut(BaseModel):
     audio_rate: int
     joints: list[str]
     parents: list[int] = Field(description="parent index of each joint; -1 for the root")
+    humanoid_bones: list[str] = Field(description='each joint\'s VRM 1.0 humanoid bone name ("hips", "leftUpperArm", '
+                                                  '...); "" for a joint with none')
     limits: Limits
     versions: list[VersionStatus]
     licence: str
@@ -70,7 +74,9 @@ class GenerateParams(BaseModel):
     num_samples: int = Field(1, description="how many different gesture sequences to sample")
     seed: int | None = Field(None, description="sample i uses seed + i; absent: the server picks one")
     temperature: float = Field(1.0, description="scale of the prior's noise")
-    format: Literal["json", "bvh"] = Field("json", description="bvh: one sample's BVH file, or a zip of them")
+    format: AnswerFormat = Field("json", description="bvh: one sample's BVH file, or a zip of them; glb: glTF 2.0 "
+                                                    "binary, one animation per sample; vrma: VRM Animation 1.0 "
+                                                    "(humanoid bone names), a zip of them for several samples")
     encoding: Literal["container", "pcm_s16le", "pcm_f32le"] = Field(
         "container", description="container: WAV/FLAC/OGG/MP3; or raw little-endian mono PCM")
     sample_rate: int | None = Field(None, description="raw PCM only")
@@ -115,6 +121,7 @@ class GenerateOut(BaseModel):
     fps: float
     joints: list[str]
     parents: list[int]
+    humanoid_bones: list[str] = Field(description='each joint\'s VRM 1.0 humanoid bone name; "" for none')
     has_words: bool = Field(description="false when the request carried no word timings")
     modes: list[str] = Field(description="speaking mode of each frame: NS, SS or LS (from words or voice activity)")
     words: list[WordOut] = Field(description="the word timings used, in seconds")

@@ -1,4 +1,4 @@
-"""POST /v1/models/{model}/generate: speech in, gesture sequences out (JSON, BVH or a zip of BVHs).
+"""POST /v1/models/{model}/generate: speech in, gesture sequences out (JSON, BVH, GLB or VRMA files).
 
 The body is multipart (`audio` file, optional `words` file or JSON text, and the parameters as
 form fields) or JSON with the audio in base64; the route reads it itself, since FastAPI cannot
@@ -8,9 +8,8 @@ from __future__ import annotations
 
 import base64
 import binascii
-import io
 import json
-import zipfile
+from functools import partial
 
 from fastapi import APIRouter, Request, Response
 from starlette.datastructures import UploadFile
@@ -32,8 +31,10 @@ _JSON_DECIMALS = 6  # quaternion components: float32 holds ~7 significant digits
 
 
 @router.post("/{model}/generate", response_model=GenerateOut, openapi_extra=_BODY_DOC,
-             responses={**_ERRORS, 200: {"content": {"application/json": {}, "text/plain": {}, "application/zip": {}},
-                                         "description": "JSON motion; with format=bvh a BVH file or a zip of them"}},
+             responses={**_ERRORS, 200: {"content": {"application/json": {}, "text/plain": {}, "model/gltf-binary": {},
+                                                     "application/zip": {}},
+                                         "description": "JSON motion; with format=bvh a BVH file or a zip of them, "
+                                                        "glb one glTF binary, vrma a VRM Animation or a zip of them"}},
              summary="Generate gesture sequences for speech audio")
 async def generate(model: str, request: Request, dataplane: DataPlaneDep, ctx: ContextDep) -> Response:
     """`model` is a name, `name@version` (e.g. `demo@3`) or `default`."""
@@ -42,7 +43,7 @@ async def generate(model: str, request: Request, dataplane: DataPlaneDep, ctx: C
         model=model, audio=audio, words=words, num_samples=params.num_samples, seed=params.seed,
         temperature=params.temperature, encoding=params.encoding, sample_rate=params.sample_rate,
         transcript=params.transcript)
-    encode = _encode_bvh if params.format == "bvh" else _encode_json
+    encode = _encode_json if params.format == "json" else partial(_encode_file, answer_format=params.format)
     (content, media_type, filename), header = await dataplane.generate(
         generate_request, ctx, lambda motion: (encode(motion), motion.header))
     headers = _word_timing_headers(header)
@@ -107,21 +108,13 @@ def _encode_json(motion: Motion) -> tuple[bytes, str, None]:
     header = motion.header
     quaternions = motion.quaternions.round(_JSON_DECIMALS)
     body = {"model": header.model, "version": header.version, "fps": header.fps, "joints": header.joints,
-            "parents": header.parents, "has_words": header.has_words, "modes": header.modes, "words": header.words,
+            "parents": header.parents, "humanoid_bones": header.humanoid_bones, "has_words": header.has_words,
+            "modes": header.modes, "words": header.words,
             "words_format": header.words_format, "warnings": header.warnings,
             "samples": [{"seed": seed, "frames": quaternions[i].tolist()} for i, seed in enumerate(header.seeds)]}
     return json.dumps(body, separators=(",", ":")).encode(), "application/json", None
 
 
-def _encode_bvh(motion: Motion) -> tuple[bytes, str, str]:
-    header = motion.header
-    stem = f"{header.model}-v{header.version}"
-    files = [(f"{stem}-seed{seed}.bvh", motion.bvh(i)) for i, seed in enumerate(header.seeds)]
-    if len(files) == 1:
-        name, text = files[0]
-        return text.encode(), "text/plain; charset=utf-8", name
-    buffer = io.BytesIO()
-    with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED) as archive:
-        for name, text in files:
-            archive.writestr(name, text)
-    return buffer.getvalue(), "application/zip", f"{stem}-{len(files)}-samples.zip"
+def _encode_file(motion: Motion, answer_format: str) -> tuple[bytes, str, str]:
+    answer = motion.file(answer_format)
+    return answer.content, answer.media_type, answer.name
