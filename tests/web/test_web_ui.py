@@ -170,13 +170,15 @@ def test_word_labels_never_overlap_on_long_speech(page, web_server):
 
 def test_the_default_model_on_the_page_for_the_readme_screenshot(default_model_page):
     """The README's screenshot: the repository's default model (its highest demo version) on the
-    example speech, three samples, at a moment inside the gesture that "come here" calls for."""
+    example speech, three samples (skeletons and their mannequins), at a moment inside the gesture that
+    "come here" calls for."""
     page = default_model_page
     generate(page, audio=ROOT / "examples" / "speech.wav", words=ROOT / "examples" / "speech_words.json", seed=1)
     assert page.evaluate("document.body.dataset.state") == "ready", page.inner_text("#error")
     answer = page.evaluate("({model: window.bodyformer.page.answer.model, version: window.bodyformer.page.answer.version})")
     newest = max(int(p.name) for p in (ROOT / "model_store" / answer["model"]).iterdir() if p.name.isdigit())
     assert answer["version"] == newest
+    assert page.evaluate("window.bodyformer.view.avatars.length") == N  # each sample's mannequin, from the VRMA answer
     seek(page, SCREENSHOT_SECONDS)
     SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(SCREENSHOT), full_page=True)

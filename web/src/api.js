@@ -57,7 +57,8 @@ export async function getModel(model) {
  * POST /v1/models/{model}/generate, multipart.
  * request: {model, audio: Blob, audioName, words: Blob|null, wordsName, transcript: string|null, numSamples,
  *           seed, temperature}
- * format "json" answers the parsed JSON; "bvh" answers {text|blob, filename}.
+ * format "json" answers the parsed JSON; "bvh", "glb" and "vrma" answer {text|blob, filename}
+ * (text for one BVH; a blob for glTF files and zips).
  */
 export async function generate(request, format = "json") {
   const form = new FormData();
@@ -72,6 +73,6 @@ export async function generate(request, format = "json") {
   if (format === "json") return response.json();
   const filename = /filename="([^"]+)"/.exec(response.headers.get("content-disposition") || "")?.[1] || "motion.bvh";
   const type = response.headers.get("content-type") || "";
-  if (type.startsWith("application/zip")) return { blob: await response.blob(), filename };
+  if (type.startsWith("application/zip") || type.startsWith("model/")) return { blob: await response.blob(), filename };
   return { text: await response.text(), filename };
 }

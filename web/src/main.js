@@ -1,9 +1,11 @@
 // The page: the request form, the 3D view, the player, the word timeline and the downloads.
+import { unzipSync } from "fflate";
 import { ApiError, generate, getModel, listModels } from "./api.js";
+import { AvatarPlayer, buildMannequin, parseVRMAnimation, posesOfGLB, posesOnVRM } from "./avatar.js";
 import { parseBvh } from "./bvh.js";
 import { Player } from "./player.js";
 import { Recorder } from "./recorder.js";
-import { SkeletonView } from "./skeleton.js";
+import { COLOURS, SkeletonView } from "./skeleton.js";
 import { Timeline } from "./timeline.js";
 import { parseWords, segmentsFromFrames, speakingModes } from "./words.js";
 
@@ -14,6 +16,7 @@ const page = {
   models: [],
   rigs: new Map(), // "model@version" -> rig
   bvhCache: new Map(), // "model@version#seed" -> {text, filename}
+  vrma: [], // per sample of the answer: {bytes, filename}, its VRM Animation
   answer: null,
   request: null,
 };
@@ -180,8 +183,10 @@ $("request").addEventListener("submit", async (event) => {
     const rig = await rigFor(key, answer.samples[0].seed);
     check(rig, answer);
     show(answer, key, rig);
+    setState("generating", "dressing the mannequins…");
+    const avatars = await loadAvatars(answer, key);
     const seconds = ((performance.now() - started) / 1000).toFixed(1);
-    setState("ready", `${answer.samples.length} sample(s) from ${key}, ${answer.samples[0].frames.length} frames at ${answer.fps} fps (${seconds} s)`);
+    setState("ready", `${answer.samples.length} sample(s) from ${key}, ${answer.samples[0].frames.length} frames at ${answer.fps} fps (${seconds} s)${avatars}`);
   } catch (error) {
     showError(error);
   }
@@ -221,6 +226,35 @@ function show(answer, key, rig) {
   downloads(answer, key);
 }
 
+/**
+ * The skinned mannequins: the same request as VRM Animation (a .vrma, or a zip of one per sample),
+ * each played through three-vrm on a mannequin built from its rest skeleton. Returns a note for
+ * the status line; a model whose skeleton is not humanoid shows the skeletons alone.
+ */
+async function loadAvatars(answer, key) {
+  page.vrma = [];
+  let file;
+  try {
+    file = await generate({ ...page.request, model: key, numSamples: answer.samples.length, seed: answer.samples[0].seed }, "vrma");
+  } catch (error) {
+    if (!(error instanceof ApiError) || error.status !== 400) throw error;
+    view.setAvatars([], answer.fps);
+    return `; no mannequins: ${error.detail}`;
+  }
+  const bytes = new Uint8Array(await file.blob.arrayBuffer());
+  const files = file.filename.endsWith(".zip") ? unzipSync(bytes) : { [file.filename]: bytes };
+  page.vrma = answer.samples.map((sample) => {
+    const filename = Object.keys(files).find((name) => name.endsWith(`-seed${sample.seed}.vrma`));
+    return { bytes: files[filename], filename };
+  });
+  const avatars = await Promise.all(page.vrma.map(async ({ bytes: vrma }, i) => {
+    const { animation, gltf } = await parseVRMAnimation(vrma.slice().buffer);
+    return new AvatarPlayer(buildMannequin(gltf, COLOURS[i % COLOURS.length]), animation);
+  }));
+  view.setAvatars(avatars, answer.fps);
+  return "; mannequins from the VRM Animation answer";
+}
+
 // --- downloads ---------------------------------------------------------------------------
 function save(blob, filename) {
   const url = URL.createObjectURL(blob);
@@ -233,50 +267,57 @@ function save(blob, filename) {
   setTimeout(() => URL.revokeObjectURL(url), 10000);
 }
 
+/** A download button: `file()` resolves to {text | blob | bytes, filename}; an error shows on the page. */
+function downloadButton(label, className, file, type) {
+  const button = document.createElement("button");
+  button.type = "button";
+  button.textContent = label;
+  button.className = className;
+  button.addEventListener("click", async () => {
+    clearError();
+    button.disabled = true;
+    try {
+      const { text, blob, bytes, filename } = await file();
+      save(blob || new Blob([text ?? bytes], { type }), filename);
+    } catch (error) {
+      showError(error);
+    } finally {
+      button.disabled = false;
+    }
+  });
+  return button;
+}
+
 function downloads(answer, key) {
   const request = page.request;
   const items = answer.samples.map((sample, i) => {
     const item = document.createElement("li");
     item.append(`Sample ${i + 1} (seed ${sample.seed})`);
-    const bvh = document.createElement("button");
-    bvh.type = "button";
-    bvh.textContent = "BVH";
+    // The server's files are authoritative: the same request for this sample's seed alone
+    // (sample i uses seed + i, so seed = sample.seed with one sample is the same motion).
+    const alone = { ...request, model: key, numSamples: 1, seed: sample.seed };
+    const bvh = downloadButton("BVH", "download-bvh", async () => {
+      const cacheKey = `${key}#${sample.seed}`;
+      if (!page.bvhCache.has(cacheKey)) page.bvhCache.set(cacheKey, await generate(alone, "bvh"));
+      return page.bvhCache.get(cacheKey);
+    }, "text/plain");
     bvh.dataset.sample = String(i);
-    bvh.className = "download-bvh";
-    bvh.addEventListener("click", async () => {
-      // The server's BVH is authoritative: the same request for this sample's seed alone
-      // (sample i uses seed + i, so seed = sample.seed with one sample is the same motion).
-      clearError();
-      bvh.disabled = true;
-      try {
-        const cacheKey = `${key}#${sample.seed}`;
-        let file = page.bvhCache.get(cacheKey);
-        if (!file) {
-          file = await generate({ ...request, model: key, numSamples: 1, seed: sample.seed }, "bvh");
-          page.bvhCache.set(cacheKey, file);
-        }
-        save(new Blob([file.text], { type: "text/plain" }), file.filename);
-      } catch (error) {
-        showError(error);
-      } finally {
-        bvh.disabled = false;
-      }
-    });
-    const json = document.createElement("button");
-    json.type = "button";
-    json.textContent = "JSON";
-    json.className = "download-json";
-    json.addEventListener("click", () => {
-      const one = { ...answer, samples: [sample] };
-      save(new Blob([JSON.stringify(one)], { type: "application/json" }), `${answer.model}-v${answer.version}-seed${sample.seed}.json`);
-    });
-    item.append(bvh, json);
+    const glb = downloadButton("GLB", "download-glb", () => generate(alone, "glb"), "model/gltf-binary");
+    const vrma = downloadButton("VRMA", "download-vrma", async () => {
+      if (!page.vrma[i]) throw new Error("this model's skeleton has no VRM humanoid, so no VRM Animation");
+      return page.vrma[i];
+    }, "model/gltf-binary");
+    const json = downloadButton("JSON", "download-json", async () => ({
+      text: JSON.stringify({ ...answer, samples: [sample] }),
+      filename: `${answer.model}-v${answer.version}-seed${sample.seed}.json`,
+    }), "application/json");
+    item.append(bvh, glb, vrma, json);
     return item;
   });
   $("downloads").replaceChildren(...items);
 }
 
 // For the browser tests and the devtools console.
-window.bodyformer = { page, view, player, timeline };
+window.bodyformer = { page, view, player, timeline, avatars: { posesOnVRM, posesOfGLB } };
 setState("idle");
 loadModels();

@@ -1,14 +1,16 @@
 // N skeletons side by side in one three.js scene: forward kinematics of the answer's local
 // quaternions on the BVH rest translations, bones as cylinders, joints as spheres (hover shows
 // their names), a perspective camera that frames them, orbit controls, a floor grid and lights.
+// Beside each skeleton stands its sample's skinned mannequin when one is given (setAvatars).
 import {
   AmbientLight, Box3, Color, CylinderGeometry, DirectionalLight, GridHelper, Group, HemisphereLight, Mesh,
   MeshStandardMaterial, PerspectiveCamera, Quaternion, Raycaster, Scene, SphereGeometry, Vector2, Vector3, WebGLRenderer,
 } from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 
-const COLOURS = [0x2457c5, 0xd0542a, 0x2e9d5b, 0x8e44ad, 0xc79a00, 0x00838f, 0xad1457, 0x5d6d7e];
+export const COLOURS = [0x2457c5, 0xd0542a, 0x2e9d5b, 0x8e44ad, 0xc79a00, 0x00838f, 0xad1457, 0x5d6d7e];
 const UP = new Vector3(0, 1, 0);
+const CENTIMETRES_PER_METRE = 100; // the BVH skeleton is in centimetres, VRM avatars in metres
 
 /** Global joint positions [J] (Vector3) and rotations [J] (Quaternion) for one frame [[w,x,y,z] per joint]. */
 export function forwardKinematics(rig, frame) {
@@ -109,6 +111,7 @@ export class SkeletonView {
     canvas.addEventListener("pointerleave", () => this.hover(null));
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.figures = [];
+    this.avatars = [];
     this.root = null;
   }
 
@@ -123,15 +126,19 @@ export class SkeletonView {
     const box = new Box3().setFromPoints(first);
     const size = box.getSize(new Vector3());
     const scale = Math.max(size.x, size.y, size.z) || 1;
-    const spacing = scale * 1.1;
+    const spacing = scale * 2; // each sample's slot: its skeleton, and its mannequin beside it
     const centre = box.getCenter(new Vector3());
+    this.slots = samples.map((_, i) => (i - (samples.length - 1) / 2) * spacing);
     this.figures = samples.map((sample, i) => {
       const figure = new SkeletonFigure(rig, i, scale);
-      figure.group.position.set((i - (samples.length - 1) / 2) * spacing - centre.x, 0, -centre.z);
+      figure.group.position.set(this.slots[i] - scale * 0.45 - centre.x, 0, -centre.z);
       this.root.add(figure.group);
       return figure;
     });
+    this.avatars = [];
+    this.avatarPlace = { dx: scale * 0.45, z: -centre.z };
     const floor = box.min.y;
+    this.floor = floor;
     const width = spacing * samples.length;
     const grid = new GridHelper(Math.ceil(width * 1.4 / scale) * scale, Math.ceil(width * 1.4 / scale) * 4, 0x8a93a6, 0xb9c0cc);
     grid.position.y = floor;
@@ -171,12 +178,28 @@ export class SkeletonView {
     this.render();
   }
 
+  /** avatars[i] (avatar.js's AvatarPlayer) stands beside skeleton i and plays at `fps`, frame by frame with it. */
+  setAvatars(avatars, fps) {
+    this.avatars.forEach((avatar) => this.root.remove(avatar.vrm.scene));
+    this.avatars = avatars;
+    this.avatarFps = fps;
+    avatars.forEach((avatar, i) => {
+      const scene = avatar.vrm.scene;
+      scene.scale.setScalar(CENTIMETRES_PER_METRE);
+      scene.position.set(this.slots[i] + this.avatarPlace.dx, this.floor, this.avatarPlace.z);
+      this.root.add(scene);
+    });
+    this.showFrame(this.shownFrame || 0);
+  }
+
   showFrame(index) {
     if (!this.figures.length) return;
+    this.shownFrame = index;
     this.figures.forEach((figure, i) => {
       const frames = this.samples[i].frames;
       figure.setPose(frames[Math.min(index, frames.length - 1)]);
     });
+    this.avatars.forEach((avatar) => avatar.showTime(index / this.avatarFps));
     this.render();
   }
 
@@ -189,7 +212,7 @@ export class SkeletonView {
   placeLabels() {
     const { clientWidth: w, clientHeight: h } = this.canvas;
     this.figures.forEach((figure, i) => {
-      const p = new Vector3(figure.group.position.x, this.labelHeight, figure.group.position.z).project(this.camera);
+      const p = new Vector3(this.slots[i], this.labelHeight, figure.group.position.z).project(this.camera);
       const label = this.labels.children[i];
       if (!label) return;
       label.style.left = `${((p.x + 1) / 2) * w}px`;
