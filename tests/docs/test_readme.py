@@ -69,3 +69,15 @@ def test_quick_start_grpcurl_and_python_client(server, tmp_path):
     streamed = run_block(python_block, http, grpc, env, tmp_path)
     assert streamed.splitlines()[-1].startswith("done")
     assert "sample 1: frames" in streamed
+
+
+def test_avatar_curls_give_a_glb_with_three_animations_and_a_vrma(server, tmp_path):
+    import pygltflib
+
+    http, grpc, env = server
+    (block,) = shell_blocks("Play it on an avatar: GLB and VRM Animation")
+    run_block(block, http, grpc, env, tmp_path)
+    glb = pygltflib.GLTF2.load(str(tmp_path / "gesture.glb"))
+    assert [a.name.rsplit("-", 1)[1] for a in glb.animations] == ["seed7", "seed8", "seed9"]
+    vrma = pygltflib.GLTF2.load_binary(str(tmp_path / "gesture.vrma"))
+    assert "leftHand" in vrma.extensions["VRMC_vrm_animation"]["humanoid"]["humanBones"]
