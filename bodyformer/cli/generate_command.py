@@ -1,4 +1,4 @@
-"""`bodyformer generate AUDIO [--words FILE] [--model REF] [-n N] -o OUT`: one file per sample
+"""`bodyformer generate AUDIO [--words FILE | --transcript TEXT] [--model REF] [-n N] -o OUT`: one file per sample
 (OUT_0.bvh, OUT_1.bvh, ...; OUT_0.vrma ... with --format vrma), or with --format glb one OUT.glb
 holding an animation per sample, on the default model unless --model names another."""
 from __future__ import annotations

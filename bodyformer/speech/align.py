@@ -18,6 +18,7 @@ from bodyformer.speech.words import EngineWord, FittedWords, WordTimings, fit_wo
 ALIGN_RATE = 16_000  # the acoustic model's rate
 _FRAMES_PER_SECOND = 100  # pocketsphinx's frame rate (10 ms)
 _NOT_WORDS = ("<s>", "</s>", "<sil>")
+_SPACE = re.compile(r"[\s\x00-\x1f]+")  # control characters too: the dictionary's C strings end at a NUL
 _EDGE_PUNCTUATION = re.compile(r"^[^\w']+|[^\w']+$")
 _ALTERNATIVE = re.compile(r"\(\d+\)$")  # the dictionary's second pronunciation of "read" is "read(2)"
 
@@ -41,18 +42,18 @@ class TranscriptAligner:
             raise AlignmentError("the transcript has no words")
         decoder = self._take()
         try:
-            spoken = [token for token in tokens if decoder.lookup_word(token[1])]
-            if not spoken:
+            known = [index for index, (_, key) in enumerate(tokens) if decoder.lookup_word(key)]
+            if not known:
                 raise AlignmentError("the aligner's English dictionary knows none of the transcript's words, "
                                      "so they cannot be placed in the audio")
-            times = _align(decoder, _pcm16(audio, rate), [key for _, key in spoken])
+            times = dict(zip(known, _align(decoder, _pcm16(audio, rate), [tokens[index][1] for index in known])))
         finally:
             self._give_back(decoder)
-        timed = {id(token): span for token, span in zip(spoken, times)}
-        words = tuple(EngineWord(text, *timed.get(id(token), (None, None))) for token in tokens for text in [token[0]])
-        unknown = [f"word {index} ({token[0]!r})" for index, token in enumerate(tokens) if id(token) not in timed]
-        notes = (f"the aligner's dictionary cannot pronounce {len(unknown)} word{'s' if len(unknown) > 1 else ''}, "
-                 f"placed between the aligned words around them instead: {', '.join(unknown)}",) if unknown else ()
+        words = tuple(EngineWord(text, *times.get(index, (None, None))) for index, (text, _) in enumerate(tokens))
+        unknown = [f"word {index} ({text!r})" for index, (text, _) in enumerate(tokens) if index not in times]
+        count = f"{len(unknown)} word{'s' if len(unknown) > 1 else ''}"
+        notes = (f"the aligner's dictionary cannot pronounce {count} (spelling numbers and names as they sound "
+                 f"gets them aligned): {', '.join(unknown)}",) if unknown else ()
         return WordTimings("transcript", words, notes)
 
     def _take(self):
@@ -76,11 +77,11 @@ class TranscriptAligner:
 def _tokens(transcript: str) -> list[tuple[str, str]]:
     """(text as written, dictionary key) per word; punctuation standing alone joins the word before."""
     tokens: list[tuple[str, str]] = []
-    for text in transcript.split():
+    for text in _SPACE.split(transcript):
         key = _EDGE_PUNCTUATION.sub("", text.lower())
         if key:
             tokens.append((text, key))
-        elif tokens:
+        elif text and tokens:
             tokens[-1] = (f"{tokens[-1][0]} {text}", tokens[-1][1])
     return tokens
 
@@ -98,8 +99,12 @@ def _align(decoder, pcm: bytes, keys: list[str]) -> list[tuple[float, float]]:
     decoder.start_utt()
     decoder.process_raw(pcm, full_utt=True)
     decoder.end_utt()
+    found = decoder.seg()
+    if found is None:  # no path through the words fits the audio (far too many words, or other speech)
+        raise AlignmentError(f"the transcript's {len(keys)} words could not be aligned to "
+                             f"{len(pcm) / 2 / ALIGN_RATE:.2f} s of audio; check that it is what the audio says")
     segments = [(_ALTERNATIVE.sub("", segment.word), segment.start_frame, segment.end_frame)
-                for segment in decoder.seg() if segment.word not in _NOT_WORDS]
+                for segment in found if segment.word not in _NOT_WORDS]
     if [word for word, _, _ in segments] != keys:
         raise AlignmentError(f"the transcript could not be aligned to the audio (the aligner placed "
                              f"{len(segments)} of its {len(keys)} words); check that it is what the audio says")

@@ -34,13 +34,15 @@ def test_words_the_dictionary_lacks_are_placed_and_reported(aligner, speech_16k)
     fitted = words_for_audio(speech_16k, 16_000, None, "hello there goodbye my Zorblax see you tomorrow", aligner)
     placed = fitted.words[4]
     assert placed.word == "Zorblax" and fitted.words[3].end <= placed.start < placed.end <= fitted.words[5].start
-    assert fitted.warnings[0] == ("the aligner's dictionary cannot pronounce 1 word, placed between the aligned "
-                                  "words around them instead: word 4 ('Zorblax')")
+    assert fitted.warnings == ["the aligner's dictionary cannot pronounce 1 word (spelling numbers and names as "
+                               "they sound gets them aligned): word 4 ('Zorblax')",
+                               "placed 1 word without times between their timed neighbours: word 4 ('Zorblax')"]
 
 
 @pytest.mark.parametrize("transcript, message", [
     ("  ...  ", "the transcript has no words"),
     ("Zorblax Quuxly", "knows none of the transcript's words"),
+    ("hello " * 400, "the transcript's 400 words could not be aligned to 5.91 s of audio"),
 ])
 def test_a_transcript_that_cannot_be_aligned_says_why(aligner, speech_16k, transcript, message):
     with pytest.raises(AlignmentError, match=message):
