@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -13,8 +14,10 @@ import pytest
 
 import gltfkit
 from bodyformer.motion import forward_kinematics, read_bvh
-from bodyformer.motion.humanoid import REQUIRED_BONES, VRM_PARENTS
+from bodyformer.motion.humanoid import REQUIRED_BONES, VRM_PARENTS, humanoid_bones_from_names
 from bodyformer.runtime.gltf import VRMA_EXTENSION
+from bodyformer.runtime.manifest import ModelFileError, ModelManifest
+from bodyformer.runtime.output import AnimationFiles
 from conftest import make_features
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -123,3 +126,26 @@ def test_blender_imports_the_glb_as_one_armature_that_moves_as_the_bvh(model, sa
         assert action["frame_range"] == [0, 44]
         error = np.abs(gltfkit.y_up(action["positions"]) - bvh_positions(model, rotations)[:, watched]).max()
         assert error < 0.01, f"seed {seed}: {error * 100:.2f} cm from the BVH answer"
+
+
+def test_manifests_without_humanoid_bones_get_them_from_the_joint_names(model_dir, tmp_path):
+    copy = tmp_path / "random" / "1"
+    shutil.copytree(model_dir, copy)
+    values = json.loads((copy / "model.json").read_text())
+    assert values["humanoid_bones"] == list(humanoid_bones_from_names(values["joint_names"]))  # export writes them
+    (copy / "model.json").write_text(json.dumps({k: v for k, v in values.items() if k != "humanoid_bones"}))
+    assert ModelManifest.load(copy).humanoid_bones == tuple(values["humanoid_bones"])
+    (copy / "model.json").write_text(json.dumps({**values, "humanoid_bones": ["hips"] * len(values["joint_names"])}))
+    with pytest.raises(ModelFileError, match="humanoid_bones: .*more than one joint"):
+        ModelManifest.load(copy)
+
+
+def test_a_skeleton_without_the_required_humanoid_bones_gets_a_glb_but_no_vrma(model, samples):
+    bones = tuple("" if "Leg" in b else b for b in model.manifest.humanoid_bones)
+    files = AnimationFiles(model.skeleton, bones, model.animation_files.humanoid.tpose_local, 20, "legless-v1")
+    gltf = gltfkit.load(files.glb(samples.rotations, list(samples.seeds), {}))
+    assert all(n.rotation is None for n in gltf.nodes)  # resting in the BVH's own rest pose
+    _, positions = gltfkit.animated_positions(gltf, 0)
+    np.testing.assert_allclose(positions, bvh_positions(model, samples.rotations[0]), atol=1e-5)
+    with pytest.raises(ValueError, match="no VRM Animation for this model: .*leftUpperLeg"):
+        files.vrma(samples.rotations[0], samples.seeds[0], {})

@@ -11,6 +11,8 @@ import pytest
 
 import gltfkit
 from bodyformer.motion.humanoid import humanoid_bones_from_names
+from service.errors import InvalidInput
+from service.messages import Motion, MotionHeader
 from servicekit import grpc_request, multipart
 
 
@@ -80,3 +82,15 @@ def test_an_unknown_format_names_the_formats_on_both_transports(server, speech):
         server.stub().Generate(grpc_request(speech, format="fbx"))
     assert error.value.code() == grpc.StatusCode.INVALID_ARGUMENT
     assert all(f in error.value.details() for f in ("json", "bvh", "glb", "vrma"))
+
+
+def test_a_model_that_is_not_humanoid_answers_vrma_with_the_reason():
+    class LeglessModel:  # what GestureModel.vrma raises for a skeleton without VRM's required bones
+        def vrma(self, rotations, seed, extras):
+            raise ValueError("no VRM Animation for this model: the skeleton has no joint for ['leftUpperLeg']")
+
+    header = MotionHeader(model="legless", version=1, fps=20.0, joints=["Hips"], parents=[-1], has_words=False,
+                          seeds=[3], total_frames=2, audio_seconds=0.1, modes=["NS", "NS"], words=[])
+    with pytest.raises(InvalidInput) as error:
+        Motion(header, np.tile(np.eye(3), (1, 2, 1, 1, 1)), LeglessModel()).file("vrma")
+    assert error.value.field == "format" and "leftUpperLeg" in error.value.detail
