@@ -27,7 +27,7 @@ from bodyformer.speech.words import Word
 
 ROOT = Path(__file__).resolve().parents[1]
 SECONDS = 15.0
-TARGETS = {"median": 0.050, "p90": 0.120, "seconds per 15 s": 0.5}
+TARGET_MEDIAN, TARGET_P90, TARGET_SECONDS = 0.050, 0.120, 0.5  # the targets, in seconds
 
 
 def first_seconds(audio: np.ndarray, words: list[Word], seconds: float) -> tuple[np.ndarray, list[Word]]:
@@ -68,18 +68,13 @@ def main() -> int:
             started = time.perf_counter()
             aligner.align(clip, AUDIO_RATE, transcript)
             timings.append((time.perf_counter() - started) * SECONDS / (len(clip) / AUDIO_RATE))
-    errors_ms = np.array(errors)
-    figures = {"median": float(np.median(errors_ms)), "p90": float(np.percentile(errors_ms, 90)),
-               "seconds per 15 s": float(np.median(timings))}
+    errors = np.array(errors)
+    median, p90, per_15s = float(np.median(errors)), float(np.percentile(errors, 90)), float(np.median(timings))
     print(f"{len(recordings)} recordings of {args.corpus.name}/{args.split}, {total_words} words, "
           f"{unplaced} not placed")
-    for name, value in figures.items():
-        unit = f"{value * 1000:.0f} ms" if name != "seconds per 15 s" else f"{value:.3f} s"
-        target = TARGETS[name]
-        verdict = "meets" if value <= target else "misses"
-        label = f"|aligned start - true start| {name}" if name != "seconds per 15 s" else "alignment time per 15 s"
-        print(f"{label}: {unit} ({verdict} the target of {target * 1000:.0f} ms)" if name != "seconds per 15 s"
-              else f"{label}: {unit} ({verdict} the target of {target} s)")
+    print(f"|aligned start - true start|: median {median * 1000:.0f} ms (target <= {TARGET_MEDIAN * 1000:.0f}), "
+          f"p90 {p90 * 1000:.0f} ms (target <= {TARGET_P90 * 1000:.0f})")
+    print(f"alignment time for {SECONDS:.0f} s of speech: {per_15s:.3f} s (target < {TARGET_SECONDS} s)")
     return 0
 
 

@@ -2,6 +2,7 @@
 what was read and repaired is in the answer; what cannot be right is a 400 naming the word."""
 from __future__ import annotations
 
+import base64
 import json
 
 import grpc
@@ -13,6 +14,11 @@ ENGINE_FILES = {"polly": "polly_speech_marks.jsonl", "aws-transcribe": "aws_tran
                 "azure": "azure_detailed.json", "deepgram": "deepgram.json", "assemblyai": "assemblyai.json",
                 "elevenlabs": "elevenlabs_with_timestamps.json", "whisperx": "whisperx.json"}
 TRANSCRIPT = "Hello there. Goodbye, my friend, see you tomorrow!"
+
+
+def in_milliseconds(speech) -> list[dict]:
+    """The fixture's words as a bare list in milliseconds (AssemblyAI's words, many TTS engines)."""
+    return [{"word": w["word"], "start": round(w["start"] * 1000), "end": round(w["end"] * 1000)} for w in speech.words]
 
 
 def post(server, speech, words: bytes | None = None, name: str = "words.json", **fields):
@@ -47,8 +53,7 @@ def test_repairs_are_reported_in_the_json_and_the_bvh_header(server, speech):
 
 
 def test_milliseconds_are_read_when_named(server, speech):
-    in_ms = [{"word": w["word"], "start": round(w["start"] * 1000), "end": round(w["end"] * 1000)}
-             for w in speech.words]
+    in_ms = in_milliseconds(speech)
     named = post(server, speech, json.dumps(in_ms).encode(), words_format="json-milliseconds")
     assert named.status_code == 200, named.text
     refused = post(server, speech, json.dumps(in_ms).encode())
@@ -84,6 +89,16 @@ def test_a_transcript_is_aligned_to_the_audio(server, speech):
     assert all(abs(a - w["start"]) < 0.2 for a, w in zip(starts, speech.words))
 
 
+def test_a_json_body_takes_a_transcript_and_a_words_format(server, speech):
+    audio = base64.b64encode(speech.wav).decode()
+    aligned = server.rest.post("/v1/models/default/generate", json={"audio_base64": audio, "transcript": TRANSCRIPT})
+    assert aligned.status_code == 200 and aligned.json()["words_format"] == "transcript"
+    in_ms = in_milliseconds(speech)
+    named = server.rest.post("/v1/models/default/generate",
+                             json={"audio_base64": audio, "words": in_ms, "words_format": "json-milliseconds"})
+    assert named.status_code == 200 and named.json()["words_format"] == "json-milliseconds"
+
+
 def test_grpc_words_data_transcript_and_warnings(server, speech):
     stub = server.stub()
     polly = (SPEECH / "words" / "polly_speech_marks.jsonl").read_bytes()
@@ -98,6 +113,9 @@ def test_grpc_words_data_transcript_and_warnings(server, speech):
     assert "zero length" in header.warnings[0]
     aligned = stub.Generate(grpc_request(speech, words=False, seed=1, transcript=TRANSCRIPT))
     assert aligned.words_format == "transcript" and aligned.has_words
+    in_ms = json.dumps(in_milliseconds(speech)).encode()
+    named = stub.Generate(grpc_request(speech, words=False, seed=1, words_data=in_ms, words_format="json-milliseconds"))
+    assert named.words_format == "json-milliseconds" and list(named.warnings) == []
     with pytest.raises(grpc.RpcError) as caught:
         stub.Generate(grpc_request(speech, seed=1, words_data=polly))
     assert caught.value.code() == grpc.StatusCode.INVALID_ARGUMENT and "words_data" in caught.value.details()
