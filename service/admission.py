@@ -105,13 +105,20 @@ def _past_deadline() -> DeadlineExceeded:
     return DeadlineExceeded("the request ran past its deadline; send shorter audio, fewer samples, or allow more time")
 
 
+def waiting_threads(settings: Settings, admitted: int) -> int:
+    """Threads for `admitted` generations at once: with the step engine each waits for its steps most of
+    the time, so each gets one; without it, settings.inference_threads."""
+    return max(settings.inference_threads, admitted) if settings.step_engine else settings.inference_threads
+
+
 class InferencePool:
     """The inference threads, and the admission limit on the generations they run."""
 
     def __init__(self, settings: Settings, metrics: Metrics) -> None:
         self._limit, self._retry_after = settings.max_concurrent_generations, settings.retry_after_seconds
         self._metrics = metrics
-        self._executor = ThreadPoolExecutor(settings.inference_threads, thread_name_prefix="inference")
+        self._executor = ThreadPoolExecutor(waiting_threads(settings, settings.max_concurrent_generations),
+                                            thread_name_prefix="inference")
         self._admitted = 0
         self._lock = threading.Lock()
 

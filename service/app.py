@@ -11,6 +11,7 @@ from __future__ import annotations
 import asyncio
 import logging
 from contextlib import asynccontextmanager
+from functools import partial
 from http import HTTPStatus
 from pathlib import Path
 
@@ -38,7 +39,9 @@ STATIC_DIR = Path(__file__).parent / "static"
 def create_app(settings: Settings, model_factory=None) -> FastAPI:
     """The whole service for `settings`; `model_factory` replaces GestureModel (tests only)."""
     if model_factory is None:
-        from bodyformer.runtime.model import GestureModel as model_factory
+        from bodyformer.runtime.model import GestureModel
+
+        model_factory = partial(GestureModel, step_engine=settings.step_engine)
     registry = Registry(settings.model_store, settings.default_model, model_factory, settings.onnx_threads)
     dataplane = DataPlane(settings, registry, Metrics())
 

@@ -26,7 +26,7 @@ import numpy as np
 
 from bodyformer.speech.audio import AudioError, decode_pcm, pcm_sample_bytes
 from bodyformer.speech.words import WordTimingError
-from service.admission import check_live_start
+from service.admission import check_live_start, waiting_threads
 from service.errors import DeadlineExceeded, InvalidInput, PayloadTooLarge, ShuttingDown, TooManyStreams
 from service.logs import RequestContext
 from service.messages import (MAX_SEED, FrameChunk, LiveAudio, LiveEnd, LiveEvent, LiveStart, LiveWord, MotionHeader,
@@ -44,7 +44,8 @@ class LiveStreams:
 
     def __init__(self, settings: Settings, registry: Registry, metrics: Metrics) -> None:
         self.settings, self.registry, self.metrics = settings, registry, metrics
-        self._executor = ThreadPoolExecutor(settings.inference_threads, thread_name_prefix="live")
+        self._executor = ThreadPoolExecutor(waiting_threads(settings, settings.max_live_streams),
+                                            thread_name_prefix="live")
         self._lock = threading.Lock()
         self._open = 0
         self._closing: dict[asyncio.Event, asyncio.AbstractEventLoop] = {}  # one per open stream
@@ -190,11 +191,15 @@ class _LiveStream:
         return audio
 
     def after_work(self, release: Callable[[], None]) -> None:
-        """Call `release` once no decoding of this stream is in flight."""
-        if self._work is None or self._work.done():
+        """Once no decoding of this stream is in flight: free what its generation holds, then `release`."""
+        def finish() -> None:
+            self._generation.close()
             release()
+
+        if self._work is None or self._work.done():
+            finish()
         else:
-            self._work.add_done_callback(lambda _: release())
+            self._work.add_done_callback(lambda _: finish())
 
 
 async def _next_event(events: AsyncIterator[LiveEvent], closing: asyncio.Event, idle: float):

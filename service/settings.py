@@ -47,6 +47,10 @@ class Settings(BaseSettings):
     inference_threads: int = Field(2, gt=0)
     onnx_threads: int = Field(1, gt=0)
     stream_chunk_frames: int = Field(10, gt=0)  # 0.5 s at 20 fps
+    # One batched decoder step for every generation of a model (bodyformer.runtime.step_engine); off, each
+    # generation steps alone (for comparison). On, a generation's thread mostly waits for the engine, so
+    # the inference threads are at least max_concurrent_generations and the live ones max_live_streams.
+    step_engine: bool = True
 
     # Live streams (GenerateLive, the /live WebSocket): held at once (beyond it RESOURCE_EXHAUSTED / 429),
     # how long one may go without sending anything, the lookahead a start without one gets and the

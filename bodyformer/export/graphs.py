@@ -61,8 +61,10 @@ class _StepLayer(nn.Module):
         self.cross_bias = layer.cross_bias
 
     def forward(self, x: torch.Tensor, position: torch.Tensor, cache_kt: torch.Tensor, cache_v: torch.Tensor,
-                cache_bias: torch.Tensor, cross_kt: torch.Tensor,
-                cross_v: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+                cache_bias: torch.Tensor, cross_kt: torch.Tensor, cross_v: torch.Tensor,
+                cross_mask: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """position [1] (every row at one frame) or [N]; cache_bias [C] or [N,1,1,C]; cross_mask None or
+        [N,1,1,T] (0 for the memory a row has, -inf for padding)."""
         N, D = x.shape
         H = self.n_heads
         scale = 1.0 / math.sqrt(D // H)
@@ -78,8 +80,12 @@ class _StepLayer(nn.Module):
         # samples are not folded into one matmul's rows: onnxruntime sums a 1-row product in another
         # order, and a sample's motion must not depend on how many were asked for
         scores = (qc @ cross_kt) * scale  # [N,H,1,T]
-        alignment = self.cross_bias(position, cross_kt.shape[-1])  # [H,1,T] or None
-        pc = F.softmax(scores if alignment is None else scores + alignment, dim=-1)
+        alignment = self.cross_bias(position, cross_kt.shape[-1])  # [H,1 or N,T] or None
+        if alignment is not None:
+            scores = scores + alignment.transpose(0, 1).unsqueeze(2)  # [1 or N,H,1,T]
+        if cross_mask is not None:
+            scores = scores + cross_mask
+        pc = F.softmax(scores, dim=-1)
         x = x + self.cross_out((pc @ cross_v).reshape(N, D))
         x = x + self.ff(self.ln_ff(x))
         return x, k.transpose(-1, -2), v  # [N,d], [N,H,dh,1], [N,H,1,dh]
@@ -101,19 +107,53 @@ class DecoderStepGraph(nn.Module):
         N, _ = prev_pose.shape
         L = len(self.layers)
         cross, cached = caches[:2 * L], caches[2 * L:]
-        C = cached[1].shape[2]
+        slots = torch.arange(cached[1].shape[2], device=step.device)  # [C]
+        cache_bias = torch.where(slots < step, 0.0, float("-inf")).to(prev_pose.dtype)  # [C]: hide unwritten slots
+        return self.decode(prev_pose, step.expand(N), mode, mode_time, eta, cross, cached, cache_bias, step[:1])
+
+    def decode(self, prev_pose: torch.Tensor, step: torch.Tensor, mode: torch.Tensor, mode_time: torch.Tensor,
+               eta: torch.Tensor, cross: tuple[torch.Tensor, ...], cached: tuple[torch.Tensor, ...],
+               cache_bias: torch.Tensor, alignment_step: torch.Tensor,
+               cross_mask: torch.Tensor | None = None) -> tuple[torch.Tensor, ...]:
+        """The step for rows at frames `step` [N]; `alignment_step` is [1] where every row is at one frame."""
         m = self.model
-        position = step.to(torch.float32).expand(N)  # [N]
+        position = step.to(torch.float32)  # [N]
         # the learned start pose lives in the graph, so callers need not know it
-        prev_pose = torch.where(step == 0, m.start_pose, prev_pose)  # [N,6J]
+        prev_pose = torch.where((step == 0).unsqueeze(1), m.start_pose, prev_pose)  # [N,6J]
         x = m.motion_embed(m.motion_proj(prev_pose.unsqueeze(1)), position.unsqueeze(1), mode.unsqueeze(1),
                            mode_time.unsqueeze(1))  # [N,1,d]
         x = (x + eta.unsqueeze(1)).squeeze(1)  # [N,d]
-        slots = torch.arange(C, device=step.device)  # [C]
-        cache_bias = torch.where(slots < step, 0.0, float("-inf")).to(x.dtype)  # [C]: hide unwritten slots
+        alignment_position = alignment_step.to(torch.float32)
         new = []
         for i, layer in enumerate(self.layers):
-            x, k, v = layer(x, position[:1], cached[2 * i], cached[2 * i + 1], cache_bias, cross[2 * i],
-                            cross[2 * i + 1])
+            x, k, v = layer(x, alignment_position, cached[2 * i], cached[2 * i + 1], cache_bias, cross[2 * i],
+                            cross[2 * i + 1], cross_mask)
             new += [k, v]
         return (m.pose_out(m.ln_decoder(x)), *new)
+
+
+class BatchDecoderStepGraph(nn.Module):
+    """DecoderStepGraph for rows that need not share anything: each row has its own frame index, eta and
+    memory, so the decoder steps of different requests and streams run as one batch (runtime.step_engine).
+    Memories are padded to one length T and caches to C; `memory_frames` says how much of its memory a
+    row has, and the cache is masked per row at its own step."""
+
+    def __init__(self, model: BodyFormer):
+        super().__init__()
+        self.step_graph = DecoderStepGraph(model)
+
+    def forward(self, prev_pose: torch.Tensor, step: torch.Tensor, mode: torch.Tensor, mode_time: torch.Tensor,
+                eta: torch.Tensor, memory_frames: torch.Tensor, *caches: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        """prev_pose [R,6J], step [R] int64, mode [R] int64, mode_time [R], eta [R,d], memory_frames [R] int64,
+        then per layer cross keys [R,H,dh,T] and values [R,H,T,dh], then per layer cached self keys
+        [R,H,dh,C] and values [R,H,C,dh] -> pose [R,6J], then per layer the new keys [R,H,dh,1] and
+        values [R,H,1,dh]."""
+        L = len(self.step_graph.layers)
+        cross, cached = caches[:2 * L], caches[2 * L:]
+        C, T = cached[1].shape[2], cross[1].shape[2]
+        slots = torch.arange(C, device=step.device)  # [C]
+        cache_bias = torch.where(slots < step.unsqueeze(1), 0.0, float("-inf")).to(prev_pose.dtype)  # [R,C]
+        frames = torch.arange(T, device=step.device)  # [T]
+        cross_mask = torch.where(frames < memory_frames.unsqueeze(1), 0.0, float("-inf")).to(prev_pose.dtype)  # [R,T]
+        return self.step_graph.decode(prev_pose, step, mode, mode_time, eta, cross, cached, cache_bias[:, None, None],
+                                      step, cross_mask[:, None, None])

@@ -7,13 +7,14 @@ from pathlib import Path
 import onnx
 import torch
 
-from bodyformer.export.graphs import DecoderStepGraph, EncoderGraph
+from bodyformer.export.graphs import BatchDecoderStepGraph, DecoderStepGraph, EncoderGraph
 from bodyformer.nn.model import BodyFormer
 from bodyformer.runtime.manifest import GraphSpec, TensorSpec
 from bodyformer.runtime.sessions import cache_names
 
 ENCODER_FILE = "encoder.onnx"
 DECODER_STEP_FILE = "decoder_step.onnx"
+DECODER_BATCH_FILE = "decoder_batch.onnx"
 _ONNX_DTYPES = {onnx.TensorProto.FLOAT: "float32", onnx.TensorProto.INT64: "int64"}
 
 
@@ -40,7 +41,8 @@ def _export(module: torch.nn.Module, args: tuple, path: Path, input_names: list[
 
 
 def export_graphs(model: BodyFormer, directory: Path) -> dict[str, GraphSpec]:
-    """Write encoder.onnx and decoder_step.onnx into `directory`; returns their specs by name."""
+    """Write encoder.onnx, decoder_step.onnx and decoder_batch.onnx into `directory`; returns their specs
+    by name."""
     c = model.config
     L, H, dh, W, P = c.n_decoder_layers, c.n_heads, c.d_model // c.n_heads, c.window, c.pose_dim
     batch, frames, samples = torch.export.Dim("batch"), torch.export.Dim("frames", max=W), torch.export.Dim("samples")
@@ -65,4 +67,25 @@ def export_graphs(model: BodyFormer, directory: Path) -> dict[str, GraphSpec]:
         ["pose", *new],
         ({0: samples}, None, {0: samples}, {0: samples}, {0: samples},
          (*[{3: frames}, {2: frames}] * L, *[{0: samples, 3: cache}, {0: samples, 2: cache}] * L)))  # varargs, one tuple
-    return {"encoder": encoder, "decoder_step": decoder}
+    return {"encoder": encoder, "decoder_step": decoder, "decoder_batch": export_batch_graph(model, directory)}
+
+
+def export_batch_graph(model: BodyFormer, directory: Path) -> GraphSpec:
+    """Write decoder_batch.onnx (graphs.BatchDecoderStepGraph) into `directory`; also for a version
+    directory exported before it existed, from the same checkpoint (README, Speed)."""
+    c = model.config
+    L, H, dh, W, P = c.n_decoder_layers, c.n_heads, c.d_model // c.n_heads, c.window, c.pose_dim
+    rows, frames, cache = torch.export.Dim("rows"), torch.export.Dim("frames", max=W), torch.export.Dim("cache", max=W)
+    cross, cached, new = cache_names(L)
+    R, T, C = 3, min(W, 7), min(W, 5)  # distinct, so no axis is specialised
+    cross_args = [torch.zeros(R, H, dh, T) if i % 2 == 0 else torch.zeros(R, H, T, dh) for i in range(2 * L)]
+    cached_args = [torch.zeros(R, H, dh, C) if i % 2 == 0 else torch.zeros(R, H, C, dh) for i in range(2 * L)]
+    per_row = {0: rows}
+    return _export(
+        BatchDecoderStepGraph(model),
+        (torch.zeros(R, P), torch.tensor([1, 2, 0]), torch.zeros(R, dtype=torch.int64), torch.zeros(R),
+         torch.zeros(R, c.d_model), torch.tensor([T, T - 1, T]), *cross_args, *cached_args),
+        directory / DECODER_BATCH_FILE,
+        ["prev_pose", "step", "mode", "mode_time", "eta", "memory_frames", *cross, *cached], ["pose", *new],
+        (per_row, per_row, per_row, per_row, per_row, per_row,
+         (*[{0: rows, 3: frames}, {0: rows, 2: frames}] * L, *[{0: rows, 3: cache}, {0: rows, 2: cache}] * L)))

@@ -23,6 +23,7 @@ import numpy as np
 import onnxruntime as ort
 
 from bodyformer.runtime.sessions import StepDecoder
+from bodyformer.runtime.step_engine import BatchedStepDecoder
 
 # (start, stop) -> the encoder's inputs for frames [start, stop): normalised speech [1,t,S],
 # mode [1,t] int64, mode_time [1,t] float32
@@ -42,7 +43,7 @@ def decoding_window_starts(num_frames: int, window: int, seed_frames: int) -> li
 class WindowedDecoder:
     """One generation's decoding state across windows; see the module docstring."""
 
-    def __init__(self, encoder: ort.InferenceSession, decoder: StepDecoder, eta: np.ndarray,
+    def __init__(self, encoder: ort.InferenceSession, decoder: StepDecoder | BatchedStepDecoder, eta: np.ndarray,
                  inputs: WindowInputs, window: int, seed_frames: int, chunk_frames: int,
                  lookahead: int | None = None) -> None:
         self._encoder, self._decoder, self._eta, self._inputs = encoder, decoder, eta, inputs
@@ -59,6 +60,16 @@ class WindowedDecoder:
     def decode(self, ready: int, available: int, total: int | None) -> Iterator[tuple[int, np.ndarray]]:
         """Decode frames below `ready`; yields (first frame, normalised poses [N,t,6J]) for frames that
         are final, at most `chunk_frames` at a time."""
+        try:
+            yield from self._decode(ready, available, total)
+        finally:
+            self._decoder.pause()  # until the next call, the step engine need not wait for this generation
+
+    def close(self) -> None:
+        """The generation is over (finished or abandoned)."""
+        self._decoder.release()
+
+    def _decode(self, ready: int, available: int, total: int | None) -> Iterator[tuple[int, np.ndarray]]:
         while True:
             stop = self.start + self.window
             last = total is not None and stop >= total

@@ -54,6 +54,10 @@ class LiveGeneration:
     def done(self) -> bool:
         return self.speech.ended and self._decoder.emitted == self.speech.available_frames
 
+    def close(self) -> None:
+        """The stream is over (ended or abandoned): free what its decoding holds."""
+        self._decoder.close()
+
     def advance(self) -> Iterator[MotionChunk]:
         """Decode what the audio so far allows; the chunks of frames that became final."""
         available = self.speech.available_frames

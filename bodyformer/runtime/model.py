@@ -22,6 +22,7 @@ from bodyformer.runtime.live import LiveGeneration
 from bodyformer.runtime.manifest import ModelFileError, ModelManifest
 from bodyformer.runtime.output import AnimationFiles, sixd_to_rotations, to_bvh, to_quaternions
 from bodyformer.runtime.sessions import StepDecoder, create_session
+from bodyformer.runtime.step_engine import BatchedStepDecoder, StepEngine
 from bodyformer.speech.features import SpeechFeatures, SpeechFeaturizer
 from bodyformer.speech.pca import WordPCA
 from bodyformer.speech.words import Word
@@ -49,11 +50,14 @@ def _load_npz(path: Path, keys: tuple[str, ...]) -> dict[str, np.ndarray]:
 
 
 class GestureModel:
-    def __init__(self, directory: str | Path, threads: int = 1) -> None:
+    def __init__(self, directory: str | Path, threads: int = 1, step_engine: bool = True) -> None:
+        """`step_engine`: batch the decoder steps of all this model's generations (runtime.step_engine),
+        where the version has decoder_batch.onnx; off, each generation steps alone."""
         self.directory = Path(directory)
         self.threads = threads
+        self.step_engine = step_engine
         self.manifest = ModelManifest.load(self.directory)
-        self._encoder = self._decoder = None
+        self._encoder = self._decoder = self._engine = None
         self._featurizer: SpeechFeaturizer | None = None
 
     @property
@@ -85,9 +89,16 @@ class GestureModel:
         self._featurizer = self._open_featurizer()
         self._encoder = create_session(d / m.graphs["encoder"].file, self.threads)
         self._decoder = create_session(d / m.graphs["decoder_step"].file, self.threads, profile_prefix)
+        if self.step_engine and "decoder_batch" in m.graphs:
+            n = m.network
+            self._engine = StepEngine(create_session(d / m.graphs["decoder_batch"].file, self.threads),
+                                      n.n_decoder_layers, n.n_heads, m.head_dim, m.window_frames, m.pose_dim,
+                                      m.latent_dim)
 
     def unload(self) -> None:
-        self._encoder = self._decoder = self._featurizer = None
+        if self._engine is not None:
+            self._engine.close()
+        self._encoder = self._decoder = self._featurizer = self._engine = None
 
     def end_profiling(self) -> str:
         """Stop decoder profiling; returns the trace file."""
@@ -140,8 +151,11 @@ class GestureModel:
                           for i in range(num_samples)])
         return (self._prior_mu + np.float32(temperature) * self._prior_std * noise).astype(np.float32)
 
-    def step_decoder(self, num_samples: int) -> StepDecoder:
-        """A StepDecoder for `num_samples` samples over this model's window."""
+    def step_decoder(self, num_samples: int) -> StepDecoder | BatchedStepDecoder:
+        """A stepper for `num_samples` samples over this model's window: rows of the step engine where
+        there is one, else a StepDecoder of their own."""
+        if self._engine is not None:
+            return self._engine.decoder(num_samples)
         m = self.manifest
         return StepDecoder(self._require()[1], num_samples, m.network.n_decoder_layers, m.network.n_heads,
                            m.head_dim, m.window_frames, m.pose_dim, m.latent_dim, self.growing_cache)
@@ -171,8 +185,11 @@ class GestureModel:
             return speech[:, start:stop], mode[:, start:stop], mode_time[:, start:stop]
 
         decoder = self.windowed_decoder(inputs, num_samples, seed, temperature, chunk_frames)
-        for start, poses in decoder.decode(T, T, T):
-            yield self.motion_chunk(start, poses)
+        try:
+            for start, poses in decoder.decode(T, T, T):
+                yield self.motion_chunk(start, poses)
+        finally:
+            decoder.close()
 
     def live(self, source_rate: int, num_samples: int = 1, seed: int = 0, temperature: float = 1.0,
              lookahead_seconds: float = 0.5, chunk_frames: int = 20) -> LiveGeneration:

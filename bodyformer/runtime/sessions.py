@@ -150,3 +150,9 @@ class StepDecoder:
     def force(self, pose: np.ndarray) -> None:
         """Feed `pose` [N,6J] or [6J] to the next step instead of the one just decoded."""
         self.prev_pose[...] = pose
+
+    def pause(self) -> None:
+        """A run of steps ends; nothing to do for a decoder of its own (runtime.step_engine's waits less)."""
+
+    def release(self) -> None:
+        """The generation is done; its buffers go with the object (runtime.step_engine's rows are freed)."""

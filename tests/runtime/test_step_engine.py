@@ -1,0 +1,54 @@
+"""The step engine: every generation's decoder steps in one batch, with the motion each would make alone."""
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from bodyformer.runtime.model import GestureModel
+
+
+@pytest.fixture(scope="module")
+def unbatched(model_dir):
+    model = GestureModel(model_dir, step_engine=False)
+    model.load()
+    return model
+
+
+def test_batched_steps_make_the_motion_of_unbatched_ones(model, unbatched, features):
+    features = features(3 * model.manifest.window_frames)  # several windows
+    batched = model.generate(features, 3, seed=4).rotations
+    alone = unbatched.generate(features, 3, seed=4).rotations
+    assert model._engine is not None and unbatched._engine is None
+    assert np.abs(batched - alone).max() < 1e-5
+
+
+def test_a_request_makes_the_same_motion_with_or_without_neighbours(model, features):
+    clip = features(70)
+    alone = model.generate(clip, 2, seed=9).rotations
+    assert model.generate(clip, 2, seed=9).rotations.tobytes() == alone.tobytes()
+    results, batches_before = {}, model._engine.batches
+
+    def run(i: int) -> None:
+        time.sleep(0.002 * i)  # neighbours at other frames, with other lengths and sample counts
+        results[i] = model.generate(clip if i == 0 else features(40 + 25 * i, seed=i), 2 if i == 0 else 1 + i % 3,
+                                    9 if i == 0 else 100 + i).rotations
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(6)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    rows = model._engine.rows_served
+    assert np.abs(results[0] - alone).max() < 1e-5  # the padding a neighbour brings changes rounding only
+    steps = model._engine.batches - batches_before
+    assert steps < sum(r.shape[0] * r.shape[1] for r in results.values()) / 2, "the steps were not batched"
+    assert rows > 0 and not model._engine._holders  # every generation gave its rows back
+
+
+def test_an_abandoned_stream_gives_its_rows_back(model, features):
+    stream = model.generate_stream(features(90), 2, seed=1, chunk_frames=5)
+    next(stream)
+    assert model._engine._holders
+    stream.close()
+    assert not model._engine._holders
