@@ -6,7 +6,7 @@ Each recording of the demo corpus's split is aligned from its words alone (the t
 times) by bodyformer.speech.align; prints the median and 90th percentile of |aligned start - true
 start| over every word the aligner placed, how many it could not place, and the time to align
 15 s of speech (the first 15 s of each recording, cut between words; median over recordings and
-repeats, after one warm-up call). Targets: median <= 50 ms, p90 <= 120 ms, < 0.5 s per 15 s.
+repeats, after one warm-up call), wall-clock and CPU (the aligner uses one core). Targets: median <= 50 ms, p90 <= 120 ms, < 0.5 s per 15 s.
 
 The demo corpus is built by `bodyformer corpus build` (README, "Train your own"); without one
 the script says so and stops.
@@ -14,6 +14,7 @@ the script says so and stops.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -52,7 +53,7 @@ def main() -> int:
               "'Train your own')", file=sys.stderr)
         return 2
     aligner = TranscriptAligner()
-    errors, unplaced, total_words, timings = [], 0, 0, []
+    errors, unplaced, total_words, wall, cpu = [], 0, 0, [], []
     for recording in recordings:
         audio, words = recording.read_audio(AUDIO_RATE), recording.read_words()
         aligned = aligner.align(audio, AUDIO_RATE, " ".join(word.word for word in words))
@@ -64,17 +65,21 @@ def main() -> int:
                 errors.append(abs(word.start - truth.start))
         clip, clip_words = first_seconds(audio, words, SECONDS)
         transcript = " ".join(word.word for word in clip_words)
+        scale = SECONDS / (len(clip) / AUDIO_RATE)
         for _ in range(args.repeats):
-            started = time.perf_counter()
+            started, started_cpu = time.perf_counter(), time.process_time()
             aligner.align(clip, AUDIO_RATE, transcript)
-            timings.append((time.perf_counter() - started) * SECONDS / (len(clip) / AUDIO_RATE))
+            wall.append((time.perf_counter() - started) * scale)
+            cpu.append((time.process_time() - started_cpu) * scale)
     errors = np.array(errors)
-    median, p90, per_15s = float(np.median(errors)), float(np.percentile(errors, 90)), float(np.median(timings))
+    median, p90 = float(np.median(errors)), float(np.percentile(errors, 90))
     print(f"{len(recordings)} recordings of {args.corpus.name}/{args.split}, {total_words} words, "
           f"{unplaced} not placed")
     print(f"|aligned start - true start|: median {median * 1000:.0f} ms (target <= {TARGET_MEDIAN * 1000:.0f}), "
           f"p90 {p90 * 1000:.0f} ms (target <= {TARGET_P90 * 1000:.0f})")
-    print(f"alignment time for {SECONDS:.0f} s of speech: {per_15s:.3f} s (target < {TARGET_SECONDS} s)")
+    print(f"alignment time for {SECONDS:.0f} s of speech: {np.median(wall):.3f} s wall, {np.median(cpu):.3f} s CPU "
+          f"(target < {TARGET_SECONDS} s; wall time grows when other work shares the cores, load average "
+          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)")
     return 0
 
 
