@@ -3,7 +3,8 @@
 Each format is named (`WORD_FORMATS`); a client names one (`words_format`) where detection could
 be wrong, for example a bare JSON list in milliseconds. Readers give `WordTimings`: the words in
 the order written, a time missing where the engine gave none (WhisperX does for numbers), which
-bodyformer.speech.words.fit_words repairs and reports against the audio.
+bodyformer.speech.words.fit_words repairs and reports against the audio. Times may be numbers,
+"1.5" or "1.5s" strings, or protobuf Durations as JSON (`{"seconds", "nanos"}`).
 
 | name | what it is |
 | --- | --- |
@@ -11,7 +12,7 @@ bodyformer.speech.words.fit_words repairs and reports against the audio.
 | json-milliseconds | the same in milliseconds (never detected: name it) |
 | whisper | openai-whisper's `{"segments": [{"words": [...]}]}` |
 | whisperx | WhisperX: segments' words with `score`, numbers without times; or `word_segments` |
-| google-stt | Google Speech-to-Text results, `alternatives[0].words`, "1.5s" or `{seconds, nanos}` times |
+| google-stt | Google Speech-to-Text `results[].alternatives[0].words`, v1 `startTime` or v2 `startOffset` |
 | polly | Amazon Polly speech marks, JSON lines, `time` in ms, `type: "word"`, `value` |
 | aws-transcribe | Amazon Transcribe `results.items[]`, times as strings; punctuation joins the word before |
 | azure | Azure Speech detailed output `NBest[0].Words[]` (or batch `recognizedPhrases`), 100 ns ticks |
@@ -32,6 +33,8 @@ from bodyformer.speech.words import EngineWord, Word, WordTimingError, WordTimin
 
 WORD_FORMATS = ("json-seconds", "json-milliseconds", "whisper", "whisperx", "google-stt", "polly",
                 "aws-transcribe", "azure", "deepgram", "assemblyai", "elevenlabs", "textgrid", "tsv")
+_GOOGLE_STARTS = ("start_time", "startTime", "start_offset", "startOffset")  # v1, then v2's names
+_GOOGLE_ENDS = ("end_time", "endTime", "end_offset", "endOffset")
 _TICKS_PER_SECOND = 10_000_000  # Azure: one tick is 100 ns
 # Keys of an AssemblyAI transcript object that a bare {"words": [...]} in seconds does not have.
 _TRANSCRIPT_HINT = "; text without times is a transcript: send it as 'transcript' to have it aligned to the audio"
@@ -97,14 +100,19 @@ def _load_json(text: str, label: str) -> Any:
     try:
         return json.loads(text)
     except json.JSONDecodeError as error:
-        lines = [line for line in text.splitlines() if line.strip()]
-        if len(lines) > 1 and error.lineno > 1:
-            try:
-                return [json.loads(line) for line in lines]
-            except json.JSONDecodeError:
-                pass
-        raise WordTimingError(None, f"{label}: invalid JSON at line {error.lineno}, column {error.colno}: "
-                                    f"{error.msg}") from None
+        if error.msg != "Extra data" or error.lineno == 1:  # not a second document on a later line
+            raise WordTimingError(None, f"{label}: invalid JSON at line {error.lineno}, column {error.colno}: "
+                                        f"{error.msg}") from None
+    documents = []
+    for number, line in enumerate(text.splitlines(), start=1):
+        if not line.strip():
+            continue
+        try:
+            documents.append(json.loads(line))
+        except json.JSONDecodeError as error:
+            raise WordTimingError(None, f"{label}: invalid JSON lines at line {number}, column {error.colno}: "
+                                        f"{error.msg}") from None
+    return documents
 
 
 def _detect(document: Any, label: str) -> str:
@@ -120,6 +128,8 @@ def _detect(document: Any, label: str) -> str:
     if not isinstance(document, dict):
         raise WordTimingError(None, f"{label}: expected a JSON list of word objects or an engine's JSON object")
     results = document.get("results")
+    if {"time", "type", "value"} <= document.keys():  # one speech mark
+        return "polly"
     if "alignment" in document or "normalized_alignment" in document:
         return "elevenlabs"
     if isinstance(results, dict) and "items" in results:
@@ -209,16 +219,17 @@ def _read_google(document: Any) -> list[EngineWord]:
         entries = (result.get("alternatives") or [{}])[0].get("words", [])
         for i, entry in enumerate(entries):
             index = len(words) + i
-            start = entry.get("start_time", entry.get("startTime"))
-            end = entry.get("end_time", entry.get("endTime"))
+            start = next((entry[key] for key in _GOOGLE_STARTS if key in entry), None)
+            end = next((entry[key] for key in _GOOGLE_ENDS if key in entry), None)
             words.append(EngineWord(_text(index, entry, ("word",)), _time(index, {"start": start}, "start"),
                                     _time(index, {"end": end}, "end"), number))
     return words
 
 
-def _read_polly(document: list) -> list[EngineWord]:
+def _read_polly(document: list | dict) -> list[EngineWord]:
     """A word ends where the next word starts or at the "sil" viseme before it (with visemes)."""
-    marks = [mark for mark in document if mark.get("type") in ("word", "viseme")]
+    marks = [mark for mark in (document if isinstance(document, list) else [document])
+             if mark.get("type") in ("word", "viseme")]
     words: list[EngineWord] = []
     for position, mark in enumerate(marks):
         if mark["type"] != "word":

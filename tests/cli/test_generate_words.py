@@ -3,17 +3,23 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from bodyformer.motion import read_bvh
 from clikit import ROOT, one_line_error
 
 SPEECH = ROOT / "tests" / "fixtures" / "speech"
 
 
-def test_an_engine_file_and_its_repairs(bodyformer, tmp_path):
-    result = bodyformer("generate", str(SPEECH / "speech_16k.wav"), "--words",
-                        str(SPEECH / "words" / "polly_speech_marks.jsonl"), "-o", "polly")
-    assert result.returncode == 0, result.stderr
-    assert read_bvh(bodyformer.cwd / "polly_0.bvh").fps == 20
+@pytest.mark.parametrize("name", sorted(path.name for path in (SPEECH / "words").glob("*.js*")))
+def test_each_engine_file(bodyformer, name):
+    result = bodyformer("generate", str(SPEECH / "speech_16k.wav"), "--words", str(SPEECH / "words" / name),
+                        "-o", "engine")
+    assert (result.returncode, result.stderr) == (0, "")
+    assert read_bvh(bodyformer.cwd / "engine_0.bvh").fps == 20
+
+
+def test_repairs_go_to_stderr(bodyformer, tmp_path):
     zero = tmp_path / "whisper.json"
     zero.write_text(json.dumps([{"word": " I", "start": 0.4, "end": 0.4}, {"word": " see", "start": 0.4, "end": 0.9}]))
     result = bodyformer("generate", str(SPEECH / "speech_16k.wav"), "--words", str(zero), "-o", "zero")

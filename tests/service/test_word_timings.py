@@ -99,6 +99,13 @@ def test_a_json_body_takes_a_transcript_and_a_words_format(server, speech):
     assert named.status_code == 200 and named.json()["words_format"] == "json-milliseconds"
 
 
+@pytest.mark.parametrize("words_format, name", sorted(ENGINE_FILES.items()))
+def test_each_engine_file_over_grpc(server, speech, words_format, name):
+    response = server.stub().Generate(grpc_request(speech, words=False, seed=1,
+                                                   words_data=(SPEECH / "words" / name).read_bytes()))
+    assert (response.has_words, response.words_format, list(response.warnings)) == (True, words_format, [])
+
+
 def test_grpc_words_data_transcript_and_warnings(server, speech):
     stub = server.stub()
     polly = (SPEECH / "words" / "polly_speech_marks.jsonl").read_bytes()

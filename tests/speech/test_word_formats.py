@@ -97,3 +97,17 @@ def test_a_named_format_that_does_not_match_says_which():
 def test_plain_text_is_sent_to_the_transcript_field():
     with pytest.raises(WordTimingError, match="send it as 'transcript'"):
         read_word_timings(b"hello there goodbye my friend\nsee you tomorrow\n", "words.txt")
+
+
+def test_one_speech_mark_and_a_broken_line_of_speech_marks():
+    one = read_word_timings('{"time":373,"type":"word","start":5,"end":8,"value":"had"}')
+    assert (one.format, [(w.word, w.start) for w in one.words]) == ("polly", [("had", 0.373)])
+    with pytest.raises(WordTimingError, match="invalid JSON lines at line 2"):
+        read_word_timings('{"time":6,"type":"word","value":"Mary"}\n{"time":373,"type":"word"\n')
+
+
+def test_google_v2_offsets():
+    data = {"results": [{"alternatives": [{"transcript": "hi", "words": [
+        {"word": "hi", "startOffset": "0.400s", "endOffset": "0.900s", "confidence": 0.9}]}]}]}
+    timings = read_word_timings(json.dumps(data))
+    assert (timings.format, [(w.start, w.end) for w in timings.words]) == ("google-stt", [(0.4, 0.9)])
