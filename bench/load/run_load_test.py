@@ -70,14 +70,16 @@ NO_MODEL = ("model_store/ has no model, only text encoders: restore the one the 
 class Server:
     """`bodyformer serve` in a child process, on free loopback ports."""
 
-    def __init__(self, store: Path, log_path: Path, max_concurrent: int, inference_threads: int) -> None:
+    def __init__(self, store: Path, log_path: Path, max_concurrent: int, inference_threads: int,
+                 flags: tuple[str, ...] = ()) -> None:
+        """`flags`: more `bodyformer serve` flags (bench/engine_bench.py's --step-engine)."""
         self.port, self.grpc_port = free_port(), free_port()
         self.max_concurrent, self.inference_threads = max_concurrent, inference_threads
         self.base = f"http://127.0.0.1:{self.port}"
         command = [str(VENV_BIN / "bodyformer"), "serve", "--host", "127.0.0.1", "--port", str(self.port),
                    "--grpc-host", "127.0.0.1", "--grpc-port", str(self.grpc_port), "--model-store", str(store),
                    "--max-concurrent", str(max_concurrent), "--inference-threads", str(inference_threads),
-                   "--log-level", "WARNING"]
+                   "--log-level", "WARNING", *flags]
         self._log = open(log_path, "wb")
         env = {k: v for k, v in os.environ.items() if not k.startswith("BODYFORMER_")}
         self.process = subprocess.Popen(command, cwd=ROOT, stdout=self._log, stderr=subprocess.STDOUT, env=env)

@@ -25,6 +25,8 @@ _OPTIONS = {
     "--max-audio-seconds": ("max_audio_seconds", float, "longest audio accepted (default 120)"),
     "--max-num-samples": ("max_num_samples", int, "most samples per request (default 8)"),
     "--request-timeout": ("request_timeout_seconds", float, "deadline per request in seconds (default 120)"),
+    "--step-engine": ("step_engine", str, "on: one batched decoder step for all generations (default); off: each alone"),
+    "--max-live-streams": ("max_live_streams", int, "live streams at once; beyond: RESOURCE_EXHAUSTED (default 16)"),
     "--log-level": ("log_level", str, "DEBUG, INFO, WARNING (default INFO)"),
 }
 

@@ -46,8 +46,10 @@ class SpeechFeaturizer:
         self.fps = fps
         self.pause = pause
 
-    def compute(self, audio: np.ndarray, words: list[Word] | None = None) -> SpeechFeatures:
-        """Features of mono float32 audio at `self.rate`.
+    def compute(self, audio: np.ndarray, words: list[Word] | None = None,
+                mel: np.ndarray | None = None) -> SpeechFeatures:
+        """Features of mono float32 audio at `self.rate`; `mel`: its log_mel, where the caller has it
+        (a live stream computes each frame's once).
 
         `words=None` means no transcript: modes come from voice activity. An empty list means a
         transcript with no words: every frame is not-speaking. Raises WordTimingError for
@@ -55,7 +57,7 @@ class SpeechFeaturizer:
         """
         total = num_frames(len(audio), self.rate, self.fps)
         features = np.zeros((total, SPEECH_DIM), dtype=np.float32)
-        features[:, :N_MELS] = log_mel(audio, self.rate, self.fps)
+        features[:, :N_MELS] = log_mel(audio, self.rate, self.fps) if mel is None else mel
         if words is None:
             mode, mode_time = voice_activity_modes(audio, self.rate, total, self.fps, self.pause)
             return SpeechFeatures(features, mode, mode_time, self.fps, False, ())

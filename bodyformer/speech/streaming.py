@@ -1,9 +1,9 @@
 """Speech that arrives over time (a live stream): audio appended chunk by chunk, words as they
 become known, and the features of any range of frames computed over what has arrived.
 
-- Mel is exact: a frame's mel reads only its own samples (speech.mel), so a complete frame's
-  mel is the same whenever it is computed. A frame is complete once all its samples are in; at the
-  end of the stream the last, partial frame counts too.
+- Mel is exact: a frame's mel reads only its own samples (speech.mel), so each complete frame's
+  is computed once, as it completes. A frame is complete once all its samples are in; at the end
+  of the stream the last, partial frame counts too.
 - Word vectors: the words that overlap the range, each utterance encoded with the words of it that
   lie in the range (the same rule as a window of a whole clip); encodings are cached, so each new
   word costs one encoding of the utterance it extends.
@@ -22,7 +22,8 @@ import numpy as np
 from scipy.signal import resample_poly
 
 from bodyformer.speech.features import SpeechFeatures, SpeechFeaturizer, UtteranceEncoder
-from bodyformer.speech.mel import hop_length, num_frames
+from bodyformer.constants import N_MELS
+from bodyformer.speech.mel import hop_length, log_mel, num_frames
 from bodyformer.speech.modes import speaking_modes
 from bodyformer.speech.words import Word, WordTimingError
 
@@ -111,6 +112,7 @@ class StreamingSpeech:
         self._audio = np.zeros(0, np.float32)
         self._audio_start = 0  # the sample _audio[0] is: audio before the oldest range asked for is dropped
         self.samples = 0  # samples at the model's rate so far
+        self._mel = np.zeros((0, N_MELS), np.float32)  # of frames [_audio_start // hop, ...), each computed once
         self.words: list[Word] = []
         self.ended = False
 
@@ -152,15 +154,23 @@ class StreamingSpeech:
             self._audio = np.concatenate([self._audio, *self._pieces])
             self._pieces = []
         first = start * self._hop
+        self._mel = self._mel[start - self._audio_start // self._hop:]
         self._audio, self._audio_start = self._audio[first - self._audio_start:], first
         audio = self._audio[:(stop - start) * self._hop]
+        complete = len(audio) // self._hop  # the last frame may be partial once the stream has ended
+        if complete > len(self._mel):
+            new = self._audio[len(self._mel) * self._hop:complete * self._hop]
+            self._mel = np.concatenate([self._mel, log_mel(new, self.rate, self.fps)])
+        mel = self._mel[:stop - start]
+        if len(mel) < stop - start:
+            mel = np.concatenate([mel, log_mel(audio[len(mel) * self._hop:], self.rate, self.fps)])
         offset, seconds = start / self.fps, len(audio) / self.rate
         # the range's words, in its own time, cut to it (a word that runs past the range's end
         # has not been heard to its end yet)
         words = [Word(w.word, max(0.0, w.start - offset), min(seconds, w.end - offset))
                  for w in self.words if w.end > offset and w.start < offset + seconds]
         words = [w for w in words if w.end > w.start]
-        ranged = self._featurizer.compute(audio, words if self.words else None)
+        ranged = self._featurizer.compute(audio, words if self.words else None, mel)
         if not self.words:
             return ranged
         known = [Word(w.word, w.start, min(w.end, stop / self.fps)) for w in self.words if w.start < stop / self.fps]

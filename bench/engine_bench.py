@@ -1,0 +1,184 @@
+"""The step engine and live streams, measured on the real server (`bodyformer serve` child processes):
+
+    .venv/bin/python bench/engine_bench.py [--seconds 10] [--clients 8] [--streams 4,8,16,24]
+
+1. REST throughput and latency with `--clients` clients sending the 5 s clip (N=1) back to back,
+   the step engine off and on, alternated over two rounds so both see the same machine.
+2. Live streams at real-time pace (the 5 s clip in 100 ms chunks, words as they end, lookahead
+   0.5 s), more at once until one is late: each stream's first frame and the p95 of (frame sent -
+   its own audio sent) against lookahead + 100 ms; the most streams held on time.
+3. The engine's arithmetic: demo/4 through it against the unbatched decoder, and a request among
+   neighbours against the same request alone (max |difference| of a rotation matrix entry).
+
+Ratios in one run are what to compare; absolute figures depend on what else the machine runs.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import threading
+import time
+from pathlib import Path
+
+import grpc
+import httpx
+import numpy as np
+import soundfile as sf
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path[:0] = [str(ROOT / "bench" / "load"), str(ROOT / "examples")]
+from live_client import LiveTimes, live_requests, read_responses  # noqa: E402
+from run_load_test import Server  # noqa: E402
+
+CLIP, WORDS = ROOT / "bench" / "load" / "clips" / "speech_5s.wav", ROOT / "bench" / "load" / "clips" / "words_5s.json"
+LOOKAHEAD, CHUNK = 0.5, 0.1
+
+
+def rest_round(server: Server, clients: int, seconds: float) -> dict:
+    audio, words = CLIP.read_bytes(), WORDS.read_text()
+    latencies, errors, stop_at = [], [], time.monotonic() + seconds
+
+    def client() -> None:
+        with httpx.Client(base_url=server.base, timeout=60) as http:
+            while time.monotonic() < stop_at:
+                started = time.monotonic()
+                response = http.post("/v1/models/default/generate", files={"audio": ("a.wav", audio, "audio/wav")},
+                                     data={"words": words, "num_samples": "1", "seed": "1"})
+                (latencies if response.status_code == 200 else errors).append(time.monotonic() - started)
+
+    threads = [threading.Thread(target=client) for _ in range(clients)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    return {"requests_per_second": len(latencies) / seconds, "p50_ms": 1000 * np.median(latencies),
+            "p95_ms": 1000 * np.percentile(latencies, 95), "errors": len(errors)}
+
+
+def live_round(server: Server, streams: int) -> dict:
+    pcm, rate = sf.read(CLIP, dtype="int16")
+    words = [{k: w[k] for k in ("word", "start", "end")} for w in json.loads(WORDS.read_text())]
+    results: list[tuple[float, float, int]] = []
+    channel = grpc.insecure_channel(f"127.0.0.1:{server.grpc_port}")
+    from service.protos import gesture_pb2_grpc
+
+    def stream(index: int) -> None:
+        time.sleep(index * CHUNK / streams)  # streams out of phase, as independent speakers are
+        times = LiveTimes(rate)
+        try:
+            header, status = read_responses(gesture_pb2_grpc.GestureServiceStub(channel).GenerateLive(
+                live_requests(pcm, rate, words, times, seed=index, lookahead_seconds=LOOKAHEAD), timeout=120), times)
+            latencies = times.latencies(header.fps)
+            results.append((float(latencies[0]), float(np.percentile(latencies, 95)), status.frames))
+        except grpc.RpcError as error:
+            results.append((float("inf"), float("inf"), 0))
+            print(f"  stream {index}: {error.code().name} {error.details()}")
+
+    threads = [threading.Thread(target=stream, args=(i,)) for i in range(streams)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    channel.close()
+    first, p95 = np.array([r[0] for r in results]), np.array([r[1] for r in results])
+    bound = LOOKAHEAD + CHUNK
+    return {"streams": streams, "on_time": int(((first <= bound) & (p95 <= bound)).sum()),
+            "worst_first_ms": 1000 * first.max(), "worst_p95_ms": 1000 * p95.max(), "median_p95_ms": 1000 * np.median(p95)}
+
+
+def arithmetic() -> dict:
+    from bodyformer.runtime.model import GestureModel
+    from bodyformer.runtime.store import resolve_model
+
+    directory = resolve_model("default")
+    batched, alone = GestureModel(directory), GestureModel(directory, step_engine=False)
+    batched.load()
+    alone.load()
+    audio, rate = sf.read(ROOT / "bench" / "load" / "clips" / "speech_15s.wav", dtype="float32")
+    features = batched.features(audio)
+    one = batched.generate(features, 2, seed=3).rotations
+    neighbours: dict[int, np.ndarray] = {}
+
+    def run(i: int) -> None:
+        time.sleep(0.01 * i)
+        neighbours[i] = batched.generate(features, 2 if i == 0 else 1, seed=3 if i == 0 else 50 + i).rotations
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(8)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    return {"engine_vs_unbatched": float(np.abs(one - alone.generate(features, 2, seed=3).rotations).max()),
+            "with_neighbours_vs_alone": float(np.abs(neighbours[0] - one).max()),
+            "alone_twice_same_bytes": one.tobytes() == batched.generate(features, 2, seed=3).rotations.tobytes()}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--seconds", type=float, default=10.0)
+    parser.add_argument("--clients", type=int, default=8)
+    parser.add_argument("--streams", default="4,8,16,24")
+    parser.add_argument("--out", type=Path, default=ROOT / "build" / "engine")
+    parser.add_argument("--parts", default="rest,live,arithmetic", help="which of the three to run")
+    args = parser.parse_args()
+    parts = args.parts.split(",")
+    args.out.mkdir(parents=True, exist_ok=True)
+    store = ROOT / "model_store"
+    report: dict = {"rest": {"off": [], "on": []}, "live": []}
+
+    if "rest" in parts:
+        rest(args, store, report)
+    if "live" in parts:
+        live(args, store, report)
+    if "arithmetic" in parts:
+        report["arithmetic"] = a = arithmetic()
+        print(f"engine arithmetic (default model, 15 s clip, N=2): vs unbatched {a['engine_vs_unbatched']:.1e}, "
+              f"among 7 neighbours vs alone {a['with_neighbours_vs_alone']:.1e}, alone twice the same bytes: "
+              f"{a['alone_twice_same_bytes']}")
+    (args.out / "results.json").write_text(json.dumps(report, indent=2))
+
+
+def rest(args: argparse.Namespace, store: Path, report: dict) -> None:
+    print(f"REST, {args.clients} clients, 5 s clip, N=1, {args.seconds:g} s per round")
+    for round_ in range(2):
+        for engine in ("off", "on"):
+            server = Server(store, args.out / f"serve-{engine}.log", args.clients, 2, ("--step-engine", engine))
+            try:
+                server.wait_ready()
+                rest_round(server, args.clients, 2.0)  # warm-up
+                figures = rest_round(server, args.clients, args.seconds)
+            finally:
+                server.stop()
+            report["rest"][engine].append(figures)
+            print(f"  round {round_ + 1}, engine {engine:3s}: {figures['requests_per_second']:5.1f} req/s, "
+                  f"p50 {figures['p50_ms']:4.0f} ms, p95 {figures['p95_ms']:4.0f} ms, {figures['errors']} errors")
+    on = np.mean([r["requests_per_second"] for r in report["rest"]["on"]])
+    off = np.mean([r["requests_per_second"] for r in report["rest"]["off"]])
+    print(f"  throughput with the engine on / off: {on / off:.2f}x")
+
+
+def live(args: argparse.Namespace, store: Path, report: dict) -> None:
+
+    print(f"live streams, real time, lookahead {LOOKAHEAD:g} s, {CHUNK * 1000:.0f} ms chunks "
+          f"(on time: first frame and p95 within {1000 * (LOOKAHEAD + CHUNK):.0f} ms of the frame's audio)")
+    server = Server(store, args.out / "serve-live.log", args.clients, 2, ("--max-live-streams", "256"))
+    held = 0
+    try:
+        server.wait_ready()
+        for streams in (int(s) for s in args.streams.split(",")):
+            figures = live_round(server, streams)
+            report["live"].append(figures)
+            print(f"  {streams:3d} streams: {figures['on_time']:3d} on time; worst first frame "
+                  f"{figures['worst_first_ms']:4.0f} ms, worst p95 {figures['worst_p95_ms']:4.0f} ms, "
+                  f"median p95 {figures['median_p95_ms']:4.0f} ms")
+            if figures["on_time"] == streams:
+                held = max(held, streams)
+    finally:
+        server.stop()
+    report["most_live_streams_on_time"] = held
+    print(f"  most live streams held, every one on time: {held}")
+
+
+if __name__ == "__main__":
+    main()
