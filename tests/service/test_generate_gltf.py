@@ -8,6 +8,7 @@ import zipfile
 import grpc
 import numpy as np
 import pytest
+import soundfile as sf
 
 import gltfkit
 from bodyformer.motion.humanoid import humanoid_bones_from_names
@@ -29,6 +30,10 @@ def test_humanoid_bones_in_the_model_metadata_and_the_answers(server, speech):
     assert list(server.stub().GetModel(pb.GetModelRequest(model="default")).humanoid_bones) == list(bones)
     header = next(iter(server.stub().GenerateStream(grpc_request(speech, seed=1)))).header
     assert list(header.humanoid_bones) == list(bones)
+    pcm = sf.read(io.BytesIO(speech.wav), dtype="int16")[0].tobytes()
+    live = iter([pb.LiveRequest(start=pb.LiveStart(encoding=pb.AUDIO_ENCODING_PCM_S16LE, sample_rate=speech.rate)),
+                 pb.LiveRequest(audio=pcm[: speech.rate]), pb.LiveRequest(end=pb.LiveEnd())])
+    assert list(next(iter(server.stub().GenerateLive(live, timeout=60))).header.humanoid_bones) == list(bones)
 
 
 def test_rest_glb_holds_one_named_animation_per_sample_with_the_speech(server, speech):
