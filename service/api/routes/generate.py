@@ -23,6 +23,11 @@ from service.messages import GenerateRequest, Motion, MotionHeader, parse_words_
 router = APIRouter(prefix="/v1/models", tags=["generate"])
 
 _ERRORS = {status: {"model": ErrorBody} for status in (400, 404, 413, 429, 503, 504)}
+_WORD_TIMING_HEADERS = {  # on every answer with word timings or a transcript, whatever its format
+    "X-Words-Format": {"description": "the format the word timings were read from", "schema": {"type": "string"}},
+    "X-Word-Timing-Warnings": {"description": "what was repaired in them: a JSON list of lines, non-ASCII escaped",
+                               "schema": {"type": "string"}},
+}
 _BODY_DOC = {"requestBody": {"required": True, "content": {
     "multipart/form-data": {"schema": GenerateMultipart.model_json_schema()},
     "application/json": {"schema": GenerateJSON.model_json_schema()},
@@ -34,7 +39,8 @@ _JSON_DECIMALS = 6  # quaternion components: float32 holds ~7 significant digits
              responses={**_ERRORS, 200: {"content": {"application/json": {}, "text/plain": {}, "model/gltf-binary": {},
                                                      "application/zip": {}},
                                          "description": "JSON motion; with format=bvh a BVH file or a zip of them, "
-                                                        "glb one glTF binary, vrma a VRM Animation or a zip of them"}},
+                                                        "glb one glTF binary, vrma a VRM Animation or a zip of them",
+                                         "headers": _WORD_TIMING_HEADERS}},
              summary="Generate gesture sequences for speech audio")
 async def generate(model: str, request: Request, dataplane: DataPlaneDep, ctx: ContextDep) -> Response:
     """`model` is a name, `name@version` (e.g. `demo@3`) or `default`."""
