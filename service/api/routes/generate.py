@@ -32,7 +32,7 @@ _BODY_DOC = {"requestBody": {"required": True, "content": {
     "multipart/form-data": {"schema": GenerateMultipart.model_json_schema()},
     "application/json": {"schema": GenerateJSON.model_json_schema()},
 }}}
-_JSON_DECIMALS = 6  # quaternion components: float32 holds ~7 significant digits
+JSON_DECIMALS = 6  # quaternion components: float32 holds ~7 significant digits (also the live WebSocket's)
 
 
 @router.post("/{model}/generate", response_model=GenerateOut, openapi_extra=_BODY_DOC,
@@ -112,7 +112,7 @@ async def _read_json(request: Request) -> tuple[GenerateParams, bytes, WordTimin
 # Encoders run on the inference thread (they get the finished Motion): (content, media type, file name).
 def _encode_json(motion: Motion) -> tuple[bytes, str, None]:
     header = motion.header
-    quaternions = motion.quaternions.round(_JSON_DECIMALS)
+    quaternions = motion.quaternions.round(JSON_DECIMALS)
     body = {"model": header.model, "version": header.version, "fps": header.fps, "joints": header.joints,
             "parents": header.parents, "humanoid_bones": header.humanoid_bones, "has_words": header.has_words,
             "modes": header.modes, "words": header.words,
