@@ -4,7 +4,8 @@ import { ApiError, generate, getModel, listModels } from "./api.js";
 import { AvatarPlayer, buildMannequin, parseVRMAnimation, posesOfGLB, posesOnVRM } from "./avatar.js";
 import { parseBvh } from "./bvh.js";
 import { Player } from "./player.js";
-import { Recorder } from "./recorder.js";
+import { LiveSession } from "./live.js";
+import { encodeWav, Recorder } from "./recorder.js";
 import { COLOURS, SkeletonView } from "./skeleton.js";
 import { Timeline } from "./timeline.js";
 import { parseWords, segmentsFromFrames, speakingModes } from "./words.js";
@@ -95,17 +96,21 @@ $("words-file").addEventListener("change", async () => {
 });
 
 const recorder = new Recorder();
+let live = null; // the LiveSession animating the skeletons while the microphone records
 $("record").addEventListener("click", async () => {
   const button = $("record");
   try {
     if (!recorder.recording) {
       await recorder.start();
+      live = await startLive();
       button.classList.add("on");
       button.textContent = "■ Stop";
       $("record-status").textContent = "recording…";
     } else {
       button.disabled = true;
       const wav = await recorder.stop();
+      if (live) await live.stop();
+      live = null;
       button.disabled = false;
       button.classList.remove("on");
       button.textContent = "● Record";
@@ -123,6 +128,47 @@ $("record").addEventListener("click", async () => {
 
 $("model").addEventListener("change", describeModel);
 
+/**
+ * Stream the microphone to the live WebSocket and pose the skeletons with each frame as it comes
+ * (one sample, the seed field's seed); the recording's WAV still fills the form for Generate.
+ */
+async function startLive() {
+  const seedText = $("seed").value.trim();
+  const start = { lookahead_seconds: 0.5, ...(seedText === "" ? {} : { seed: parseInt(seedText, 10) }) };
+  let rig = null;
+  let samples = null;
+  let began = 0;
+  const session = new LiveSession($("model").value, start, {
+    header: (header) => {
+      const key = `${header.model}@${header.version}`;
+      // the rest translations: a BVH answer for half a second of silence (see rigFor)
+      const silence = { model: key, audio: encodeWav(new Float32Array(8000), 16000), audioName: "silence.wav",
+                        words: null, wordsName: null, transcript: null, numSamples: 1, seed: header.seeds[0],
+                        temperature: "" };
+      rig = rigFor(key, header.seeds[0], silence);
+      samples = header.seeds.map((seed) => ({ seed, frames: [] }));
+      began = performance.now();
+    },
+    frames: async (startFrame, chunk) => {
+      chunk.forEach((frames, i) => samples[i].frames.push(...frames));
+      const resolved = await rig;
+      if (!view.samples || view.samples !== samples) {
+        $("result").hidden = false;
+        view.build(resolved, samples);
+        view.resize();
+      }
+      const last = startFrame + chunk[0].length - 1;
+      view.showFrame(last);
+      $("live-status").textContent = `live: ${last + 1} frames after ${((performance.now() - began) / 1000).toFixed(1)} s`;
+    },
+    end: (message) => { $("live-status").textContent = `live: ${message.frames} frames, ended`; },
+    error: (error) => showError(error),
+  });
+  await session.open();
+  window.bodyformer.live = session;
+  return session;
+}
+
 // --- the answer --------------------------------------------------------------------------
 const view = new SkeletonView($("view"), $("labels"), $("tooltip"));
 const timeline = new Timeline($("timeline"), (t) => player.seek(t));
@@ -134,7 +180,7 @@ const player = new Player($("audio"), {
 });
 
 /** The skeleton for `model@version`: from GET /v1/models/{model} if it has offsets, else a BVH answer. */
-async function rigFor(key, seed) {
+async function rigFor(key, seed, request = page.request) {
   if (page.rigs.has(key)) return page.rigs.get(key);
   let rig = null;
   const info = await getModel(key);
@@ -142,7 +188,7 @@ async function rigFor(key, seed) {
     rig = { names: info.joints, parents: info.parents, offsets: info.offsets,
             translations: info.rest_translations || info.offsets, endSites: info.end_sites || [] };
   } else {
-    const bvh = await generate({ ...page.request, model: key, numSamples: 1, seed }, "bvh");
+    const bvh = await generate({ ...request, model: key, numSamples: 1, seed }, "bvh");
     page.bvhCache.set(`${key}#${seed}`, bvh);
     rig = parseBvh(bvh.text);
   }
