@@ -11,8 +11,6 @@ from bodyformer.motion.humanoid import (NormalizedHumanoid, VRM_PARENTS, check_h
 from bodyformer.motion.rotations import axis_rotation
 from bodyformer.motion.skeleton import Skeleton
 
-from conftest import FIXTURES
-
 
 def test_names_of_the_bandai_mixamo_and_genea_rigs():
     assert humanoid_bones_from_names(["Hips", "Spine", "Chest", "Neck", "Head", "Shoulder_L", "UpperArm_L",
@@ -38,9 +36,9 @@ def test_checked_names():
         check_humanoid_bones(("a",), ("hips", ""))
 
 
-@pytest.fixture(scope="module")
-def capture():
-    return read_bvh(FIXTURES / "dataset-1_byebye_angry_001.bvh")
+@pytest.fixture
+def capture(fixtures_dir):
+    return read_bvh(fixtures_dir / "dataset-1_byebye_angry_001.bvh")
 
 
 def test_the_t_pose_of_the_bandai_rig(capture):

@@ -18,7 +18,6 @@ from bodyformer.motion.humanoid import REQUIRED_BONES, VRM_PARENTS, humanoid_bon
 from bodyformer.runtime.gltf import VRMA_EXTENSION
 from bodyformer.runtime.manifest import ModelFileError, ModelManifest
 from bodyformer.runtime.output import AnimationFiles
-from conftest import make_features
 
 ROOT = Path(__file__).resolve().parents[2]
 BLENDER_PYTHON = Path(os.environ.get("BODYFORMER_BLENDER_PYTHON", ROOT / ".venv-blender" / "bin" / "python"))
@@ -33,9 +32,9 @@ def _unavailable(reason: str):
     pytest.skip(reason)
 
 
-@pytest.fixture(scope="module")
-def samples(model):
-    return model.generate(make_features(45), 2, seed=3)
+@pytest.fixture
+def samples(model, features):
+    return model.generate(features(45), 2, seed=3)
 
 
 def bvh_positions(model, rotations: np.ndarray) -> np.ndarray:
