@@ -17,42 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from bodyformer.humanoid_bones import REQUIRED_BONES, check_humanoid_bones
 from bodyformer.motion.kinematics import forward_kinematics, global_rotations
 from bodyformer.motion.skeleton import Skeleton
-
-_SIDES = ("left", "right")
-_LIMBS = {"Shoulder": "UpperChest", "UpperArm": "Shoulder", "LowerArm": "UpperArm", "Hand": "LowerArm",
-          "UpperLeg": "Hips", "LowerLeg": "UpperLeg", "Foot": "LowerLeg", "Toes": "Foot"}
-_FINGERS = {"ThumbMetacarpal": "Hand", "ThumbProximal": "ThumbMetacarpal", "ThumbDistal": "ThumbProximal",
-            **{f"{finger}{part}": f"{finger}{parent}" if parent != "Hand" else "Hand"
-               for finger in ("Index", "Middle", "Ring", "Little")
-               for part, parent in (("Proximal", "Hand"), ("Intermediate", "Proximal"), ("Distal", "Intermediate"))}}
-
-
-def _side_bone(side: str, part: str) -> str:
-    return part[0].lower() + part[1:] if part in ("Hips", "UpperChest") else f"{side}{part}"
-
-
-# Every VRM 1.0 humanoid bone and its parent in the VRM hierarchy (VRMC_vrm-1.0/humanoid.md).
-VRM_PARENTS: dict[str, str | None] = {
-    "hips": None, "spine": "hips", "chest": "spine", "upperChest": "chest", "neck": "upperChest", "head": "neck",
-    "leftEye": "head", "rightEye": "head", "jaw": "head",
-    **{f"{side}{part}": _side_bone(side, parent) for side in _SIDES for part, parent in {**_LIMBS, **_FINGERS}.items()},
-}
-REQUIRED_BONES = ("hips", "spine", "head", *(f"{side}{part}" for side in _SIDES for part in
-                                             ("UpperArm", "LowerArm", "Hand", "UpperLeg", "LowerLeg", "Foot")))
-
-# Joint names as rigs spell them (lower case, without separators and a "namespace:" prefix):
-# the Bandai Namco rig ("UpperArm_L"), Mixamo and GENEA ("LeftForeArm", "LeftUpLeg", "Spine1").
-_LIMB_ALIASES = {"Shoulder": ("shoulder", "clavicle"), "UpperArm": ("upperarm", "arm"),
-                 "LowerArm": ("lowerarm", "forearm"), "Hand": ("hand",), "UpperLeg": ("upperleg", "upleg", "thigh"),
-                 "LowerLeg": ("lowerleg", "leg", "shin", "calf"), "Foot": ("foot",), "Toes": ("toes", "toebase", "toe")}
-_ALIASES = {
-    "hips": "hips", "hip": "hips", "pelvis": "hips", "spine": "spine", "chest": "chest", "spine1": "chest",
-    "upperchest": "upperChest", "spine2": "upperChest", "neck": "neck", "head": "head", "jaw": "jaw",
-    **{key: f"{side}{part}" for side in _SIDES for part, names in _LIMB_ALIASES.items() for name in names
-       for key in (f"{side}{name}", f"{name}{side[0]}", f"{side[0]}{name}")},
-}
 
 # The T-pose direction of each chain bone, towards the first of its chain children the rig has.
 _UP, _LEFT, _DOWN = (0.0, 1.0, 0.0), (1.0, 0.0, 0.0), (0.0, -1.0, 0.0)
@@ -67,32 +34,6 @@ _CHAINS: dict[str, tuple[tuple[str, ...], tuple[float, float, float] | None]] = 
                                       ("UpperLeg", "LowerLeg", _DOWN), ("LowerLeg", "Foot", _DOWN),
                                       ("Foot", "Toes", None))},  # None: toes forward (+Z), the foot's pitch kept
 }
-
-
-def humanoid_bones_from_names(joint_names: tuple[str, ...] | list[str]) -> tuple[str, ...]:
-    """Each joint's VRM humanoid bone name by its name, "" where none fits; a bone claimed by two
-    joints goes to the first (the one nearer the root, since parents come first)."""
-    taken: set[str] = set()
-    bones = []
-    for name in joint_names:
-        key = "".join(c for c in name.rsplit(":", 1)[-1].lower() if c.isalnum())
-        bone = _ALIASES.get(key, "")
-        bones.append("" if bone in taken else bone)
-        taken.add(bone)
-    return tuple(bones)
-
-
-def check_humanoid_bones(joint_names: tuple[str, ...], bones: tuple[str, ...]) -> None:
-    """ValueError naming what is wrong: one name per joint, each a VRM bone or "", none twice."""
-    if len(bones) != len(joint_names):
-        raise ValueError(f"{len(bones)} humanoid bone names for {len(joint_names)} joints")
-    unknown = sorted({b for b in bones if b and b not in VRM_PARENTS})
-    if unknown:
-        raise ValueError(f"{unknown} are not VRM 1.0 humanoid bones")
-    named = [b for b in bones if b]
-    twice = sorted({b for b in named if named.count(b) > 1})
-    if twice:
-        raise ValueError(f"humanoid bones {twice} are given to more than one joint")
 
 
 def _rotation_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:

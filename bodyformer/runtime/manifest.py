@@ -11,7 +11,7 @@ import json
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
-from bodyformer.motion.humanoid import check_humanoid_bones, humanoid_bones_from_names
+from bodyformer.humanoid_bones import check_humanoid_bones, humanoid_bones_from_names
 
 MANIFEST_FILE = "model.json"
 # Everything a version directory holds besides the manifest and the graphs it names.

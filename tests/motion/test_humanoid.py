@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from bodyformer.motion import forward_kinematics, read_bvh
-from bodyformer.motion.humanoid import (NormalizedHumanoid, VRM_PARENTS, check_humanoid_bones,
-                                        humanoid_bones_from_names)
+from bodyformer.motion.humanoid import NormalizedHumanoid
+from bodyformer.humanoid_bones import VRM_PARENTS, check_humanoid_bones, humanoid_bones_from_names
 from bodyformer.motion.rotations import axis_rotation
 from bodyformer.motion.skeleton import Skeleton
 

@@ -14,7 +14,7 @@ import pytest
 
 import gltfkit
 from bodyformer.motion import forward_kinematics, read_bvh
-from bodyformer.motion.humanoid import REQUIRED_BONES, VRM_PARENTS, humanoid_bones_from_names
+from bodyformer.humanoid_bones import REQUIRED_BONES, VRM_PARENTS, humanoid_bones_from_names
 from bodyformer.runtime.gltf import VRMA_EXTENSION
 from bodyformer.runtime.manifest import ModelFileError, ModelManifest
 from bodyformer.runtime.output import AnimationFiles

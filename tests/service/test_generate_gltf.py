@@ -11,7 +11,7 @@ import pytest
 import soundfile as sf
 
 import gltfkit
-from bodyformer.motion.humanoid import humanoid_bones_from_names
+from bodyformer.humanoid_bones import humanoid_bones_from_names
 from service.errors import InvalidInput
 from service.messages import Motion, MotionHeader
 from servicekit import grpc_request, multipart
