@@ -13,6 +13,8 @@ or the store --model-store names. Then, per transport:
 - overload: 2C clients offering twice the sustained rate; the only failures allowed are 429
   (REST) / RESOURCE_EXHAUSTED (gRPC), some requests must still succeed, and the server must
   stay up and ready;
+- live: 4 GenerateLive streams at real-time pace (100 ms chunks, lookahead 0.5 s); each one's first
+  frame and p95 latency after a frame's audio must be within lookahead + 100 ms;
 - memory: the server's RSS after a warm-up and after everything; growth under a bound.
 
 It prints a table and writes results.json under --out (default build/load/). Exit status 1
@@ -304,6 +306,7 @@ class Plan:
     overload_seconds: float
     warmup_requests: int
     grpc: bool = True
+    live_streams: int = 4  # GenerateLive streams at real-time pace at once, every one on time; 0 skips
 
 
 FULL = Plan([("5s", 1), ("5s", 4), ("15s", 1), ("15s", 4)], 20, [("5s", 4), ("15s", 1)], 15, 5)
@@ -365,6 +368,10 @@ def run(plan: Plan, out: Path, store: Path | None = None, max_concurrent: int = 
                 check_overload(result, server)
                 results.append(result)
                 log(_line(result))
+        if plan.live_streams:
+            result = run_live(server, plan.live_streams)
+            results.append(result)
+            log(_line(result))
         time.sleep(1)  # let the last answers' buffers go
         rss_after = server.rss() if server.alive() else 0
         memory = {"rss_before_mib": rss_before / MIB, "rss_after_mib": rss_after / MIB,
@@ -385,6 +392,24 @@ def run(plan: Plan, out: Path, store: Path | None = None, max_concurrent: int = 
               "passed": all(r.passed for r in results) and not memory_failures}
     (out / "results.json").write_text(json.dumps(report, indent=2))
     return report
+
+
+def run_live(server: Server, streams: int) -> Result:
+    """`streams` GenerateLive calls at real-time pace (bench/engine_bench.py's live round, the 5 s clip in
+    100 ms chunks): each one's first frame and p95 latency must be within lookahead + 100 ms."""
+    sys.path.insert(0, str(HERE.parent))
+    from engine_bench import CHUNK, LOOKAHEAD, live_round
+
+    started = time.monotonic()
+    figures = live_round(server, streams)
+    result = Result("live", "realtime", "5s", 1, streams, time.monotonic() - started, ok=figures["on_time"],
+                    errors=streams - figures["on_time"], p50_ms=figures["median_p95_ms"],
+                    p95_ms=figures["worst_p95_ms"])
+    if figures["on_time"] < streams:
+        result.failures.append(f"{streams - figures['on_time']} of {streams} live streams late (first frame or p95 "
+                               f"over {1000 * (LOOKAHEAD + CHUNK):.0f} ms; worst first frame "
+                               f"{figures['worst_first_ms']:.0f} ms)")
+    return result
 
 
 def _line(r: Result) -> str:
@@ -427,6 +452,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--max-concurrent", type=int, default=4, help="the server's max_concurrent_generations")
     parser.add_argument("--inference-threads", type=int, default=2)
     parser.add_argument("--no-grpc", action="store_true", help="skip the ghz scenarios")
+    parser.add_argument("--live-streams", type=int, help="GenerateLive streams at once (default 4; 0 skips)")
     parser.add_argument("--rss-growth-mib", type=float, default=Thresholds.rss_growth_mib)
     parser.add_argument("--p95-factor", type=float, default=Thresholds.p95_factor)
     parser.add_argument("--out", type=Path, default=ROOT / "build" / "load")
@@ -435,6 +461,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.seconds:
         plan.sustained_seconds = plan.overload_seconds = args.seconds
     plan.grpc = not args.no_grpc
+    if args.live_streams is not None:
+        plan.live_streams = args.live_streams
     if plan.grpc and not find_ghz():
         print("ghz not found: gRPC scenarios skipped (bash bench/load/install-ghz.sh)", file=sys.stderr)
     thresholds = Thresholds(p95_factor=args.p95_factor, rss_growth_mib=args.rss_growth_mib)

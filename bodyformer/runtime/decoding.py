@@ -12,8 +12,10 @@ stream calls it as audio arrives: `available` frames have speech features, a fra
 once `lookahead` more have arrived (`ready`), and `total` is known only at the end. The window
 is re-encoded over what has arrived whenever the frame about to be decoded would otherwise hear
 less than its lookahead, and the decoder continues its cache across those re-encodings
-(StepDecoder.set_memory). A window's last `seed_frames // 2` frames wait for the next window's
-crossfade (0.75 s at 20 fps and a 30-frame overlap), unless the stream ends inside the window.
+(StepDecoder.set_memory). A clip's window crossfades into the next over the second half of their
+overlap; a live stream's does not (it would hold each window's last 0.75 s back): the next window is
+teacher-forced over the whole overlap, takes over where the previous one ends, and its jump there
+fades out over the next `seed_frames // 2` frames.
 """
 from __future__ import annotations
 
@@ -48,9 +50,14 @@ class WindowedDecoder:
                  lookahead: int | None = None) -> None:
         self._encoder, self._decoder, self._eta, self._inputs = encoder, decoder, eta, inputs
         self.window, self.seed_frames, self.chunk_frames, self.lookahead = window, seed_frames, chunk_frames, lookahead
-        self._forced = seed_frames - seed_frames // 2
+        # a live stream cannot hold a window's last frames back for the next window's crossfade (0.75 s of
+        # every 13.5 at 20 fps): its overlap is all teacher-forced and the jump where the new window takes
+        # over fades out after it instead (an offset decaying over as many frames: inertialization)
+        self._crossfade = lookahead is None
         self._blend = seed_frames // 2
+        self._forced = seed_frames - self._blend if self._crossfade else seed_frames
         self._poses = np.zeros((len(eta), window, decoder.prev_pose.shape[1]), np.float32)  # [N,W,P]: this window's
+        self._offset = np.zeros_like(self._poses[:, 0])  # sent minus the new window's own last overlap pose
         self.start = 0  # the current window's first frame
         self.frame = 0  # the next frame to decode
         self.emitted = 0  # frames handed out so far
@@ -74,7 +81,7 @@ class WindowedDecoder:
             stop = self.start + self.window
             last = total is not None and stop >= total
             end = min(stop, total) if last else stop
-            final = end if last else stop - self._blend  # the rest waits for the next window's crossfade
+            final = end if last or not self._crossfade else stop - self._blend  # the rest waits for the crossfade
             if self.frame == 0 and self._encoded == 0:
                 if ready == 0:
                     return
@@ -117,10 +124,14 @@ class WindowedDecoder:
         pose = self._decoder.step(int(self._mode[0, k]), float(self._mode_time[0, k]))
         self.frame += 1
         if self.start > 0 and k < self._forced:  # a seed frame: feed the pose already sent
+            self._offset = self._poses[:, k] - pose
             self._decoder.force(self._poses[:, k])
-        elif self.start > 0 and k < self.seed_frames:  # fade from the previous window's frames to this one's
+        elif self.start > 0 and self._crossfade and k < self.seed_frames:  # fade from the previous window's frames
             a = (k - self._forced + 1) / (self._blend + 1)
             self._poses[:, k] = (1 - a) * self._poses[:, k] + a * pose
+        elif self.start > 0 and k < self.seed_frames + self._blend:  # live: fade the take-over's jump out
+            a = (k - self.seed_frames + 1) / (self._blend + 1)
+            self._poses[:, k] = pose + (1 - a) * self._offset
         else:
             self._poses[:, k] = pose
 

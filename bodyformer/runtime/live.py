@@ -55,7 +55,8 @@ class LiveGeneration:
         return self.speech.ended and self._decoder.emitted == self.speech.available_frames
 
     def close(self) -> None:
-        """The stream is over (ended or abandoned): free what its decoding holds."""
+        """The stream is over (ended or abandoned): free what its decoding holds (at the end, `advance`
+        does)."""
         self._decoder.close()
 
     def advance(self) -> Iterator[MotionChunk]:
@@ -65,3 +66,5 @@ class LiveGeneration:
         ready = available if self.speech.ended else max(0, available - self.lookahead)
         for start, poses in self._decoder.decode(ready, available, total):
             yield self._model.motion_chunk(start, poses)
+        if self.done:
+            self.close()

@@ -96,8 +96,6 @@ class GestureModel:
                                       m.latent_dim)
 
     def unload(self) -> None:
-        if self._engine is not None:
-            self._engine.close()
         self._encoder = self._decoder = self._featurizer = self._engine = None
 
     def end_profiling(self) -> str:

@@ -1,11 +1,12 @@
 """One decoder-step loop for every generation of a model version (continuous batching, as LLM servers do).
 
 Each generation (every sample of every request and live stream) holds rows of one set of arrays:
-its memory, its cache, its inputs. A generation's `step` hands its rows to the engine's thread and
-waits; the thread runs decoder_batch.onnx (export.graphs.BatchDecoderStepGraph) once over every
-row in use, keeps the outputs of the rows that asked, and wakes their generations. It runs as soon
-as every generation that is decoding has asked, or `gather_seconds` after the first one did, so a
-generation that is busy elsewhere (encoding, waiting for audio) never holds the others up.
+its memory, its cache, its inputs. A generation's `step` adds its rows to the next batch; the first
+thread to ask while no batch is running runs it (there is no engine thread, so a generation alone
+steps on its own thread, with no hand-over): decoder_batch.onnx (export.graphs.BatchDecoderStepGraph)
+once over every row in use, keeping the outputs of the rows that asked. It runs as soon as every
+generation that is decoding has asked, or `gather_seconds` after it began to wait, so a generation
+busy elsewhere (encoding, waiting for audio) never holds the others up.
 
 Rows whose generation did not ask this time are computed too, on whatever their inputs hold, and
 their outputs dropped: rows never move, so nothing is copied per step, and a row's arithmetic
@@ -54,8 +55,7 @@ class StepEngine:
         self._asked: list[BatchedStepDecoder] = []
         self._decoding: set[BatchedStepDecoder] = set()  # generations in a run of steps
         self._holders: set[BatchedStepDecoder] = set()  # every generation holding rows
-        self._thread: threading.Thread | None = None
-        self._closed = False
+        self._running = False  # a thread is gathering or running a batch
         self.batches = 0  # steps run, and rows they served: the mean batch is their ratio
         self.rows_served = 0
         self._allocate(_GROWTH, CACHE_BLOCK)
@@ -97,9 +97,6 @@ class StepEngine:
                 self._allocate(self._capacity + max(_GROWTH, num_samples), self._length)
             start = self._free_run(num_samples)
             self._used[start:start + num_samples] = True
-            if self._thread is None:
-                self._thread = threading.Thread(target=self._loop, name="step-engine", daemon=True)
-                self._thread.start()
             decoder = BatchedStepDecoder(self, slice(start, start + num_samples))
             self._holders.add(decoder)
         return decoder
@@ -119,38 +116,33 @@ class StepEngine:
             self._holders.discard(decoder)
             self._lock.notify_all()
 
-    def close(self) -> None:
-        with self._lock:
-            self._closed = True
-            self._lock.notify_all()
-
     # --- steps -----------------------------------------------------------------------------------
-    def _ask(self, decoder: BatchedStepDecoder) -> None:
+    def _step(self, decoder: BatchedStepDecoder) -> None:
+        """`decoder`'s rows through the next batch: run it here if no other thread is running one."""
         with self._lock:
+            decoder.stepped = False
             self._asked.append(decoder)
             self._decoding.add(decoder)
             self._lock.notify_all()
+            while not decoder.stepped:
+                if self._running:
+                    self._lock.wait()
+                    continue
+                self._running = True
+                try:  # wait for the other decoding generations' steps, a little
+                    self._lock.wait_for(lambda: len(self._asked) >= len(self._decoding), self.gather_seconds)
+                    asked, self._asked = self._asked, []
+                    self._run(int(np.flatnonzero(self._used).max()) + 1, asked)
+                    for other in asked:
+                        other.stepped = True
+                finally:
+                    self._running = False
+                    self._lock.notify_all()
 
     def _pause(self, decoder: BatchedStepDecoder) -> None:
         with self._lock:
             self._decoding.discard(decoder)
             self._lock.notify_all()
-
-    def _loop(self) -> None:
-        while True:
-            with self._lock:
-                while not self._asked and not self._closed:
-                    self._lock.wait()
-                if self._closed:
-                    return
-                # wait for the other decoding generations' steps, a little
-                self._lock.wait_for(lambda: len(self._asked) >= len(self._decoding) or self._closed,
-                                    self.gather_seconds)
-                asked, self._asked = self._asked, []
-                rows = int(np.flatnonzero(self._used).max()) + 1
-                self._run(rows, asked)
-            for decoder in asked:
-                decoder.done.set()
 
     def _run(self, rows: int, asked: list[BatchedStepDecoder]) -> None:
         """One batch over rows [0, rows); under the lock, so rows and arrays hold still."""
@@ -195,7 +187,8 @@ class BatchedStepDecoder:
         self.next_mode_time = 0.0
         self.memory_frames = 0  # of the current window's memory
         self.pose = np.zeros((N, s.pose_dim), np.float32)
-        self.done = threading.Event()
+        self.stepped = False  # this step's batch has run
+        self.released = False
 
     @property
     def prev_pose(self) -> np.ndarray:
@@ -227,9 +220,7 @@ class BatchedStepDecoder:
         if self.position >= self.window:
             raise ValueError(f"window of {self.window} frames is full")
         self.next_mode, self.next_mode_time = mode, mode_time
-        self.done.clear()
-        self._engine._ask(self)
-        self.done.wait()
+        self._engine._step(self)
         self.position += 1
         return self.pose
 
@@ -241,4 +232,7 @@ class BatchedStepDecoder:
         self._engine._pause(self)
 
     def release(self) -> None:
-        self._engine._release(self)
+        """Give the rows back (once: they may be another generation's afterwards)."""
+        if not self.released:
+            self.released = True
+            self._engine._release(self)

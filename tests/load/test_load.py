@@ -109,6 +109,12 @@ def test_grpc_sustained_15s_n4(server, solo, ghz, protoset, out):
     _assert_passed(result)
 
 
+def test_live_streams_at_real_time_pace_are_on_time(server):
+    """4 GenerateLive streams at once, speech in real time: every one's first frame and p95 latency
+    within lookahead + 100 ms of the frame's audio."""
+    _assert_passed(load.run_live(server, 4))
+
+
 def test_rest_overload(server, solo, out):
     """2x the clients, offering 2x the rate one client alone gets per slot: only 429s beyond."""
     rate = CONCURRENT * 1000 / solo["5s", 4]

@@ -14,8 +14,7 @@ from websockets.asyncio.client import connect
 from websockets.exceptions import ConnectionClosed
 
 from service.errors import STATUS, InvalidInput, TooManyStreams
-from test_live import collect, rotations  # noqa: I001 (it puts examples/ on sys.path)
-from live_client import LiveTimes, live_requests  # noqa: E402
+from livekit import LiveTimes, collect, live_requests, rotations
 
 FPS = 20
 

@@ -59,6 +59,17 @@ def web_server(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def browser():
+    yield from _chromium()
+
+
+@pytest.fixture(scope="session")
+def speaking_browser():
+    """Chromium whose fake microphone plays the espeak-ng speech fixture (looped), for the live page."""
+    yield from _chromium(f"--use-file-for-fake-audio-capture={SPEECH / 'speech_16k.wav'}")
+
+
+def _chromium(*flags: str):
+    """Debian's Chromium under Playwright with CHROMIUM_FLAGS and `flags`."""
     try:
         from playwright.sync_api import sync_playwright
     except ImportError:
@@ -66,7 +77,7 @@ def browser():
     if not Path(CHROMIUM).exists():
         _unavailable(f"no Chromium at {CHROMIUM}: run tests/web/install-browser.sh")
     with sync_playwright() as playwright:  # launch() gives Chromium a fresh, empty profile
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_FLAGS)
+        browser = playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=[*CHROMIUM_FLAGS, *flags])
         yield browser
         browser.close()
 
@@ -99,6 +110,11 @@ def _open_page(browser, server):
 @pytest.fixture()
 def page(browser, web_server):
     yield from _open_page(browser, web_server)
+
+
+@pytest.fixture()
+def speaking_page(speaking_browser, web_server):
+    yield from _open_page(speaking_browser, web_server)
 
 
 @pytest.fixture()

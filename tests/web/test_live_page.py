@@ -2,29 +2,6 @@
 espeak-ng speech fixture streams it to the live WebSocket and poses the skeletons frame by frame."""
 from __future__ import annotations
 
-import pytest
-
-from conftest import CHROMIUM, CHROMIUM_FLAGS, SPEECH, _open_page, _unavailable
-
-
-@pytest.fixture(scope="module")
-def speaking_browser():
-    """Chromium whose fake microphone plays the speech fixture (looped)."""
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        _unavailable("playwright is not installed (pip install playwright)")
-    with sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=[
-            *CHROMIUM_FLAGS, f"--use-file-for-fake-audio-capture={SPEECH / 'speech_16k.wav'}"])
-        yield browser
-        browser.close()
-
-
-@pytest.fixture()
-def speaking_page(speaking_browser, web_server):
-    yield from _open_page(speaking_browser, web_server)
-
 
 def test_record_animates_the_skeletons_while_you_speak(speaking_page):
     page = speaking_page

@@ -6,18 +6,14 @@ import io
 import sys
 import threading
 import time
-from pathlib import Path
 
 import grpc
 import numpy as np
 import pytest
 import soundfile as sf
 
+from livekit import LiveTimes, collect, live_client, live_requests, read_responses, rotations
 from service.errors import STATUS, DeadlineExceeded, InvalidInput, ShuttingDown, TooManyStreams
-
-sys.path.insert(0, str(Path(__file__).parents[2] / "examples"))
-import live_client  # noqa: E402
-from live_client import LiveTimes, live_requests, read_responses  # noqa: E402
 
 FPS = 20
 
@@ -26,24 +22,6 @@ FPS = 20
 def pcm(speech):
     audio, rate = sf.read(io.BytesIO(speech.wav), dtype="int16")
     return audio, rate
-
-
-def collect(stub, requests, timeout=60):
-    """Every response of a GenerateLive call: (header, {sample: frames}, status)."""
-    header, samples, status = None, {}, None
-    for message in stub.GenerateLive(requests, timeout=timeout):
-        kind = message.WhichOneof("event")
-        if kind == "header":
-            header = message.header
-        elif kind == "chunk":
-            samples.setdefault(message.chunk.sample, []).extend(message.chunk.frames)
-        else:
-            status = message.status
-    return header, samples, status
-
-
-def rotations(frames) -> np.ndarray:
-    return np.array([[(q.w, q.x, q.y, q.z) for q in f.rotations] for f in frames], np.float32)
 
 
 def test_real_time_speech_streams_back_frames_after_their_lookahead(server, speech, pcm):

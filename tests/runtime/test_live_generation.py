@@ -82,10 +82,9 @@ def test_every_frame_comes_once_after_its_lookahead(model, speech, lookahead):
         last = chunk.start_frame + chunk.rotations.shape[1] - 1
         if not ended:  # the frame's own audio and its lookahead had arrived
             assert samples >= (last + 1 + round(lookahead * fps)) * hop
-    window_tail = model.manifest.seed_frames // 2
-    # a frame waits for its lookahead, or for the next window's crossfade at a window's end
+    # and no later than the chunk that completed its lookahead (a window's end too: no crossfade to wait for)
     late = [c for c, samples, ended in out if not ended and
-            samples > (c.start_frame + c.rotations.shape[1] + round(lookahead * fps) + window_tail + 2) * hop]
+            samples > (c.start_frame + c.rotations.shape[1] + round(lookahead * fps)) * hop + int(CHUNK_SECONDS * rate)]
     assert not late
 
 
@@ -99,7 +98,8 @@ def test_streamed_long_speech_joins_windows_without_a_seam(model, speech):
     m = model.manifest
     starts = decoding_window_starts(rotations.shape[1], m.window_frames, m.seed_frames)[1:]
     assert len(starts) >= 5
-    assert_joins_without_seams(rotations, starts, m.seed_frames)
+    # a live hand-over: the overlap, teacher-forced, then the take-over's jump fading out
+    assert_joins_without_seams(rotations, starts, m.seed_frames + m.seed_frames // 2)
 
 
 def test_other_rates_are_resampled_as_they_arrive(model):
@@ -133,3 +133,4 @@ def test_words_must_come_in_time_order(model):
     assert error.value.index == 1
     with pytest.raises(WordTimingError):
         live.add_word(Word("again", 1.2, 1.1))
+    live.close()  # abandoned: its rows go back to the step engine
