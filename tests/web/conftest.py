@@ -58,28 +58,34 @@ def web_server(tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
-def browser():
-    yield from _chromium()
+def browser(driver):
+    yield from _chromium(driver)
 
 
 @pytest.fixture(scope="session")
-def speaking_browser():
+def speaking_browser(driver):
     """Chromium whose fake microphone plays the espeak-ng speech fixture (looped), for the live page."""
-    yield from _chromium(f"--use-file-for-fake-audio-capture={SPEECH / 'speech_16k.wav'}")
+    yield from _chromium(driver, f"--use-file-for-fake-audio-capture={SPEECH / 'speech_16k.wav'}")
 
 
-def _chromium(*flags: str):
-    """Debian's Chromium under Playwright with CHROMIUM_FLAGS and `flags`."""
+@pytest.fixture(scope="session")
+def driver():
+    """Playwright, once per session: its sync API runs one instance per thread, for every browser."""
     try:
         from playwright.sync_api import sync_playwright
     except ImportError:
         _unavailable("playwright is not installed (pip install playwright)")
     if not Path(CHROMIUM).exists():
         _unavailable(f"no Chromium at {CHROMIUM}: run tests/web/install-browser.sh")
-    with sync_playwright() as playwright:  # launch() gives Chromium a fresh, empty profile
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=[*CHROMIUM_FLAGS, *flags])
-        yield browser
-        browser.close()
+    with sync_playwright() as playwright:
+        yield playwright
+
+
+def _chromium(driver, *flags: str):
+    """Debian's Chromium with CHROMIUM_FLAGS and `flags`; launch() gives it a fresh, empty profile."""
+    browser = driver.chromium.launch(executable_path=CHROMIUM, headless=True, args=[*CHROMIUM_FLAGS, *flags])
+    yield browser
+    browser.close()
 
 
 @pytest.fixture(scope="session")
