@@ -232,7 +232,7 @@ $("request").addEventListener("submit", async (event) => {
     setState("generating", "dressing the mannequins…");
     const avatars = await loadAvatars(answer, key);
     const seconds = ((performance.now() - started) / 1000).toFixed(1);
-    setState("ready", `${answer.samples.length} sample(s) from ${key}, ${answer.samples[0].frames.length} frames at ${answer.fps} fps (${seconds} s)${avatars}`);
+    setState("ready", `${answer.samples.length} sample(s) from ${key}, ${answer.samples[0].frames.length} frames at ${answer.fps} fps, made in ${seconds} s${avatars}`);
   } catch (error) {
     showError(error);
   }
