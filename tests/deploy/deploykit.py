@@ -8,7 +8,6 @@ and fails under CI (CI=true), so CI cannot go green without having run them.
 """
 from __future__ import annotations
 
-import os
 import shutil
 import socket
 import subprocess
@@ -18,6 +17,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from toolcheck import tool_unavailable
 
 ROOT = Path(__file__).resolve().parents[2]
 CHART = ROOT / "deploy" / "helm" / "bodyformer"
@@ -35,10 +35,7 @@ def tool(name: str) -> str:
     found = shutil.which(name)
     if found:
         return found
-    message = f"{name} is not installed: bash deploy/install-tools.sh"
-    if os.environ.get("CI"):
-        pytest.fail(message)
-    pytest.skip(message)
+    tool_unavailable(f"{name} is not installed: bash deploy/install-tools.sh")
 
 
 # What a build of the package reads (the Dockerfile's build stage copies the same): setup.py and

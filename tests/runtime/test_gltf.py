@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 import gltfkit
+from toolcheck import tool_unavailable
 from bodyformer.motion import forward_kinematics, read_bvh
 from bodyformer.humanoid_bones import REQUIRED_BONES, VRM_PARENTS, humanoid_bones_from_names
 from bodyformer.runtime.gltf import VRMA_EXTENSION
@@ -23,13 +24,6 @@ ROOT = Path(__file__).resolve().parents[2]
 BLENDER_PYTHON = Path(os.environ.get("BODYFORMER_BLENDER_PYTHON", ROOT / ".venv-blender" / "bin" / "python"))
 EXTRAS = {"model": "random", "version": 1, "words": [{"word": "hello", "start": 0.1, "end": 0.4}], "modes": ["NS", "SS"]}
 WATCHED = ("Head", "Hand_L", "Hand_R")  # the joints a viewer's eye follows
-
-
-def _unavailable(reason: str):
-    """In CI a missing tool is a failure; on a developer's machine the test skips."""
-    if os.environ.get("CI"):
-        pytest.fail(reason)
-    pytest.skip(reason)
 
 
 @pytest.fixture
@@ -95,7 +89,7 @@ def test_vrma_moves_the_normalized_humanoid_as_the_bvh_moves_the_rig(model, samp
 
 def test_the_khronos_validator_finds_no_error_or_warning(model, samples, tmp_path):
     if not (ROOT / "web" / "node_modules" / "gltf-validator").is_dir():
-        _unavailable("the glTF validator is not installed: cd web && npm ci")
+        tool_unavailable("the glTF validator is not installed: cd web && npm ci")
     files = {"motion.glb": model.glb(samples.rotations, list(samples.seeds), EXTRAS),
              "motion.vrma": model.vrma(samples.rotations[0], samples.seeds[0], EXTRAS)}
     for name, data in files.items():
@@ -108,7 +102,7 @@ def test_the_khronos_validator_finds_no_error_or_warning(model, samples, tmp_pat
 def test_blender_imports_the_glb_as_one_armature_that_moves_as_the_bvh(model, samples, tmp_path):
     """Blender's own glTF importer (bpy from PyPI in .venv-blender: bpy pins numpy < 2)."""
     if not BLENDER_PYTHON.exists():
-        _unavailable(f"no Blender Python at {BLENDER_PYTHON}: make .venv-blender")
+        tool_unavailable(f"no Blender Python at {BLENDER_PYTHON}: make venv-blender")
     path = tmp_path / "motion.glb"
     path.write_bytes(model.glb(samples.rotations, list(samples.seeds), EXTRAS))
     out = subprocess.run([str(BLENDER_PYTHON), str(Path(__file__).with_name("blender_import.py")), str(path), "20",

@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from toolcheck import tool_unavailable
 
 ROOT = Path(__file__).parents[2]
 STATIC = ROOT / "service" / "static"
@@ -25,13 +26,6 @@ CHROMIUM_FLAGS = [
 ]
 
 sys.path.insert(0, str(ROOT / "tests" / "service"))  # servicekit: the shared LiveServer
-
-
-def _unavailable(reason: str):
-    """In CI a missing browser is a failure; on a developer's machine the tests skip."""
-    if os.environ.get("CI"):
-        pytest.fail(reason)
-    pytest.skip(reason)
 
 
 def _export(store: Path) -> None:
@@ -74,9 +68,9 @@ def driver():
     try:
         from playwright.sync_api import sync_playwright
     except ImportError:
-        _unavailable("playwright is not installed (pip install playwright)")
+        tool_unavailable("playwright is not installed (pip install playwright)")
     if not Path(CHROMIUM).exists():
-        _unavailable(f"no Chromium at {CHROMIUM}: run tests/web/install-browser.sh")
+        tool_unavailable(f"no Chromium at {CHROMIUM}: run tests/web/install-browser.sh")
     with sync_playwright() as playwright:
         yield playwright
 
