@@ -37,6 +37,8 @@ def check_parameters(request: GenerateRequest, settings: Settings) -> None:
     if len(request.audio) > s.max_request_bytes:
         raise PayloadTooLarge(f"audio is {len(request.audio)} bytes; the limit is {s.max_request_bytes}", "audio")
     check_sampling(request, settings)
+    if request.words is not None and request.transcript is not None:
+        raise InvalidInput("send word timings or a transcript, not both", "transcript")
     if request.timeout is not None and request.timeout <= 0:
         raise DeadlineExceeded("the request's deadline had already passed when it arrived")
 

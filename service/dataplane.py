@@ -22,7 +22,6 @@ from typing import TypeVar
 
 import numpy as np
 
-from bodyformer.constants import MODE_NAMES
 from bodyformer.speech.align import AlignmentError, TranscriptAligner, words_for_audio
 from bodyformer.speech.audio import AudioError, decode_audio, decode_pcm
 from bodyformer.speech.features import SpeechFeatures
@@ -244,8 +243,7 @@ class DataPlane:
             humanoid_bones=list(manifest.humanoid_bones),
             has_words=bool(features.has_words), seeds=[seed + i for i in range(request.num_samples)],
             total_frames=int(len(features.features)), audio_seconds=seconds,
-            modes=[MODE_NAMES[m] for m in features.mode],
-            words=[{"word": w.word, "start": w.start, "end": w.end} for w in features.words],
+            modes=features.mode_names(), words=features.word_dicts(),
             warnings=fitted.warnings if fitted else [], words_format=fitted.format if fitted else "")
         return features, header
 
@@ -264,8 +262,6 @@ class DataPlane:
             raise ShuttingDown()
         ctx.samples = request.num_samples
         check_parameters(request, self.settings)
-        if request.words is not None and request.transcript is not None:
-            raise InvalidInput("send word timings or a transcript, not both", "transcript")
         lease = self.registry.acquire(request.model)
         ctx.model, ctx.version = lease.version.name, lease.version.version
         return lease, Deadline.for_request(request, self.settings)

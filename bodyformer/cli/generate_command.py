@@ -30,7 +30,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     import json
 
-    from bodyformer.constants import MODE_NAMES
     from bodyformer.runtime.model import GestureModel
     from bodyformer.runtime.output import to_json_frames
     from bodyformer.speech.audio import decode_audio
@@ -51,8 +50,7 @@ def run(args: argparse.Namespace) -> int:
     stem = args.out.with_suffix("") if args.out.suffix in (".bvh", ".json", ".glb", ".vrma") else args.out
     stem.parent.mkdir(parents=True, exist_ok=True)
     extras = {"model": m.name, "version": m.version, "fps": m.fps, "has_words": bool(features.has_words),
-              "words": [{"word": w.word, "start": w.start, "end": w.end} for w in features.words],
-              "modes": [MODE_NAMES[mode] for mode in features.mode]}
+              "words": features.word_dicts(), "modes": features.mode_names()}
     if args.format == "glb":
         path = stem.parent / f"{stem.name}.glb"
         path.write_bytes(model.glb(generation.rotations, list(generation.seeds), extras))

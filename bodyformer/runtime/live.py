@@ -13,7 +13,6 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from bodyformer.speech.features import SpeechFeatures
 from bodyformer.speech.streaming import StreamingSpeech
 from bodyformer.speech.words import Word
 
@@ -27,12 +26,11 @@ class LiveGeneration:
         self._model = model
         self.speech = StreamingSpeech(model.featurizer, source_rate)
         self.lookahead = round(lookahead_seconds * model.manifest.fps)  # frames
-        self.features: SpeechFeatures | None = None  # those of the latest encoding
         self._decoder = model.windowed_decoder(self._inputs, num_samples, seed, temperature, chunk_frames,
                                                self.lookahead)
 
     def _inputs(self, start: int, stop: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        self.features = features = self.speech.features(start, stop)
+        features = self.speech.features(start, stop)
         return (self._model.normalised_speech(features)[None], features.mode.astype(np.int64)[None],
                 features.mode_time.astype(np.float32)[None])
 

@@ -123,18 +123,16 @@ class GestureModel:
         featurizer.compute(np.zeros(m.audio_rate // 2, np.float32), [Word("warm", 0.1, 0.3)])  # librosa's lazy imports
         return featurizer
 
-    def _require_featurizer(self) -> SpeechFeaturizer:
+    @property
+    def featurizer(self) -> SpeechFeaturizer:
+        """The loaded featurizer (a live stream's features are computed from it)."""
         if self._featurizer is None:
             raise RuntimeError(f"model {self.manifest.name}/{self.manifest.version} is not loaded")
         return self._featurizer
 
-    @property
-    def featurizer(self) -> SpeechFeaturizer:
-        return self._require_featurizer()
-
     def features(self, audio: np.ndarray, words: list[Word] | None = None) -> SpeechFeatures:
         """Speech features of mono float32 audio at manifest.audio_rate (+ word timings)."""
-        return self._require_featurizer().compute(audio, words)
+        return self.featurizer.compute(audio, words)
 
     # --- predict ------------------------------------------------------------------------------------
 

@@ -6,7 +6,7 @@ from typing import Protocol
 
 import numpy as np
 
-from bodyformer.constants import AUDIO_RATE, FPS, N_MELS, SPEECH_DIM, WORD_DIM
+from bodyformer.constants import AUDIO_RATE, FPS, MODE_NAMES, N_MELS, SPEECH_DIM, WORD_DIM
 from bodyformer.speech.mel import frame_span, log_mel, num_frames
 from bodyformer.speech.modes import DEFAULT_PAUSE, speaking_modes, split_utterances, voice_activity_modes
 from bodyformer.speech.words import Word, validate_words
@@ -30,6 +30,14 @@ class SpeechFeatures:
     fps: int
     has_words: bool  # False: modes came from voice activity and the word columns are zero
     words: tuple[Word, ...]
+
+    def mode_names(self) -> list[str]:
+        """Each frame's speaking mode by name: NS, SS or LS (what answers and glTF extras carry)."""
+        return [MODE_NAMES[m] for m in self.mode]
+
+    def word_dicts(self) -> list[dict]:
+        """The words the features used, as answers carry them: {word, start, end} in seconds."""
+        return [{"word": w.word, "start": w.start, "end": w.end} for w in self.words]
 
 
 class SpeechFeaturizer:
