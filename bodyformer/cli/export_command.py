@@ -25,26 +25,33 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--prior-scale", type=float, default=1.0,
                         help="multiply the prior's standard deviation by this (chosen on validation), so that "
                              "temperature 1 samples the spread that served best; recorded in the manifest")
+    parser.add_argument("--prior", choices=("gaussian", "mixture"), default="gaussian",
+                        help="what samples draw eta from: the checkpoint's Gaussian, or the mixture of the training "
+                             "windows' posteriors it was fitted to (checkpoints trained with prior_fit=aggregate "
+                             "since demo v5)")
     parser.add_argument("--training-data", default="", help="what the model was trained on, for the manifest")
     parser.add_argument("--licence", default=None,
                         help="the licence the training data puts on the model (default: the demo corpus's CC BY-NC 4.0)")
 
 
 def run(args: argparse.Namespace) -> int:
-    import math
-
     import numpy as np
-    import torch
 
     from bodyformer.export.version_dir import ModelFacts, write_version_dir
     from bodyformer.motion.bvh import read_bvh
+    from bodyformer.runtime.prior import Prior, mixture_prior
     from bodyformer.train.checkpoint import load_model
 
     model, state = load_model(args.checkpoint)
     if args.prior_scale <= 0:
         raise CommandError(f"--prior-scale {args.prior_scale}: must be positive")
-    with torch.no_grad():
-        model.prior.logvar += 2 * math.log(args.prior_scale)  # std x scale
+    if args.prior == "mixture":
+        if "posterior_mixture" not in state:
+            raise CommandError(f"{args.checkpoint} holds no posterior_mixture (trained before demo v5, or with "
+                               "prior_fit=learned): export it with --prior gaussian")
+        prior = mixture_prior(*(state["posterior_mixture"][k].numpy() for k in ("mu", "logvar")))
+    else:
+        prior = Prior(model.prior.mu.detach().numpy(), (0.5 * model.prior.logvar.detach()).exp().numpy())
     run_pca = args.checkpoint.parent / "word_pca.npz"  # `bodyformer train` keeps the run's PCA there
     word_pca = args.word_pca or (run_pca if run_pca.is_file() else None) or \
         (args.corpus / "word_pca.npz" if args.corpus else None)
@@ -57,9 +64,9 @@ def run(args: argparse.Namespace) -> int:
         word_pca=word_pca, skeleton=read_bvh(skeleton), joint_names=tuple(state["joint_names"]),
         training_data=args.training_data or (f"corpus {args.corpus}" if args.corpus else ""),
         evaluation={"best_val": state.get("best_val"), "prior": state.get("prior_fit", "learned"),
-                    "prior_scale": args.prior_scale}, seed_frames=args.seed_frames,
+                    "prior_form": prior.kind, "prior_scale": args.prior_scale}, seed_frames=args.seed_frames,
         **({"licence": args.licence} if args.licence else {}))
-    manifest = write_version_dir(model, facts, args.out)
+    manifest = write_version_dir(model, facts, args.out, prior=prior.scaled(args.prior_scale))
     print(f"wrote {args.out}: {manifest.name} v{manifest.version}, {manifest.num_joints} joints, "
           f"window {manifest.window_frames} frames")
     return 0

@@ -17,6 +17,7 @@ from bodyformer.motion.bvh import BVH, write_bvh
 from bodyformer.nn.config import BodyFormerConfig
 from bodyformer.nn.model import BodyFormer
 from bodyformer.runtime.manifest import STATED_ELSEWHERE, ModelManifest, Network
+from bodyformer.runtime.prior import Prior
 from bodyformer.runtime.store import DEFAULT_TEXT_ENCODER, store_path
 from bodyformer.speech.modes import DEFAULT_PAUSE
 
@@ -92,10 +93,11 @@ def share_text_encoder(store: Path, name: str, source_store: Path) -> None:
 
 
 def write_version_dir(model: BodyFormer, facts: ModelFacts, directory: str | Path,
-                      text_encoders: Path | None = None) -> ModelManifest:
+                      text_encoders: Path | None = None, prior: Prior | None = None) -> ModelManifest:
     """Export `model` and its facts into `directory` (model_store/<name>/<version>, created). The
     text encoder the manifest names is linked from `text_encoders` (a store; default
-    runtime.store.store_path()) when the directory's store lacks it."""
+    runtime.store.store_path()) when the directory's store lacks it. `prior`: what samples draw eta
+    from (default: the model's own Gaussian)."""
     directory = Path(directory)
     if not directory.name.isdigit():
         raise ValueError(f"{directory}: a version directory's name is its integer version")
@@ -104,8 +106,10 @@ def write_version_dir(model: BodyFormer, facts: ModelFacts, directory: str | Pat
     c = model.config
     model = model.eval()
     graphs = export_graphs(model, directory)
-    with torch.no_grad():
-        np.savez(directory / "prior.npz", mu=model.prior.mu.numpy(), logvar=model.prior.logvar.numpy())
+    if prior is None:
+        with torch.no_grad():
+            prior = Prior(model.prior.mu.numpy(), (0.5 * model.prior.logvar).exp().numpy())
+    prior.save(directory / "prior.npz")
     np.savez(directory / "normalisation.npz",
              **{k: np.asarray(facts.normalisation[k], np.float32)
                 for k in ("speech_mean", "speech_std", "motion_mean", "motion_std")})

@@ -56,5 +56,6 @@ SMALL = BodyFormerConfig(d_model=128, n_heads=4, n_encoder_layers=2, n_decoder_l
 TINY = BodyFormerConfig(d_model=32, n_heads=2, n_encoder_layers=1, n_decoder_layers=1,
                         d_ff=64, posterior_ff=64, dropout=0.0, window=32, alignment_bias=True)
 
-# "small-v4" is the small network under demo v4's training schedule (train.config.TRAIN_CONFIGS)
-MODEL_CONFIGS = {"paper": PAPER, "medium": MEDIUM, "small": SMALL, "small-v4": SMALL, "tiny": TINY}
+# "small-v4" and "small-v5" are the small network under demo v4's and v5's training schedules
+# (train.config.TRAIN_CONFIGS)
+MODEL_CONFIGS = {"paper": PAPER, "medium": MEDIUM, "small": SMALL, "small-v4": SMALL, "small-v5": SMALL, "tiny": TINY}

@@ -21,6 +21,7 @@ from bodyformer.runtime.decoding import WindowedDecoder, WindowInputs
 from bodyformer.runtime.live import LiveGeneration
 from bodyformer.runtime.manifest import ModelFileError, ModelManifest
 from bodyformer.runtime.output import AnimationFiles, sixd_to_rotations, to_bvh, to_quaternions
+from bodyformer.runtime.prior import PriorFileError, load_prior
 from bodyformer.runtime.sessions import StepDecoder, create_session
 from bodyformer.runtime.step_engine import BatchedStepDecoder, StepEngine
 from bodyformer.speech.features import SpeechFeatures, SpeechFeaturizer
@@ -75,8 +76,10 @@ class GestureModel:
         """Open both sessions and read the small arrays. `profile_prefix` turns on onnxruntime
         profiling of the decoder step (for `bodyformer bench --profile`)."""
         m, d = self.manifest, self.directory
-        prior = _load_npz(d / "prior.npz", ("mu", "logvar"))
-        self._prior_mu, self._prior_std = prior["mu"], np.exp(0.5 * prior["logvar"])
+        try:
+            self.prior = load_prior(d / "prior.npz", m.latent_dim)
+        except PriorFileError as error:
+            raise ModelFileError(d / "prior.npz", str(error)) from None
         self._norm = _load_npz(d / "normalisation.npz", ("speech_mean", "speech_std", "motion_mean", "motion_std"))
         try:
             self.skeleton: BVH = read_bvh(d / "skeleton.bvh")
@@ -142,10 +145,8 @@ class GestureModel:
         return ((features.features - n["speech_mean"]) / n["speech_std"]).astype(np.float32)
 
     def sample_eta(self, num_samples: int, seed: int, temperature: float) -> np.ndarray:
-        """[N, d]: sample i from its own generator seeded seed + i."""
-        noise = np.stack([np.random.default_rng(seed + i).standard_normal(len(self._prior_mu))
-                          for i in range(num_samples)])
-        return (self._prior_mu + np.float32(temperature) * self._prior_std * noise).astype(np.float32)
+        """[N, d]: sample i from its own generator seeded seed + i (runtime.prior)."""
+        return self.prior.sample(num_samples, seed, temperature)
 
     def step_decoder(self, num_samples: int) -> StepDecoder | BatchedStepDecoder:
         """A stepper for `num_samples` samples over this model's window: rows of the step engine where

@@ -18,7 +18,7 @@ import scipy.fft
 from bodyformer.constants import FPS, N_MELS
 
 # Floor of the mel power before the log, so digital silence gives a finite value (log = -13.8).
-_POWER_FLOOR = 1e-6
+MEL_POWER_FLOOR = 1e-6
 
 
 def num_frames(num_samples: int, rate: int, fps: int = FPS) -> int:
@@ -65,7 +65,7 @@ def log_mel(audio: np.ndarray, rate: int, fps: int = FPS, n_mels: int = N_MELS) 
     hop = framed.shape[1]
     power = np.abs(scipy.fft.rfft(framed * _window(hop), axis=1)) ** 2  # [T, hop // 2 + 1]
     mel = power.astype(np.float32) @ _mel_basis(rate, hop, n_mels).T  # [T, n_mels]
-    return np.log(np.maximum(mel, _POWER_FLOOR))
+    return np.log(np.maximum(mel, MEL_POWER_FLOOR))
 
 
 @lru_cache(maxsize=8)

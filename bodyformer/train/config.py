@@ -45,6 +45,9 @@ class TrainConfig(DictConfig):
     # this share of training windows loses its word vectors (as a request without word timings
     # arrives), so the voice alone must move the body
     word_dropout: float = 0.0
+    # this share of training windows has its log-mel varied as another recording would (gain, tilt,
+    # telephone band limit, noise floor: train.data.vary_recording), so real voices are in distribution
+    vary_recording: float = 0.0
     # weigh each joint's loss terms by its share of the motion's variance ("variance"), rather than
     # every z-scored channel alike ("channel"), so the arms outweigh the nearly still legs
     joint_weighting: str = "channel"
@@ -95,3 +98,6 @@ TRAIN_CONFIGS = {
     "medium": TrainConfig(),
     "tiny": TrainConfig(batch_size=4, epochs_pretrain=1, epochs=2, lr_pretrain=1e-3, lr=1e-3, log_every=1),
 }
+# demo v5: small-v4 with half the windows' log-mel varied as other recordings would sound (gain, tilt,
+# telephone band, noise floor), so that real voices without words move the body
+TRAIN_CONFIGS["small-v5"] = TRAIN_CONFIGS["small-v4"].with_(vary_recording=0.5)

@@ -1,6 +1,7 @@
 """Training windows as a torch Dataset, and the input corruptions used in training."""
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -8,6 +9,7 @@ import torch
 from torch.utils.data import Dataset
 
 from bodyformer.constants import N_MELS
+from bodyformer.speech.mel import MEL_POWER_FLOOR
 from bodyformer.data.windows import NormalisationStats, TrainingWindows, normalisation_stats
 
 
@@ -74,6 +76,30 @@ def drop_words(speech: torch.Tensor, p: float, no_words: torch.Tensor) -> torch.
     dropped = torch.rand(speech.shape[0], 1, 1, device=speech.device) < p  # [B,1,1]
     words = torch.where(dropped, no_words.expand_as(speech[..., N_MELS:]), speech[..., N_MELS:])
     return torch.cat([speech[..., :N_MELS], words], dim=-1)
+
+
+def vary_recording(mel: torch.Tensor, p: float) -> torch.Tensor:
+    """Whole windows of log-mel power mel [B,T,27] (natural log, not normalised) with probability p
+    sound as if recorded elsewhere: a gain of -4 to +2 nats (about -17 to +9 dB), a spectral tilt of
+    up to +-1 nat across the bands, for half of them a telephone band limit (the bands above a random
+    cutoff at the power floor), and for half a noise floor under everything (a room rather than
+    digital silence). The demo corpus's espeak-ng speech is loud, clean and full band; real voices
+    arriving without words are often none of these (a telephone recording: 3 nats quieter, nothing
+    above band 20), and the model then took them for silence."""
+    B, T, C = mel.shape
+    chosen = (torch.rand(B, 1, 1, device=mel.device) < p).to(mel.dtype)  # [B,1,1]
+    bands = torch.linspace(-1.0, 1.0, C, device=mel.device)  # [C]
+    gain = torch.empty(B, 1, 1, device=mel.device).uniform_(-4.0, 2.0)
+    tilt = torch.empty(B, 1, 1, device=mel.device).uniform_(-1.0, 1.0) * bands
+    varied = mel + gain + tilt
+    cutoff = torch.randint(14, C, (B, 1, 1), device=mel.device)
+    limited = (torch.rand(B, 1, 1, device=mel.device) < 0.5) & (torch.arange(C, device=mel.device) >= cutoff)
+    varied = torch.where(limited, torch.full_like(varied, math.log(MEL_POWER_FLOOR)), varied)
+    noise = torch.empty(B, 1, 1, device=mel.device).uniform_(-12.0, -8.0) + 0.5 * torch.randn(B, T, C, device=mel.device)
+    noisy = torch.rand(B, 1, 1, device=mel.device) < 0.5
+    varied = torch.where(noisy, torch.logaddexp(varied, noise), varied)
+    varied = varied.clamp(min=math.log(MEL_POWER_FLOOR))
+    return chosen * varied + (1 - chosen) * mel
 
 
 def frame_dropout(poses: torch.Tensor, p: float) -> torch.Tensor:

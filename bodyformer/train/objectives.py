@@ -6,9 +6,10 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
+from bodyformer.constants import N_MELS
 from bodyformer.nn import BodyFormer
 from bodyformer.train.config import TrainConfig
-from bodyformer.train.data import corrupt_frames, drop_words, frame_dropout, spec_augment
+from bodyformer.train.data import corrupt_frames, drop_words, frame_dropout, spec_augment, vary_recording
 from bodyformer.train.losses import gaussian_kl, gesture_frame_weights, kl_term, magnitude_loss, masked_mse, weighted_mse
 
 Batch = dict[str, torch.Tensor]
@@ -53,17 +54,23 @@ class CrossModalObjective(nn.Module):
     earlier output, and the magnitude loss sees what the model makes from them."""
 
     def __init__(self, model: BodyFormer, config: TrainConfig, joint_weights: torch.Tensor | None = None,
-                 no_words: torch.Tensor | None = None):
+                 no_words: torch.Tensor | None = None, mel_stats: tuple[torch.Tensor, torch.Tensor] | None = None):
         super().__init__()
         self.model = model
         self.config = config
         self.register_buffer("joint_weights", joint_weights, persistent=False)
         self.register_buffer("no_words", no_words, persistent=False)  # [32], see train.data.drop_words
+        # [27] each: the log-mel columns' normalisation, to vary recordings in log-power units
+        self.register_buffer("mel_mean", None if mel_stats is None else mel_stats[0], persistent=False)
+        self.register_buffer("mel_std", None if mel_stats is None else mel_stats[1], persistent=False)
 
     def forward(self, batch: Batch, kl_weight: float, motion_dropout: float,
                 sampled_share: float = 0.0) -> dict[str, torch.Tensor]:
         c, m = self.config, self.model
         speech, mode, mode_time, motion = batch["speech"], batch["mode"], batch["mode_time"], batch["motion"]
+        if c.vary_recording > 0:
+            mel = vary_recording(speech[..., :N_MELS] * self.mel_std + self.mel_mean, c.vary_recording)
+            speech = torch.cat([(mel - self.mel_mean) / self.mel_std, speech[..., N_MELS:]], dim=-1)
         if c.word_dropout > 0:
             speech = drop_words(speech, c.word_dropout, self.no_words)
         speech = spec_augment(speech, c.spec_augment_max)
@@ -95,16 +102,21 @@ class CrossModalObjective(nn.Module):
 
 
 @torch.no_grad()
-def aggregate_posterior(model: BodyFormer, batches: list[Batch]) -> tuple[torch.Tensor, torch.Tensor]:
-    """(mu, logvar) [d] of the diagonal Gaussian moment-matched to the mixture of the posteriors
-    q(eta | y) of the given windows: mean E[mu_q], variance E[sigma_q^2] + Var[mu_q]."""
-    mus, variances = [], []
+def window_posteriors(model: BodyFormer, batches: list[Batch]) -> tuple[torch.Tensor, torch.Tensor]:
+    """(mu, logvar) [K,d]: the posterior q(eta | y) of each of the K windows in `batches`. Their
+    equal-weight mixture is the aggregate posterior, the distribution served samples should follow."""
+    mus, logvars = [], []
     for batch in batches:
         mu, logvar = model.posterior_params(batch["motion"], batch["mode"], batch["mode_time"])
         mus.append(mu)
-        variances.append(logvar.exp())
-    mu, variance = torch.cat(mus), torch.cat(variances)
-    total = variance.mean(0) + mu.var(0, unbiased=False)
+        logvars.append(logvar)
+    return torch.cat(mus), torch.cat(logvars)
+
+
+def aggregate_posterior(mu: torch.Tensor, logvar: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """(mu, logvar) [d] of the diagonal Gaussian moment-matched to the mixture of the window
+    posteriors mu, logvar [K,d]: mean E[mu_q], variance E[sigma_q^2] + Var[mu_q]."""
+    total = logvar.exp().mean(0) + mu.var(0, unbiased=False)
     return mu.mean(0), total.clamp(min=1e-8).log()
 
 

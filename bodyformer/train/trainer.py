@@ -25,7 +25,7 @@ from bodyformer.train.data import TrainingData, WindowDataset, stats_to_tensors
 from bodyformer.train.losses import (joint_variance_weights, kl_weight, motion_dropout, scheduled_sampling_share,
                                      warmup_cosine)
 from bodyformer.train.objectives import (CrossModalObjective, PretrainObjective, aggregate_posterior,
-                                         free_running_terms, validation_terms)
+                                         free_running_terms, validation_terms, window_posteriors)
 from bodyformer.train.runlog import RunLog
 
 PRETRAIN, CROSSMODAL = "pretrain", "crossmodal"
@@ -92,6 +92,8 @@ class Trainer:
         # the normalised value of the zero word vector a request without word timings gets
         words_mean, words_std = np.asarray(data.stats.speech_mean)[N_MELS:], np.asarray(data.stats.speech_std)[N_MELS:]
         self.no_words = torch.as_tensor(-words_mean / words_std, dtype=torch.float32).to(self.device)
+        self.mel_stats = tuple(torch.as_tensor(np.asarray(values)[:N_MELS], dtype=torch.float32).to(self.device)
+                               for values in (data.stats.speech_mean, data.stats.speech_std))
         arms = [j for j, name in enumerate(data.joint_names) if "Arm" in name or "Hand" in name]
         self.arm_joints = arms or list(range(len(data.joint_names)))
 
@@ -124,7 +126,7 @@ class Trainer:
     def _run_phase(self, phase: str, epochs: int, state: dict | None) -> dict:
         c = self.config
         objective = (PretrainObjective(self.model, c) if phase == PRETRAIN
-                     else CrossModalObjective(self.model, c, self.joint_weights, self.no_words))
+                     else CrossModalObjective(self.model, c, self.joint_weights, self.no_words, self.mel_stats))
         objective.to(self.device)
         loader = self._loader(self.data.train, shuffle=True)
         total_steps = max(epochs * len(loader), 1)
@@ -152,10 +154,8 @@ class Trainer:
                                                     step, int(c.motion_dropout_fraction * total_steps))
             seconds = time.perf_counter() - started
             val = self._validate(phase, objective)
-            prior = None
             if phase == CROSSMODAL and self._free_runs(epoch, epochs):
-                prior = self._sampling_prior()
-                val |= self._validate_free_running(prior)
+                val |= self._validate_free_running(self._sampling_prior())
                 # teacher-forced fit plus how far the free-running speed is from the capture's: the
                 # teacher-forced metric alone could not rank two seeds whose FGD differed by 60
                 val["free_metric"] = val["metric"] + val["free_speed_error"]
@@ -174,7 +174,7 @@ class Trainer:
                 save_checkpoint(self.run_dir / "last.pt", state_now)
                 if improved:
                     best = {k: v for k, v in state_now.items() if k not in ("optimizer", "scheduler")}
-                    save_checkpoint(self.run_dir / "best.pt", self._with_sampling_prior(best, prior))
+                    save_checkpoint(self.run_dir / "best.pt", self._with_sampling_prior(best))
             summary = {"phase": phase, "epoch": epoch + 1, "step": step, "train": train, "val": val,
                        "best_val": self.best_val, "frames_per_second": frames * self.ddp.world_size / seconds}
         return summary
@@ -186,16 +186,21 @@ class Trainer:
         return bool(every) and self.ddp.is_main and len(self.data.val) > 0 and \
             ((epoch + 1) % every == 0 or epoch + 1 == epochs)
 
+    def _training_posteriors(self) -> tuple[torch.Tensor, torch.Tensor]:
+        """The posteriors (mu, logvar) [K,d] of up to AGGREGATE_WINDOWS training windows spread
+        evenly over the training set (every recording, not the first few)."""
+        self.model.eval()
+        chosen = np.unique(np.linspace(0, len(self.data.train) - 1, AGGREGATE_WINDOWS).round().astype(int))
+        windows = [self.data.train[int(i)] for i in chosen]
+        batches = [{k: torch.stack([w[k] for w in windows[i:i + 64]]).to(self.device) for k in windows[0]}
+                   for i in range(0, len(windows), 64)]
+        return window_posteriors(self.model, batches)
+
     def _sampling_prior(self) -> tuple[torch.Tensor, torch.Tensor]:
         """(mu, logvar) that served samples will draw eta from (TrainConfig.prior_fit)."""
         if self.config.prior_fit == "learned":
             return self.model.prior.mu.detach().clone(), self.model.prior.logvar.detach().clone()
-        self.model.eval()
-        count = min(len(self.data.train), AGGREGATE_WINDOWS)
-        windows = [self.data.train[i] for i in range(count)]
-        batches = [{k: torch.stack([w[k] for w in windows[i:i + 64]]).to(self.device) for k in windows[0]}
-                   for i in range(0, count, 64)]
-        return aggregate_posterior(self.model, batches)
+        return aggregate_posterior(*self._training_posteriors())
 
     def _validate_free_running(self, prior: tuple[torch.Tensor, torch.Tensor]) -> dict[str, float]:
         self.model.eval()
@@ -206,16 +211,21 @@ class Trainer:
         self.model.train()
         return terms
 
-    def _with_sampling_prior(self, state: dict, prior: tuple[torch.Tensor, torch.Tensor] | None) -> dict:
-        """The checkpoint to export: with prior_fit "aggregate", its prior is the aggregate posterior
-        (the learned one kept as `learned_prior`), so export and serving need no change."""
+    def _with_sampling_prior(self, state: dict) -> dict:
+        """The checkpoint to export: with prior_fit "aggregate", its prior is the Gaussian fitted to
+        the aggregate posterior (the learned one kept as `learned_prior`), so export and serving need
+        no change; the window posteriors themselves go in as `posterior_mixture`, for an export that
+        samples the aggregate posterior as the mixture it is (`export --prior mixture`)."""
         if self.config.prior_fit != "aggregate":
             return state
-        mu, logvar = prior if prior is not None else self._sampling_prior()
+        components = self._training_posteriors()
+        mu, logvar = aggregate_posterior(*components)
         weights = dict(state["model"])
         learned = {"mu": weights["prior.mu"], "logvar": weights["prior.logvar"]}
         weights["prior.mu"], weights["prior.logvar"] = mu.detach().cpu(), logvar.detach().cpu()
-        return state | {"model": weights, "learned_prior": learned, "prior_fit": "aggregate"}
+        mixture = {"mu": components[0].cpu(), "logvar": components[1].cpu()}
+        return state | {"model": weights, "learned_prior": learned, "prior_fit": "aggregate",
+                        "posterior_mixture": mixture}
 
     # --- one epoch ----------------------------------------------------------------------------------
 

@@ -46,3 +46,31 @@ def test_export_command_writes_a_loadable_version(tmp_path):
     std = np.exp(0.5 * np.load(out / "prior.npz")["logvar"])
     assert np.allclose(std, 0.5 * np.exp(0.5 * model.prior.logvar.detach().numpy()), rtol=1e-5)
     assert ModelManifest.load(out).evaluation["prior_scale"] == 0.5
+
+
+def test_export_samples_the_posterior_mixture_when_asked(tmp_path, capsys):
+    model = random_model()
+    joints = read_bvh(FIXTURE_SKELETON).skeleton
+    P, d = model.config.pose_dim, model.config.d_model
+    state = {"model_config": model.config.to_dict(), "model": model.state_dict(), "best_val": 0.5,
+             "normalisation": {"speech_mean": torch.zeros(SPEECH_DIM), "speech_std": torch.ones(SPEECH_DIM),
+                               "motion_mean": torch.zeros(P), "motion_std": torch.ones(P)},
+             "joint_names": list(joints.names), "parents": joints.parents.tolist(), "fps": 20}
+    corpus = tmp_path / "corpus"
+    (corpus / "train").mkdir(parents=True)
+    shutil.copy(FIXTURE_SKELETON, corpus / "train" / "a.bvh")
+    WordPCA.fit(np.random.default_rng(0).standard_normal((100, 384)), WORD_DIM).save(corpus / "word_pca.npz")
+    save_checkpoint(tmp_path / "old.pt", state)
+    args = ["export", "--out", str(tmp_path / "store" / "demo" / "5"), "--corpus", str(corpus), "--prior", "mixture"]
+    assert main(args + ["--checkpoint", str(tmp_path / "old.pt")]) != 0
+    assert "--prior gaussian" in capsys.readouterr().err  # an older checkpoint says what to do instead
+
+    components = torch.randn(6, d) * 2
+    save_checkpoint(tmp_path / "best.pt", state | {"posterior_mixture": {"mu": components,
+                                                                         "logvar": torch.full((6, d), -4.0)}})
+    assert main(args + ["--checkpoint", str(tmp_path / "best.pt"), "--prior-scale", "0.5"]) == 0
+    prior = np.load(tmp_path / "store" / "demo" / "5" / "prior.npz")
+    mean = components.mean(0).numpy()
+    assert np.allclose(prior["component_mu"], mean + 0.5 * (components.numpy() - mean), atol=1e-5)
+    assert np.allclose(prior["mu"], mean, atol=1e-5)
+    assert ModelManifest.load(tmp_path / "store" / "demo" / "5").evaluation["prior_form"] == "mixture"

@@ -3,6 +3,7 @@ sampling, the aggregate-posterior prior and free-running validation."""
 from __future__ import annotations
 
 import json
+import math
 
 import pytest
 
@@ -12,10 +13,11 @@ from bodyformer.nn import MODEL_CONFIGS, BodyFormer
 from bodyformer.train.checkpoint import load_checkpoint
 from bodyformer.train.config import TRAIN_CONFIGS
 from bodyformer.constants import N_MELS
-from bodyformer.train.data import drop_words, training_data
+from bodyformer.speech.mel import MEL_POWER_FLOOR
+from bodyformer.train.data import drop_words, training_data, vary_recording
 from bodyformer.train.losses import (gesture_frame_weights, joint_variance_weights, kl_term, magnitude_loss,
                                      scheduled_sampling_share, weighted_mse)
-from bodyformer.train.objectives import aggregate_posterior, free_running
+from bodyformer.train.objectives import aggregate_posterior, free_running, window_posteriors
 from bodyformer.train.trainer import Trainer
 
 torch.set_num_threads(1)
@@ -78,12 +80,27 @@ def test_dropped_words_look_like_a_request_without_word_timings():
     assert torch.equal(out[~dropped], speech[~dropped]) and torch.equal(out[:, :, :N_MELS], speech[:, :, :N_MELS])
 
 
+def test_varied_recordings_change_whole_windows_as_a_room_or_a_telephone_would():
+    torch.manual_seed(0)
+    mel = torch.randn(400, 30, N_MELS) - 5.0
+    out = vary_recording(mel, 0.5)
+    varied = (out != mel).any(-1).any(-1)
+    assert 150 < int(varied.sum()) < 250  # about half the windows, whole windows only
+    assert torch.equal(out[~varied], mel[~varied])
+    floor = math.log(MEL_POWER_FLOOR)
+    assert torch.isfinite(out).all() and out.min() >= floor
+    # some windows lost the bands above a cutoff (a telephone), the rest of each window kept its shape
+    top_at_floor = (out[varied][:, :, -1] == floor).all(-1)
+    assert 0.2 < float(top_at_floor.float().mean()) < 0.8
+
+
 def test_aggregate_posterior_moment_matches_the_posteriors(windows):
     data = training_data(windows, val_fraction=0.34, seed=0)
     model = BodyFormer(MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16)).eval()
     batch = {k: torch.stack([data.train[i][k] for i in range(len(data.train))]) for k in data.train[0]}
-    mu, logvar = aggregate_posterior(model, [batch])
-    q_mu, q_logvar = model.posterior_params(batch["motion"], batch["mode"], batch["mode_time"])
+    q_mu, q_logvar = window_posteriors(model, [batch])
+    assert torch.equal(q_mu, model.posterior_params(batch["motion"], batch["mode"], batch["mode_time"])[0])
+    mu, logvar = aggregate_posterior(q_mu, q_logvar)
     assert torch.allclose(mu, q_mu.mean(0), atol=1e-6)
     assert torch.allclose(logvar.exp(), q_logvar.exp().mean(0) + q_mu.var(0, unbiased=False), rtol=1e-5)
 
@@ -119,3 +136,7 @@ def test_v4_levers_train_and_export_the_aggregate_prior(windows, tmp_path):
     # the exported prior is the aggregate posterior, not the learned one, and is finite and spread
     assert not torch.allclose(best["model"]["prior.mu"], best["learned_prior"]["mu"])
     assert torch.isfinite(best["model"]["prior.logvar"]).all()
+    # beside it, the posteriors it was fitted to, from windows spread over the whole training set
+    mixture = best["posterior_mixture"]
+    assert mixture["mu"].shape == (len(data.train), model_config.d_model) == mixture["logvar"].shape
+    assert torch.allclose(mixture["mu"].mean(0), best["model"]["prior.mu"], atol=1e-5)

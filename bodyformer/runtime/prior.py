@@ -1,0 +1,97 @@
+"""The prior served samples draw their noise eta from: `prior.npz` in a version directory.
+
+Two forms, told apart by the arrays the file holds (plain arrays, loaded without pickle):
+- a diagonal Gaussian: `mu`, `logvar` [d] (every version before demo v5);
+- an equal-weight mixture of the training windows' posteriors q(eta | y): `component_mu`,
+  `component_logvar` [K,d] besides `mu`, `logvar` (the mixture's moment-matched Gaussian, kept
+  so that a reader of the Gaussian form still finds one). A moment-matched Gaussian puts much of
+  its mass between the posteriors, where the decoder never saw an eta; the mixture samples only
+  where it did.
+
+Temperature t scales the spread about `mu` alike in both: eta = mu + t (x - mu), x a draw from
+the prior; 0 gives `mu`, 1 the prior itself. `export --prior-scale` narrows the file the same way.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+
+class PriorFileError(ValueError):
+    """prior.npz is unreadable or its arrays do not fit together."""
+
+
+@dataclass(frozen=True)
+class Prior:
+    mu: np.ndarray  # [d]
+    std: np.ndarray  # [d]
+    component_mu: np.ndarray | None = None  # [K,d]
+    component_std: np.ndarray | None = None  # [K,d]
+
+    @property
+    def kind(self) -> str:
+        return "gaussian" if self.component_mu is None else "mixture"
+
+    def sample(self, num_samples: int, seed: int, temperature: float) -> np.ndarray:
+        """[N,d] float32: sample i from its own generator seeded seed + i."""
+        t = np.float32(temperature)
+        rows = []
+        for i in range(num_samples):
+            rng = np.random.default_rng(seed + i)
+            if self.component_mu is None:
+                rows.append(self.mu + t * self.std * rng.standard_normal(len(self.mu)))
+            else:
+                k = int(rng.integers(len(self.component_mu)))
+                draw = self.component_mu[k] + self.component_std[k] * rng.standard_normal(len(self.mu))
+                rows.append(self.mu + t * (draw - self.mu))
+        return np.stack(rows).astype(np.float32)
+
+    def scaled(self, scale: float) -> "Prior":
+        """The prior with its spread about mu multiplied by `scale` (what temperature `scale` samples)."""
+        if self.component_mu is None:
+            return Prior(self.mu, self.std * scale)
+        return Prior(self.mu, self.std * scale, self.mu + scale * (self.component_mu - self.mu),
+                     self.component_std * scale)
+
+    def save(self, path: Path) -> None:
+        arrays = {"mu": self.mu, "logvar": 2 * np.log(self.std)}
+        if self.component_mu is not None:
+            arrays |= {"component_mu": self.component_mu, "component_logvar": 2 * np.log(self.component_std)}
+        np.savez(path, **{k: np.asarray(v, np.float32) for k, v in arrays.items()})
+
+
+def mixture_prior(component_mu: np.ndarray, component_logvar: np.ndarray) -> Prior:
+    """The equal-weight mixture of the Gaussians (component_mu, component_logvar) [K,d], with its
+    moment-matched Gaussian as mu and std."""
+    variance = np.exp(component_logvar)
+    mu = component_mu.mean(0)
+    total = variance.mean(0) + component_mu.var(0)
+    return Prior(mu.astype(np.float32), np.sqrt(total).astype(np.float32), component_mu.astype(np.float32),
+                 np.sqrt(variance).astype(np.float32))
+
+
+def load_prior(path: Path, latent_dim: int) -> Prior:
+    """Read prior.npz, checking every array against the latent size `latent_dim`."""
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            arrays = {key: data[key].astype(np.float32) for key in data.files}
+    except (OSError, ValueError) as error:
+        raise PriorFileError(f"unreadable: {error}") from None
+    missing = [key for key in ("mu", "logvar") if key not in arrays]
+    if missing:
+        raise PriorFileError(f"lacks {', '.join(missing)}")
+    for key in ("mu", "logvar"):
+        if arrays[key].shape != (latent_dim,):
+            raise PriorFileError(f"{key} has shape {arrays[key].shape}, not the latent size ({latent_dim},)")
+    if ("component_mu" in arrays) != ("component_logvar" in arrays):
+        raise PriorFileError("a mixture needs both component_mu and component_logvar")
+    if "component_mu" not in arrays:
+        return Prior(arrays["mu"], np.exp(0.5 * arrays["logvar"]))
+    shape = arrays["component_mu"].shape
+    if len(shape) != 2 or shape[0] == 0 or shape[1] != latent_dim or arrays["component_logvar"].shape != shape:
+        raise PriorFileError(f"component_mu {shape} and component_logvar {arrays['component_logvar'].shape} "
+                             f"must both be [K, {latent_dim}] with K >= 1")
+    return Prior(arrays["mu"], np.exp(0.5 * arrays["logvar"]), arrays["component_mu"],
+                 np.exp(0.5 * arrays["component_logvar"]))

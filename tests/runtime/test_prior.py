@@ -1,0 +1,56 @@
+"""prior.npz: the Gaussian every version had, and the mixture of training posteriors (demo v5)."""
+import numpy as np
+import pytest
+
+from bodyformer.runtime.prior import Prior, PriorFileError, load_prior, mixture_prior
+
+D = 8
+
+
+def _mixture(k: int = 5, spread: float = 1e-4) -> Prior:
+    rng = np.random.default_rng(0)
+    return mixture_prior(rng.normal(0, 2, (k, D)).astype(np.float32), np.full((k, D), 2 * np.log(spread), np.float32))
+
+
+def test_a_gaussian_samples_as_every_version_before_did():
+    rng = np.random.default_rng(1)
+    prior = Prior(rng.standard_normal(D).astype(np.float32), rng.uniform(0.5, 2, D).astype(np.float32))
+    expected = np.stack([prior.mu + np.float32(0.7) * prior.std * np.random.default_rng(5 + i).standard_normal(D)
+                         for i in range(3)]).astype(np.float32)
+    assert np.array_equal(prior.sample(3, seed=5, temperature=0.7), expected)
+
+
+def test_mixture_samples_land_on_the_posteriors():
+    prior = _mixture()
+    eta = prior.sample(40, seed=0, temperature=1.0)
+    distance = np.abs(eta[:, None] - prior.component_mu[None]).max(-1).min(-1)  # to the nearest component
+    assert distance.max() < 1e-2  # each sample is one window's posterior, not a point between them
+    assert len({int(np.argmin(np.abs(e - prior.component_mu).max(-1))) for e in eta}) == 5  # all are used
+    # temperature 0 is the mixture's mean; the moment-matched Gaussian has its mean and variance
+    assert np.allclose(prior.sample(2, seed=0, temperature=0.0), prior.component_mu.mean(0), atol=1e-6)
+    assert np.allclose(prior.std ** 2, prior.component_mu.var(0) + 1e-8, rtol=1e-4)
+
+
+@pytest.mark.parametrize("prior", [Prior(np.ones(D, np.float32), np.full(D, 2.0, np.float32)), _mixture()],
+                         ids=["gaussian", "mixture"])
+def test_export_scale_and_temperature_mean_the_same(prior, tmp_path):
+    """A prior narrowed to 0.35 by `export --prior-scale` samples what temperature 0.35 did, and
+    survives its file."""
+    prior.scaled(0.35).save(tmp_path / "prior.npz")
+    loaded = load_prior(tmp_path / "prior.npz", D)
+    assert loaded.kind == prior.kind
+    assert np.allclose(loaded.sample(6, seed=3, temperature=1.0), prior.sample(6, seed=3, temperature=0.35), atol=1e-5)
+
+
+@pytest.mark.parametrize("arrays, message", [
+    ({"mu": np.zeros(D)}, "lacks logvar"),
+    ({"mu": np.zeros(D + 1), "logvar": np.zeros(D + 1)}, "not the latent size"),
+    ({"mu": np.zeros(D), "logvar": np.zeros(D), "component_mu": np.zeros((3, D))}, "needs both"),
+    ({"mu": np.zeros(D), "logvar": np.zeros(D), "component_mu": np.zeros((3, D)), "component_logvar": np.zeros((2, D))},
+     "must both be"),
+    ({"mu": np.zeros(D), "logvar": np.array([object()] * D)}, "unreadable"),  # pickled arrays are refused
+])
+def test_a_bad_prior_file_is_refused_with_its_reason(tmp_path, arrays, message):
+    np.savez(tmp_path / "prior.npz", **arrays)
+    with pytest.raises(PriorFileError, match=message):
+        load_prior(tmp_path / "prior.npz", D)
