@@ -119,10 +119,12 @@ def _mean(values: list) -> float:
 
 def evaluate_system(name: str, generate: MotionGenerator, test: list[EvaluationRecording], fgd: FGD,
                     classifier: GestureClassifier | None, num_samples: int, seed: int) -> SystemResult:
-    """Sample `num_samples` motions per test recording and score them against the ground truth."""
+    """Sample `num_samples` motions per test recording and score them against the ground truth.
+    Recording i gets seeds seed + i N ... seed + i N + N - 1: every sample of the split draws its own
+    noise (with one seed for all, a mixture prior would show the split only N of its components)."""
     samples = {}
-    for recording in test:
-        rotations = generate(recording, num_samples, seed)
+    for index, recording in enumerate(test):
+        rotations = generate(recording, num_samples, seed + index * num_samples)
         if rotations.shape[:2] != (num_samples, recording.num_frames):
             raise ValueError(f"{name} gave {rotations.shape[:2]} for {recording.id}, "
                              f"expected ({num_samples}, {recording.num_frames})")

@@ -91,7 +91,7 @@ def run_evaluation(config: EvaluationConfig, model: tuple[str, MotionGenerator],
         systems.append(evaluate_system(name, generate, test, fgd, classifier, config.num_samples, config.seed))
     notes = [f"Corpus `{config.corpus}`, split `{config.split}`: {len(test)} recordings, "
              f"{sum(r.num_frames for r in test) / FPS / 60:.1f} min; {config.num_samples} samples each "
-             f"(seed {config.seed}).",
+             f"(seeds from {config.seed}, each recording its own).",
              "Positions come from forward kinematics of the rotations on each recording's frame-0 "
              "translations (the model makes no root motion). The demo skeleton is in centimetres; "
              "MAJE and diversity are reported in millimetres.",
