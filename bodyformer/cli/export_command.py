@@ -29,11 +29,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="what samples draw eta from: the checkpoint's Gaussian, or the mixture of the training "
                              "windows' posteriors it was fitted to (checkpoints trained with prior_fit=aggregate "
                              "since demo v5)")
-    parser.add_argument("--prune-raised", type=float, metavar="SECONDS",
-                        help="with --prior mixture: drop the components whose motion, on the first "
-                             "--prune-recordings training recordings of --corpus, holds a hand above the shoulder "
-                             "longer than this outside every labelled gesture (evaluate.prior_pruning)")
-    parser.add_argument("--prune-recordings", type=int, default=3, help="training recordings --prune-raised tries")
     parser.add_argument("--training-data", default="", help="what the model was trained on, for the manifest")
     parser.add_argument("--licence", default=None,
                         help="the licence the training data puts on the model (default: the demo corpus's CC BY-NC 4.0)")
@@ -47,8 +42,6 @@ def run(args: argparse.Namespace) -> int:
     from bodyformer.runtime.prior import Prior, mixture_prior
     from bodyformer.train.checkpoint import load_model
 
-    if args.prune_raised is not None and (args.prior != "mixture" or args.corpus is None):
-        raise CommandError("--prune-raised needs --prior mixture and --corpus (its training recordings)")
     model, state = load_model(args.checkpoint)
     if args.prior_scale <= 0:
         raise CommandError(f"--prior-scale {args.prior_scale}: must be positive")
@@ -74,31 +67,6 @@ def run(args: argparse.Namespace) -> int:
                     "prior_form": prior.kind, "prior_scale": args.prior_scale}, seed_frames=args.seed_frames,
         **({"licence": args.licence} if args.licence else {}))
     manifest = write_version_dir(model, facts, args.out, prior=prior.scaled(args.prior_scale))
-    if args.prune_raised is not None:
-        manifest = _prune_raised(manifest, args)
     print(f"wrote {args.out}: {manifest.name} v{manifest.version}, {manifest.num_joints} joints, "
           f"window {manifest.window_frames} frames")
     return 0
-
-
-def _prune_raised(manifest, args: argparse.Namespace):
-    """Drop the exported mixture's components that hold a hand up (evaluate.prior_pruning); the
-    manifest records how many were kept."""
-    from dataclasses import replace
-
-    from bodyformer.evaluate.ground_truth import load_split
-    from bodyformer.evaluate.prior_pruning import prune_raised_components
-    from bodyformer.runtime.model import GestureModel
-
-    model = GestureModel(args.out)
-    model.load()
-    pruning = prune_raised_components(model, load_split(args.corpus, "train", args.prune_recordings), args.prune_raised)
-    pruning.prior.save(args.out / "prior.npz")
-    kept = len(pruning.prior.component_mu)
-    print(f"prior: kept {kept} of {kept + len(pruning.dropped)} components; dropped {list(pruning.dropped)}, "
-          f"whose raised-hand holds exceeded {args.prune_raised} s")
-    manifest = replace(manifest, evaluation=manifest.evaluation | {
-        "prior_components": kept, "prior_dropped": len(pruning.dropped), "prune_raised_s": args.prune_raised,
-        "prune_recordings": args.prune_recordings})
-    manifest.save(args.out)
-    return manifest
