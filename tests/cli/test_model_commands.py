@@ -21,7 +21,7 @@ def test_generate_uses_the_default_model_from_anywhere(bodyformer):
 
 def test_the_store_comes_from_the_environment_and_default_from_the_first_name(bodyformer, tmp_path):
     store = tmp_path / "store"
-    shutil.copytree(ROOT / "model_store" / "demo" / "3", store / "another" / "1")
+    shutil.copytree(ROOT / "model_store" / "demo" / "4", store / "another" / "1")
     (store / "another" / "1" / "model.json").write_text(json.dumps(
         {**json.loads((store / "another" / "1" / "model.json").read_text()), "name": "another", "version": 1}))
     (store / "text-encoders").symlink_to(ROOT / "model_store" / "text-encoders")

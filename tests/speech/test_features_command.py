@@ -65,11 +65,11 @@ def test_with_a_model_version_directory(tmp_path, speech_dir, encoder_dir, capsy
     (store / "text-encoders" / "minilm").symlink_to(encoder_dir)
     version = store / "demo" / "1"
     version.mkdir(parents=True)
-    for name in REQUIRED_FILES + ("encoder.onnx", "decoder_step.onnx"):
+    for name in REQUIRED_FILES + ("encoder.onnx", "decoder_step.onnx", "decoder_batch.onnx"):
         (version / name).write_bytes(b"")  # the features command reads only the PCA
     WordPCA.fit(np.random.default_rng(0).standard_normal((64, 384)), dim=32).save(version / "word_pca.npz")
     # a real model's manifest, on the test's text encoder
-    manifest = json.loads((ROOT / "model_store" / "demo" / "3" / "model.json").read_text())
+    manifest = json.loads((ROOT / "model_store" / "demo" / "4" / "model.json").read_text())
     (version / "model.json").write_text(json.dumps({**manifest, "version": 1, "text_encoder": "text-encoders/minilm"}))
     code = main(["features", str(speech_dir / "speech_22k_stereo.ogg"),
                  "--words", str(speech_dir / "words_google.json"), "--model-dir", str(version), "-o", str(tmp_path / "f.npz")])
