@@ -10,8 +10,9 @@ download`, into ~/.cache/bodyformer/) and reads the two files from it; `--audio`
 take any other recording and its RTTM instead.
 
 For each model, N samples of the audio alone: the mean speed of both hands (cm/s) over the
-frames inside a speaker turn ("speaking") and outside every turn ("pauses"), the ratio of the
-two, and the speaking speed against the capture's: the hands of the demo corpus's test split
+frames inside a speaker turn ("speaking") and outside every turn ("pauses"; also without the
+first 2 s, where every generation moves away from its start pose whatever it hears), the ratio of
+the two, and the speaking speed against the capture's: the hands of the demo corpus's test split
 while its words are spoken (the motion those models learned from). The issue's target: speaking
 >= 0.4x the capture, and clearly more than in pauses.
 """
@@ -37,6 +38,9 @@ from bodyformer.speech.audio import decode_audio
 CACHE = Path.home() / ".cache" / "bodyformer" / "pyannote-sample"
 SAMPLE_FILES = ("pyannote/audio/sample/sample.wav", "pyannote/audio/sample/sample.rttm")
 TARGET_RATIO = 0.4
+# every generation starts from the model's start pose and moves away from it in its first seconds,
+# whatever the audio; the pyannote sample opens with 7 s of silence, so that move lands in "pauses"
+SETTLE_SECONDS = 2.0
 
 
 def fetch_sample() -> tuple[Path, Path]:
@@ -97,11 +101,12 @@ def model_speeds(directory: Path, audio_path: Path, rttm: Path, samples: int, se
     speaking = turn_frames(rttm, rotations.shape[1])[1:]
     root = model.skeleton.root_positions()[0]
     speed = np.stack([hand_speeds(model.skeleton.skeleton, r, root) for r in rotations])  # [N,T-1]
-    per_sample = [(s[speaking].mean(), s[~speaking].mean()) for s in speed]
-    talking, pausing = np.array(per_sample).T
+    settled = np.arange(len(speaking)) >= SETTLE_SECONDS * FPS
+    per_sample = [(s[speaking].mean(), s[~speaking].mean(), s[~speaking & settled].mean()) for s in speed]
+    talking, pausing, pausing_settled = np.array(per_sample).T
     return {"speaking": float(talking.mean()), "speaking_min": float(talking.min()),
             "speaking_max": float(talking.max()), "pauses": float(pausing.mean()),
-            "speaking_share": float(speaking.mean())}
+            "pauses_settled": float(pausing_settled.mean()), "speaking_share": float(speaking.mean())}
 
 
 def main() -> None:
@@ -120,13 +125,14 @@ def main() -> None:
     capture, capture_silent = capture_speeds(args.corpus) if args.corpus.is_dir() else (float("nan"),) * 2
     print(f"speech: {audio.name} (speaker turns from {rttm.name}); the capture's hands ({args.corpus} test "
           f"split): {capture:.1f} cm/s while words are spoken, {capture_silent:.1f} between them")
-    print("| model | hands while speaking (cm/s, sample range) | in pauses | speaking / pauses | "
-          "speaking / capture |")
-    print("| --- | --- | --- | --- | --- |")
+    print(f"| model | hands while speaking (cm/s, sample range) | in pauses | pauses after the first "
+          f"{SETTLE_SECONDS:g} s | speaking / pauses | speaking / capture |")
+    print("| --- | --- | --- | --- | --- | --- |")
     for ref in args.models:
         s = model_speeds(resolve_model(ref), audio, rttm, args.samples, args.seed)
         print(f"| {ref} | {s['speaking']:.1f} ({s['speaking_min']:.1f}-{s['speaking_max']:.1f}) | "
-              f"{s['pauses']:.1f} | {s['speaking'] / s['pauses']:.2f}x | {s['speaking'] / capture:.2f}x |")
+              f"{s['pauses']:.1f} | {s['pauses_settled']:.1f} | {s['speaking'] / s['pauses']:.2f}x | "
+              f"{s['speaking'] / capture:.2f}x |")
     print(f"target: speaking / capture >= {TARGET_RATIO}, and speaking clearly above pauses")
 
 
