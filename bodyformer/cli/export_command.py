@@ -28,7 +28,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--prior", choices=("gaussian", "mixture"), default="gaussian",
                         help="what samples draw eta from: the checkpoint's Gaussian, or the mixture of the training "
                              "windows' posteriors it was fitted to (checkpoints trained with prior_fit=aggregate "
-                             "since demo v5)")
+                             "since 2026-12-17)")
     parser.add_argument("--training-data", default="", help="what the model was trained on, for the manifest")
     parser.add_argument("--licence", default=None,
                         help="the licence the training data puts on the model (default: the demo corpus's CC BY-NC 4.0)")
@@ -37,9 +37,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from bodyformer.export.version_dir import ModelFacts, write_version_dir
+    from bodyformer.export.version_dir import ModelFacts, model_prior, write_version_dir
     from bodyformer.motion.bvh import read_bvh
-    from bodyformer.runtime.prior import Prior, mixture_prior
+    from bodyformer.runtime.prior import mixture_prior
     from bodyformer.train.checkpoint import load_model
 
     model, state = load_model(args.checkpoint)
@@ -47,11 +47,11 @@ def run(args: argparse.Namespace) -> int:
         raise CommandError(f"--prior-scale {args.prior_scale}: must be positive")
     if args.prior == "mixture":
         if "posterior_mixture" not in state:
-            raise CommandError(f"{args.checkpoint} holds no posterior_mixture (trained before demo v5, or with "
+            raise CommandError(f"{args.checkpoint} holds no posterior_mixture (trained before 2026-12-17, or with "
                                "prior_fit=learned): export it with --prior gaussian")
         prior = mixture_prior(*(state["posterior_mixture"][k].numpy() for k in ("mu", "logvar")))
     else:
-        prior = Prior(model.prior.mu.detach().numpy(), (0.5 * model.prior.logvar.detach()).exp().numpy())
+        prior = model_prior(model)
     run_pca = args.checkpoint.parent / "word_pca.npz"  # `bodyformer train` keeps the run's PCA there
     word_pca = args.word_pca or (run_pca if run_pca.is_file() else None) or \
         (args.corpus / "word_pca.npz" if args.corpus else None)

@@ -92,6 +92,13 @@ def share_text_encoder(store: Path, name: str, source_store: Path) -> None:
     target.symlink_to(os.path.relpath(source.resolve(), target.parent.resolve()), target_is_directory=True)
 
 
+def model_prior(model: BodyFormer) -> Prior:
+    """The Gaussian in the model's own prior parameters (for a checkpoint with prior_fit
+    "aggregate", the one fitted to the aggregate posterior)."""
+    with torch.no_grad():
+        return Prior(model.prior.mu.numpy(), (0.5 * model.prior.logvar).exp().numpy())
+
+
 def write_version_dir(model: BodyFormer, facts: ModelFacts, directory: str | Path,
                       text_encoders: Path | None = None, prior: Prior | None = None) -> ModelManifest:
     """Export `model` and its facts into `directory` (model_store/<name>/<version>, created). The
@@ -106,10 +113,7 @@ def write_version_dir(model: BodyFormer, facts: ModelFacts, directory: str | Pat
     c = model.config
     model = model.eval()
     graphs = export_graphs(model, directory)
-    if prior is None:
-        with torch.no_grad():
-            prior = Prior(model.prior.mu.numpy(), (0.5 * model.prior.logvar).exp().numpy())
-    prior.save(directory / "prior.npz")
+    (prior or model_prior(model)).save(directory / "prior.npz")
     np.savez(directory / "normalisation.npz",
              **{k: np.asarray(facts.normalisation[k], np.float32)
                 for k in ("speech_mean", "speech_std", "motion_mean", "motion_std")})

@@ -1,7 +1,7 @@
 """The prior served samples draw their noise eta from: `prior.npz` in a version directory.
 
 Two forms, told apart by the arrays the file holds (plain arrays, loaded without pickle):
-- a diagonal Gaussian: `mu`, `logvar` [d] (every version before demo v5);
+- a diagonal Gaussian: `mu`, `logvar` [d] (every version in the store);
 - an equal-weight mixture of the training windows' posteriors q(eta | y): `component_mu`,
   `component_logvar` [K,d] besides `mu`, `logvar` (the mixture's moment-matched Gaussian, kept
   so that a reader of the Gaussian form still finds one). A moment-matched Gaussian puts much of
@@ -67,7 +67,7 @@ def mixture_prior(component_mu: np.ndarray, component_logvar: np.ndarray) -> Pri
     moment-matched Gaussian as mu and std."""
     variance = np.exp(component_logvar)
     mu = component_mu.mean(0)
-    total = variance.mean(0) + component_mu.var(0)
+    total = np.maximum(variance.mean(0) + component_mu.var(0), 1e-8)
     return Prior(mu.astype(np.float32), np.sqrt(total).astype(np.float32), component_mu.astype(np.float32),
                  np.sqrt(variance).astype(np.float32))
 

@@ -113,13 +113,6 @@ def window_posteriors(model: BodyFormer, batches: list[Batch]) -> tuple[torch.Te
     return torch.cat(mus), torch.cat(logvars)
 
 
-def aggregate_posterior(mu: torch.Tensor, logvar: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-    """(mu, logvar) [d] of the diagonal Gaussian moment-matched to the mixture of the window
-    posteriors mu, logvar [K,d]: mean E[mu_q], variance E[sigma_q^2] + Var[mu_q]."""
-    total = logvar.exp().mean(0) + mu.var(0, unbiased=False)
-    return mu.mean(0), total.clamp(min=1e-8).log()
-
-
 @torch.no_grad()
 def free_running(model: BodyFormer, batch: Batch, eta: torch.Tensor) -> torch.Tensor:
     """Poses [B,T,6J] generated on the model's own outputs, as served: the encoder once, then the

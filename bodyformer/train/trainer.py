@@ -24,12 +24,17 @@ from bodyformer.train.config import TrainConfig
 from bodyformer.train.data import TrainingData, WindowDataset, stats_to_tensors
 from bodyformer.train.losses import (joint_variance_weights, kl_weight, motion_dropout, scheduled_sampling_share,
                                      warmup_cosine)
-from bodyformer.train.objectives import (CrossModalObjective, PretrainObjective, aggregate_posterior,
-                                         free_running_terms, validation_terms, window_posteriors)
+from bodyformer.runtime.prior import Prior, mixture_prior
+from bodyformer.train.objectives import (CrossModalObjective, PretrainObjective, free_running_terms,
+                                         validation_terms, window_posteriors)
 from bodyformer.train.runlog import RunLog
 
 PRETRAIN, CROSSMODAL = "pretrain", "crossmodal"
 AGGREGATE_WINDOWS = 512  # training windows the aggregate posterior is fitted on
+
+
+def _tensor(array: np.ndarray) -> torch.Tensor:
+    return torch.as_tensor(np.asarray(array, np.float32))
 
 
 @dataclass(frozen=True)
@@ -154,8 +159,10 @@ class Trainer:
                                                     step, int(c.motion_dropout_fraction * total_steps))
             seconds = time.perf_counter() - started
             val = self._validate(phase, objective)
+            aggregate = None  # fitted once an epoch, for free-running validation and the checkpoint alike
             if phase == CROSSMODAL and self._free_runs(epoch, epochs):
-                val |= self._validate_free_running(self._sampling_prior())
+                aggregate = self._aggregate_posterior() if c.prior_fit == "aggregate" else None
+                val |= self._validate_free_running(self._sampling_prior(aggregate))
                 # teacher-forced fit plus how far the free-running speed is from the capture's: the
                 # teacher-forced metric alone could not rank two seeds whose FGD differed by 60
                 val["free_metric"] = val["metric"] + val["free_speed_error"]
@@ -174,7 +181,7 @@ class Trainer:
                 save_checkpoint(self.run_dir / "last.pt", state_now)
                 if improved:
                     best = {k: v for k, v in state_now.items() if k not in ("optimizer", "scheduler")}
-                    save_checkpoint(self.run_dir / "best.pt", self._with_sampling_prior(best))
+                    save_checkpoint(self.run_dir / "best.pt", self._with_sampling_prior(best, aggregate))
             summary = {"phase": phase, "epoch": epoch + 1, "step": step, "train": train, "val": val,
                        "best_val": self.best_val, "frames_per_second": frames * self.ddp.world_size / seconds}
         return summary
@@ -186,21 +193,25 @@ class Trainer:
         return bool(every) and self.ddp.is_main and len(self.data.val) > 0 and \
             ((epoch + 1) % every == 0 or epoch + 1 == epochs)
 
-    def _training_posteriors(self) -> tuple[torch.Tensor, torch.Tensor]:
-        """The posteriors (mu, logvar) [K,d] of up to AGGREGATE_WINDOWS training windows spread
-        evenly over the training set (every recording, not the first few)."""
+    def _aggregate_posterior(self) -> Prior:
+        """The mixture of the posteriors of up to AGGREGATE_WINDOWS training windows spread evenly
+        over the training set (every recording, not the first few), with its moment-matched
+        Gaussian: the prior export serves (runtime.prior.mixture_prior)."""
         self.model.eval()
         chosen = np.unique(np.linspace(0, len(self.data.train) - 1, AGGREGATE_WINDOWS).round().astype(int))
         windows = [self.data.train[int(i)] for i in chosen]
         batches = [{k: torch.stack([w[k] for w in windows[i:i + 64]]).to(self.device) for k in windows[0]}
                    for i in range(0, len(windows), 64)]
-        return window_posteriors(self.model, batches)
+        mu, logvar = window_posteriors(self.model, batches)
+        return mixture_prior(mu.cpu().numpy(), logvar.cpu().numpy())
 
-    def _sampling_prior(self) -> tuple[torch.Tensor, torch.Tensor]:
-        """(mu, logvar) that served samples will draw eta from (TrainConfig.prior_fit)."""
+    def _sampling_prior(self, aggregate: Prior | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+        """(mu, logvar) that served samples will draw eta from (TrainConfig.prior_fit); `aggregate`:
+        the aggregate posterior where this epoch has fitted it already."""
         if self.config.prior_fit == "learned":
             return self.model.prior.mu.detach().clone(), self.model.prior.logvar.detach().clone()
-        return aggregate_posterior(*self._training_posteriors())
+        aggregate = aggregate if aggregate is not None else self._aggregate_posterior()
+        return _tensor(aggregate.mu).to(self.device), _tensor(2 * np.log(aggregate.std)).to(self.device)
 
     def _validate_free_running(self, prior: tuple[torch.Tensor, torch.Tensor]) -> dict[str, float]:
         self.model.eval()
@@ -211,19 +222,19 @@ class Trainer:
         self.model.train()
         return terms
 
-    def _with_sampling_prior(self, state: dict) -> dict:
+    def _with_sampling_prior(self, state: dict, aggregate: Prior | None) -> dict:
         """The checkpoint to export: with prior_fit "aggregate", its prior is the Gaussian fitted to
         the aggregate posterior (the learned one kept as `learned_prior`), so export and serving need
         no change; the window posteriors themselves go in as `posterior_mixture`, for an export that
-        samples the aggregate posterior as the mixture it is (`export --prior mixture`)."""
+        samples the aggregate posterior as the mixture it is (`export --prior mixture`). `aggregate`:
+        fitted this epoch already, or None."""
         if self.config.prior_fit != "aggregate":
             return state
-        components = self._training_posteriors()
-        mu, logvar = aggregate_posterior(*components)
+        aggregate = aggregate if aggregate is not None else self._aggregate_posterior()
         weights = dict(state["model"])
         learned = {"mu": weights["prior.mu"], "logvar": weights["prior.logvar"]}
-        weights["prior.mu"], weights["prior.logvar"] = mu.detach().cpu(), logvar.detach().cpu()
-        mixture = {"mu": components[0].cpu(), "logvar": components[1].cpu()}
+        weights["prior.mu"], weights["prior.logvar"] = _tensor(aggregate.mu), _tensor(2 * np.log(aggregate.std))
+        mixture = {"mu": _tensor(aggregate.component_mu), "logvar": _tensor(2 * np.log(aggregate.component_std))}
         return state | {"model": weights, "learned_prior": learned, "prior_fit": "aggregate",
                         "posterior_mixture": mixture}
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
 import pytest
 
 import torch
@@ -17,7 +18,8 @@ from bodyformer.speech.mel import MEL_POWER_FLOOR
 from bodyformer.train.data import drop_words, training_data, vary_recording
 from bodyformer.train.losses import (gesture_frame_weights, joint_variance_weights, kl_term, magnitude_loss,
                                      scheduled_sampling_share, weighted_mse)
-from bodyformer.train.objectives import aggregate_posterior, free_running, window_posteriors
+from bodyformer.runtime.prior import mixture_prior
+from bodyformer.train.objectives import free_running, window_posteriors
 from bodyformer.train.trainer import Trainer
 
 torch.set_num_threads(1)
@@ -100,7 +102,8 @@ def test_aggregate_posterior_moment_matches_the_posteriors(windows):
     batch = {k: torch.stack([data.train[i][k] for i in range(len(data.train))]) for k in data.train[0]}
     q_mu, q_logvar = window_posteriors(model, [batch])
     assert torch.equal(q_mu, model.posterior_params(batch["motion"], batch["mode"], batch["mode_time"])[0])
-    mu, logvar = aggregate_posterior(q_mu, q_logvar)
+    aggregate = mixture_prior(q_mu.numpy(), q_logvar.numpy())  # what the trainer fits and export serves
+    mu, logvar = torch.as_tensor(aggregate.mu), torch.as_tensor(2 * np.log(aggregate.std))
     assert torch.allclose(mu, q_mu.mean(0), atol=1e-6)
     assert torch.allclose(logvar.exp(), q_logvar.exp().mean(0) + q_mu.var(0, unbiased=False), rtol=1e-5)
 
