@@ -98,6 +98,6 @@ TRAIN_CONFIGS = {
     "medium": TrainConfig(),
     "tiny": TrainConfig(batch_size=4, epochs_pretrain=1, epochs=2, lr_pretrain=1e-3, lr=1e-3, log_every=1),
 }
-# demo v5: small-v4 with half the windows' log-mel varied as other recordings would sound (gain, tilt,
+# the v5 trial (not shipped: demo v4's card): small-v4 with half the windows' log-mel varied as other recordings would sound (gain, tilt,
 # telephone band, noise floor), so that real voices without words move the body
 TRAIN_CONFIGS["small-v5"] = TRAIN_CONFIGS["small-v4"].with_(vary_recording=0.5)

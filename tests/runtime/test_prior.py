@@ -1,4 +1,4 @@
-"""prior.npz: the Gaussian every version had, and the mixture of training posteriors (demo v5)."""
+"""prior.npz: the Gaussian every version had, and the mixture of training posteriors (since 2026-12-17)."""
 import numpy as np
 import pytest
 
