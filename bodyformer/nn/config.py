@@ -28,6 +28,10 @@ class BodyFormerConfig(DictConfig):
     # not in the paper: a learned locality bias on cross-attention (model.AlignmentBias), without
     # which the short CPU schedules never learned to use the speech
     alignment_bias: bool = False
+    # not in the paper: the posterior's set transformer sees each frame's pose and velocity without
+    # GPE or MPE, an unordered set, so eta can say which hand and how much but not when (the speech
+    # must say that); True embeds the frames as the decoder does, with their positions
+    posterior_positions: bool = True
 
     def __post_init__(self) -> None:
         if self.d_model % self.n_heads:
@@ -57,5 +61,6 @@ TINY = BodyFormerConfig(d_model=32, n_heads=2, n_encoder_layers=1, n_decoder_lay
                         d_ff=64, posterior_ff=64, dropout=0.0, window=32, alignment_bias=True)
 
 # "small-v4" and "small-v5" are the small network under demo v4's and v5's training schedules
-# (train.config.TRAIN_CONFIGS)
-MODEL_CONFIGS = {"paper": PAPER, "medium": MEDIUM, "small": SMALL, "small-v4": SMALL, "small-v5": SMALL, "tiny": TINY}
+# (train.config.TRAIN_CONFIGS); "small-v6" is small-v4's schedule with a posterior blind to time
+MODEL_CONFIGS = {"paper": PAPER, "medium": MEDIUM, "small": SMALL, "small-v4": SMALL, "small-v5": SMALL,
+                 "small-v6": SMALL.with_(posterior_positions=False), "tiny": TINY}

@@ -69,6 +69,7 @@ class Network:
     use_audio: bool = True
     use_words: bool = True
     alignment_bias: bool = False
+    posterior_positions: bool = True  # training only: sampling draws eta from the prior
 
 
 # BodyFormerConfig's fields that are not Network's, and the manifest field or property stating each

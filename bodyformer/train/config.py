@@ -101,3 +101,5 @@ TRAIN_CONFIGS = {
 # the v5 trial (not shipped: demo v4's card): small-v4 with half the windows' log-mel varied as other recordings would sound (gain, tilt,
 # telephone band, noise floor), so that real voices without words move the body
 TRAIN_CONFIGS["small-v5"] = TRAIN_CONFIGS["small-v4"].with_(vary_recording=0.5)
+# the v6 trial: small-v4's schedule; its network (nn.config.MODEL_CONFIGS) has a posterior that sees frames without their times
+TRAIN_CONFIGS["small-v6"] = TRAIN_CONFIGS["small-v4"]

@@ -185,6 +185,24 @@ def test_ablation_switches(config, inputs):
     assert torch.equal(no_words.encode(speech, mode, mode_time), no_words.encode(changed, mode, mode_time))
 
 
+def test_a_posterior_without_positions_says_what_moves_but_not_when(config, inputs):
+    _, mode, mode_time, motion = inputs
+    torch.manual_seed(0)
+    timeless = BodyFormer(config.with_(posterior_positions=False)).eval()
+    positioned = BodyFormer(config).eval()
+    order = torch.randperm(T)
+    # the timeless posterior is a function of the set of (pose, velocity) frames, in any order
+    velocity = torch.cat([torch.zeros_like(motion[:, :1]), motion[:, 1:] - motion[:, :-1]], dim=1)
+    frames = timeless.posterior_norm(timeless.posterior_proj(torch.cat([motion, velocity], dim=-1)))
+    mu, _ = timeless.posterior_params(motion, mode, mode_time)
+    assert torch.allclose(timeless.posterior(frames[:, order])[0], mu, atol=1e-5)
+    assert torch.equal(timeless.posterior_params(motion, mode.roll(3, 1), mode_time.roll(3, 1))[0], mu)
+    # the paper's embeds each frame with its time and mode
+    assert not torch.allclose(positioned.posterior_params(motion, mode.roll(3, 1), mode_time.roll(3, 1))[0],
+                              positioned.posterior_params(motion, mode, mode_time)[0], atol=1e-3)
+    assert not any(name.startswith("posterior_proj") for name in positioned.state_dict())
+
+
 def test_config_round_trip_and_checks(config):
     assert BodyFormerConfig.from_dict(config.to_dict()) == config
     with pytest.raises(ValueError):
