@@ -9,6 +9,10 @@
    its own audio sent) against lookahead + 100 ms; the most streams held on time.
 3. The engine's arithmetic: demo/4 through it against the unbatched decoder, and a request among
    neighbours against the same request alone (max |difference| of a rotation matrix entry).
+4. Where a request's time goes, in process (`--parts cost`): features with and without words (the
+   difference is the text encoder), generation at N=1 and N=8, and `--clients` threads each running
+   whole requests with the engine off and on. From them, the most the engine can give: batching
+   shares the decoder steps, never the features.
 
 Ratios in one run are what to compare; absolute figures depend on what else the machine runs.
 """
@@ -120,7 +124,7 @@ def main() -> None:
     parser.add_argument("--clients", type=int, default=8)
     parser.add_argument("--streams", default="4,8,16,24")
     parser.add_argument("--out", type=Path, default=ROOT / "build" / "engine")
-    parser.add_argument("--parts", default="rest,live,arithmetic", help="which of the three to run")
+    parser.add_argument("--parts", default="rest,live,arithmetic,cost", help="which of the four to run")
     args = parser.parse_args()
     parts = args.parts.split(",")
     args.out.mkdir(parents=True, exist_ok=True)
@@ -136,7 +140,63 @@ def main() -> None:
         print(f"engine arithmetic (default model, 15 s clip, N=2): vs unbatched {a['engine_vs_unbatched']:.1e}, "
               f"among 7 neighbours vs alone {a['with_neighbours_vs_alone']:.1e}, alone twice the same bytes: "
               f"{a['alone_twice_same_bytes']}")
+    if "cost" in parts:
+        report["cost"] = request_costs(args.clients)
     (args.out / "results.json").write_text(json.dumps(report, indent=2))
+
+
+def _median_ms(work, repeats: int = 15) -> float:
+    work()
+    times = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        work()
+        times.append(time.perf_counter() - started)
+    return 1000 * float(np.median(times))
+
+
+def request_costs(clients: int) -> dict:
+    from bodyformer.runtime.model import GestureModel
+    from bodyformer.runtime.store import resolve_model
+    from bodyformer.speech.words import Word
+
+    directory = resolve_model("default")
+    models = {engine: GestureModel(directory, step_engine=engine) for engine in (False, True)}
+    for model in models.values():
+        model.load()
+    audio, _ = sf.read(CLIP, dtype="float32")
+    words = [Word(w["word"], w["start"], w["end"]) for w in json.loads(WORDS.read_text())]
+    model = models[True]
+    features = model.features(audio, words)
+    c = {"features_ms": _median_ms(lambda: model.features(audio, words)),
+         "features_audio_only_ms": _median_ms(lambda: model.features(audio)),
+         "generate_n1_ms": _median_ms(lambda: model.generate(features, 1, seed=1)),
+         "generate_n8_ms": _median_ms(lambda: model.generate(features, 8, seed=1))}
+
+    def concurrent(engine: bool) -> float:  # requests per second, `clients` threads, 3 requests each
+        def client() -> None:
+            for _ in range(3):
+                models[engine].generate(models[engine].features(audio, words), 1, seed=1)
+        threads = [threading.Thread(target=client) for _ in range(clients)]
+        started = time.perf_counter()
+        for thread in threads:
+            thread.start()
+        for thread in threads:
+            thread.join()
+        return 3 * clients / (time.perf_counter() - started)
+
+    for engine in (False, True, False, True):
+        c.setdefault(f"in_process_rps_{'on' if engine else 'off'}", []).append(concurrent(engine))
+    f, g1, g8 = c["features_ms"], c["generate_n1_ms"], c["generate_n8_ms"]
+    # the same cores busy either way: off, each request does f + g1; on, eight share one N=8 generation
+    c["engine_ceiling"] = (f + g1) / (f + g8 / 8)
+    on, off = np.mean(c["in_process_rps_on"]), np.mean(c["in_process_rps_off"])
+    print(f"one request in process (5 s clip, N=1, 1 thread each): features {f:.1f} ms "
+          f"({f - c['features_audio_only_ms']:.1f} of them the text encoder), generation {g1:.1f} ms; "
+          f"N=8 in one generation {g8:.1f} ms ({g8 / g1:.2f}x N=1)")
+    print(f"  {clients} threads of whole requests: engine off {off:.1f}, on {on:.1f} req/s ({on / off:.2f}x); "
+          f"the most batching can give when the cores are busy either way: {c['engine_ceiling']:.2f}x")
+    return c
 
 
 def rest(args: argparse.Namespace, store: Path, report: dict) -> None:

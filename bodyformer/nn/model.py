@@ -28,6 +28,14 @@ from bodyformer.constants import N_MELS
 from bodyformer.nn.config import NUM_MODES, BodyFormerConfig
 
 
+def heard_frames(frames: int, right_context: torch.Tensor) -> torch.Tensor:
+    """[B,1,T,T] bool: frame t may attend to speech frame s when s <= t + right_context[b]. Each
+    attention layer between the speech and a pose looks that far ahead again, so a pose hears at most
+    (layers x right_context) frames past its own, as a live stream's lookahead bounds (runtime.decoding)."""
+    t = torch.arange(frames, device=right_context.device)
+    return (t[None, :] <= t[:, None] + right_context[:, None, None])[:, None]  # [B,1,T,S]
+
+
 class MultiHeadAttention(nn.Module):
     def __init__(self, config: BodyFormerConfig):
         super().__init__()
@@ -156,9 +164,10 @@ class EncoderLayer(nn.Module):
         self.ff = FeedForward(config, config.d_ff)
         self.drop = nn.Dropout(config.dropout)
 
-    def forward(self, x: torch.Tensor) -> torch.Tensor:
+    def forward(self, x: torch.Tensor, heard: torch.Tensor | None = None) -> torch.Tensor:
+        """heard [B,1,T,T] bool (see `heard_frames`), or None: the encoder sees the whole window."""
         h = self.ln_attn(x)
-        x = x + self.drop(self.attn(h, h))  # no mask: the encoder sees the whole window
+        x = x + self.drop(self.attn(h, h, bias=heard))
         return x + self.ff(self.ln_ff(x))
 
 
@@ -178,12 +187,16 @@ class DecoderLayer(nn.Module):
         """The cross-attention score bias [H,T,S] for frames `query_time` [T], or None without one."""
         return None if self.alignment is None else self.alignment(query_time, memory_frames)
 
-    def forward(self, x: torch.Tensor, memory: torch.Tensor | None, cross_attention: bool = True) -> torch.Tensor:
+    def forward(self, x: torch.Tensor, memory: torch.Tensor | None, cross_attention: bool = True,
+                heard: torch.Tensor | None = None) -> torch.Tensor:
+        """heard [B,1,T,S] bool: the speech frames each frame may attend to (None: all of them)."""
         h = self.ln_self(x)
         x = x + self.drop(self.self_attn(h, h, causal=True))  # frame t sees inputs <= t only
         if cross_attention:  # off during intra-modal pre-training: the data flow bypasses the block
             query_time = torch.arange(x.shape[1], device=x.device, dtype=x.dtype)  # [T]
             bias = self.cross_bias(query_time, memory.shape[1])
+            if heard is not None:
+                bias = heard if bias is None else bias.masked_fill(~heard, float("-inf"))  # [B,H,T,S]
             x = x + self.drop(self.cross_attn(self.ln_cross(x), memory, bias=bias))
         return x + self.ff(self.ln_ff(x))
 
@@ -288,12 +301,15 @@ class BodyFormer(nn.Module):
         B, T = like.shape[:2]
         return torch.arange(T, device=like.device, dtype=torch.float32).expand(B, T)  # [B,T]
 
-    def encode(self, speech: torch.Tensor, mode: torch.Tensor, mode_time: torch.Tensor) -> torch.Tensor:
-        """Speech [B,T,59] (normalised), mode [B,T] int, mode_time [B,T] -> memory [B,T,d]."""
+    def encode(self, speech: torch.Tensor, mode: torch.Tensor, mode_time: torch.Tensor,
+               right_context: torch.Tensor | None = None) -> torch.Tensor:
+        """Speech [B,T,59] (normalised), mode [B,T] int, mode_time [B,T] -> memory [B,T,d];
+        right_context [B] (see `heard_frames`) limits what each frame hears past itself."""
         x = self.speech_proj(speech * self.speech_mask)  # [B,T,d]
         x = self.speech_embed(x, self._positions(speech), mode, mode_time)
+        heard = None if right_context is None else heard_frames(speech.shape[1], right_context)
         for layer in self.encoder:
-            x = layer(x)
+            x = layer(x, heard)
         return self.ln_encoder(x)
 
     def embed_motion(self, poses: torch.Tensor, mode: torch.Tensor, mode_time: torch.Tensor) -> torch.Tensor:
@@ -314,23 +330,27 @@ class BodyFormer(nn.Module):
         return self.posterior(self.posterior_norm(self.posterior_proj(torch.cat([motion, velocity], dim=-1))))
 
     def decode(self, prev_motion: torch.Tensor, mode: torch.Tensor, mode_time: torch.Tensor,
-               eta: torch.Tensor | None, memory: torch.Tensor | None) -> torch.Tensor:
+               eta: torch.Tensor | None, memory: torch.Tensor | None,
+               right_context: torch.Tensor | None = None) -> torch.Tensor:
         """Decoder inputs [B,T,6J] (already shifted), noise eta [B,d] or None, memory [B,T,d] or None
-        (None bypasses cross-attention) -> poses [B,T,6J]."""
+        (None bypasses cross-attention), right_context [B] or None (see `heard_frames`) -> poses [B,T,6J]."""
         x = self.embed_motion(prev_motion, mode, mode_time)  # [B,T,d]
         if eta is not None:
             x = x + eta.unsqueeze(1)  # the noise is added to the encoded previous motion
+        heard = None if right_context is None or memory is None else heard_frames(memory.shape[1], right_context)
         for layer in self.decoder:
-            x = layer(x, memory, cross_attention=memory is not None)
+            x = layer(x, memory, cross_attention=memory is not None, heard=heard)
         return self.pose_out(self.ln_decoder(x))
 
     def forward(self, speech: torch.Tensor, mode: torch.Tensor, mode_time: torch.Tensor, prev_motion: torch.Tensor,
-                eta: torch.Tensor | None = None, cross_attention: bool = True) -> torch.Tensor:
+                eta: torch.Tensor | None = None, cross_attention: bool = True,
+                right_context: torch.Tensor | None = None) -> torch.Tensor:
         """Teacher-forced pass: speech [B,T,59], mode [B,T], mode_time [B,T], decoder inputs
         prev_motion [B,T,6J] (see `shift`), eta [B,d] -> poses [B,T,6J]. With cross_attention=False
-        (intra-modal pre-training) the speech is not used and eta is usually None."""
-        memory = self.encode(speech, mode, mode_time) if cross_attention else None
-        return self.decode(prev_motion, mode, mode_time, eta, memory)
+        (intra-modal pre-training) the speech is not used and eta is usually None. right_context [B]:
+        each frame hears that many speech frames past its own, as a live stream's lookahead allows."""
+        memory = self.encode(speech, mode, mode_time, right_context) if cross_attention else None
+        return self.decode(prev_motion, mode, mode_time, eta, memory, right_context)
 
     # --- incremental decoding in torch: the reference step (export.graphs has the ONNX one) -------------
 

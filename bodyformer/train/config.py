@@ -48,6 +48,10 @@ class TrainConfig(DictConfig):
     # this share of training windows has its log-mel varied as another recording would (gain, tilt,
     # telephone band limit, noise floor: train.data.vary_recording), so real voices are in distribution
     vary_recording: float = 0.0
+    # this share of training windows has the encoder's right context cut, as a live stream's lookahead
+    # cuts it: no pose hears speech further than a lookahead drawn from 0.25 to 1 s past it
+    # (train.objectives.live_right_context)
+    right_context_cut: float = 0.0
     # weigh each joint's loss terms by its share of the motion's variance ("variance"), rather than
     # every z-scored channel alike ("channel"), so the arms outweigh the nearly still legs
     joint_weighting: str = "channel"

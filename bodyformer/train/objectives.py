@@ -6,7 +6,7 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
-from bodyformer.constants import N_MELS
+from bodyformer.constants import FPS, N_MELS
 from bodyformer.nn import BodyFormer
 from bodyformer.train.config import TrainConfig
 from bodyformer.train.data import corrupt_frames, drop_words, frame_dropout, spec_augment, vary_recording
@@ -77,9 +77,11 @@ class CrossModalObjective(nn.Module):
         mu, logvar = m.posterior_params(motion, mode, mode_time)  # [B,d] each
         eta = mu + torch.exp(0.5 * logvar) * torch.randn_like(mu)  # reparameterised draw from q
         prev = m.shift(motion)
+        heard = live_right_context(motion.shape[0], c.right_context_cut, m.config.n_encoder_layers + 1,
+                                   motion.device) if c.right_context_cut else None
         if sampled_share > 0:
-            prev = self._own_inputs(speech, mode, mode_time, prev, eta.detach(), motion_dropout, sampled_share)
-        pred = m(speech, mode, mode_time, frame_dropout(prev, motion_dropout), eta)  # [B,T,6J]
+            prev = self._own_inputs(speech, mode, mode_time, prev, eta.detach(), motion_dropout, sampled_share, heard)
+        pred = m(speech, mode, mode_time, frame_dropout(prev, motion_dropout), eta, right_context=heard)  # [B,T,6J]
         frames = gesture_frame_weights(batch["gesture"], c.gesture_weight) if c.gesture_weight != 1.0 else None
         mse = weighted_mse(pred, motion, self.joint_weights, frames)
         magnitude = magnitude_loss(pred, motion, self.joint_weights, frames)
@@ -89,16 +91,26 @@ class CrossModalObjective(nn.Module):
         return {"loss": loss, "mse": mse, "magnitude": magnitude, "kl": kl, "kl_window": kl_window.mean().detach()}
 
     @torch.no_grad()
-    def _own_inputs(self, speech, mode, mode_time, shifted_truth, eta, motion_dropout, share):
+    def _own_inputs(self, speech, mode, mode_time, shifted_truth, eta, motion_dropout, share, right_context):
         """Shifted pose inputs [B,T,6J] with `share` of the frames replaced by the model's output
         after `scheduled_sampling_passes` no-grad passes, each fed the previous pass's mix."""
         m = self.model
         use_own = torch.rand(shifted_truth.shape[:2] + (1,), device=shifted_truth.device) < share  # [B,T,1]
         prev = shifted_truth
         for _ in range(self.config.scheduled_sampling_passes):
-            own = m.shift(m(speech, mode, mode_time, frame_dropout(prev, motion_dropout), eta))
+            own = m.shift(m(speech, mode, mode_time, frame_dropout(prev, motion_dropout), eta,
+                            right_context=right_context))
             prev = torch.where(use_own, own, shifted_truth)
         return prev
+
+
+def live_right_context(batch: int, share: float, hops: int, device: torch.device) -> torch.Tensor:
+    """[B] frames each attention hop may hear past its frame (nn.heard_frames): for `share` of the
+    windows a lookahead from 0.25 to 1 s, as live streams use, split over the `hops` attention layers
+    between the speech and a pose (the encoder's and the cross-attention), so that no pose hears
+    further than its lookahead; for the rest the whole window (offline requests)."""
+    per_hop = torch.randint(FPS // 4, FPS + 1, (batch,), device=device).div(hops, rounding_mode="floor").clamp(min=1)
+    return torch.where(torch.rand(batch, device=device) < share, per_hop, torch.full_like(per_hop, 1 << 20))
 
 
 @torch.no_grad()

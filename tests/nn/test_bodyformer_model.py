@@ -185,6 +185,23 @@ def test_ablation_switches(config, inputs):
     assert torch.equal(no_words.encode(speech, mode, mode_time), no_words.encode(changed, mode, mode_time))
 
 
+def test_a_cut_right_context_hears_no_further_than_its_lookahead(model, config, inputs):
+    speech, mode, mode_time, motion = inputs
+    hops = config.n_encoder_layers + 1  # each encoder layer and the cross-attention look ahead once
+    per_hop = torch.tensor([0, 2, 1 << 20])  # frames past its own that each window's frames hear, per hop
+    changed = speech.clone()
+    changed[:, 8:] = torch.randn_like(changed[:, 8:])  # speech from frame 8 on
+    prev = model.shift(motion)
+    before = model(speech, mode, mode_time, prev, right_context=per_hop)
+    after = model(changed, mode, mode_time, prev, right_context=per_hop)
+    assert torch.allclose(before[0, :8], after[0, :8], atol=1e-6)  # frames < 8 never hear frame 8
+    heard_from = 8 - hops * 2
+    assert torch.allclose(before[1, :heard_from], after[1, :heard_from], atol=1e-6)
+    assert not torch.allclose(before[1, 7], after[1, 7], atol=1e-4)  # frame 7 hears frames 8 and 9
+    assert not torch.allclose(before[2, :8], after[2, :8], atol=1e-4)  # the whole window, as offline
+    assert torch.allclose(model(speech, mode, mode_time, prev)[2], before[2], atol=1e-6)
+
+
 def test_a_posterior_without_positions_says_what_moves_but_not_when(config, inputs):
     _, mode, mode_time, motion = inputs
     torch.manual_seed(0)

@@ -13,13 +13,13 @@ import torch
 from bodyformer.nn import MODEL_CONFIGS, BodyFormer
 from bodyformer.train.checkpoint import load_checkpoint
 from bodyformer.train.config import TRAIN_CONFIGS
-from bodyformer.constants import N_MELS
+from bodyformer.constants import FPS, N_MELS
 from bodyformer.speech.mel import MEL_POWER_FLOOR
 from bodyformer.train.data import drop_words, training_data, vary_recording
 from bodyformer.train.losses import (gesture_frame_weights, joint_variance_weights, kl_term, magnitude_loss,
                                      scheduled_sampling_share, weighted_mse)
 from bodyformer.runtime.prior import mixture_prior
-from bodyformer.train.objectives import free_running, window_posteriors
+from bodyformer.train.objectives import free_running, live_right_context, window_posteriors
 from bodyformer.train.trainer import Trainer
 
 torch.set_num_threads(1)
@@ -96,6 +96,16 @@ def test_varied_recordings_change_whole_windows_as_a_room_or_a_telephone_would()
     assert 0.2 < float(top_at_floor.float().mean()) < 0.8
 
 
+def test_live_cut_windows_hear_at_most_a_second_past_each_pose():
+    torch.manual_seed(0)
+    hops = 3
+    cut = live_right_context(1000, 0.5, hops, torch.device("cpu"))
+    live = cut < 1 << 20
+    assert 0.4 < live.float().mean() < 0.6  # the share asked for; the rest hear the whole window
+    assert (hops * cut[live]).max() <= FPS and cut[live].min() >= 1
+    assert not (live_right_context(100, 0.0, hops, torch.device("cpu")) < 1 << 20).any()
+
+
 def test_aggregate_posterior_moment_matches_the_posteriors(windows):
     data = training_data(windows, val_fraction=0.34, seed=0)
     model = BodyFormer(MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16)).eval()
@@ -123,8 +133,10 @@ def test_free_running_is_the_served_sampling(windows):
 
 def test_v4_levers_train_and_export_the_aggregate_prior(windows, tmp_path):
     data = training_data(windows, val_fraction=0.34, seed=0)
-    model_config = MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16)
-    config = TRAIN_CONFIGS["tiny"].with_(**(V4_LEVERS | {"free_run_every": 1, "gesture_weight": 3.0}))
+    # with the later switches too: a posterior blind to time (v6) and live-cut right contexts
+    model_config = MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16, posterior_positions=False)
+    config = TRAIN_CONFIGS["tiny"].with_(**(V4_LEVERS | {"free_run_every": 1, "gesture_weight": 3.0,
+                                                         "right_context_cut": 0.5}))
     summary = Trainer(model_config, config, data, tmp_path).fit()
     val = summary["val"]
     assert {"free_speed_NS", "free_speed_SS", "free_speed_LS", "free_diversity", "kl_window"} <= set(val)
