@@ -1,12 +1,13 @@
-"""The quality cost of streaming: the default model on the demo corpus's test split, offline (the whole
+"""The quality cost of streaming: a model (the default one) on the demo corpus's test split, offline (the whole
 clip at once, as REST and GenerateStream) against live at lookaheads 0.25, 0.5 and 1.0 s (the audio
 in 100 ms chunks, each word once its end has been spoken, as GenerateLive gets them):
 
-    .venv/bin/python bench/live_quality.py [--corpus corpus/demo] [--limit 20] [--samples 2]
+    .venv/bin/python bench/live_quality.py [--model default] [--corpus corpus/demo] [--limit 20] [--samples 2]
 
 Prints FGD, the semantic gesture accuracy (held-out phrasings) and the summed velocity per mode,
-with the same evaluator as `bodyformer evaluate` (torch for the FGD autoencoder). The model was
-trained with the encoder hearing its whole window; a live frame's encoder hears `lookahead` past it.
+with the same evaluator as `bodyformer evaluate` (torch for the FGD autoencoder). The shipped
+default was trained with the encoder hearing its whole window; a live frame's encoder hears
+`lookahead` past it (a model trained with `right_context_cut` heard that in training too).
 """
 from __future__ import annotations
 
@@ -52,6 +53,7 @@ def live_generator(model: GestureModel, lookahead: float):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--model", default="default", help="a name in the store, NAME@VERSION or a version directory")
     parser.add_argument("--corpus", type=Path, default=Path("corpus/demo"))
     parser.add_argument("--limit", type=int, default=20, help="test recordings (the split's first)")
     parser.add_argument("--samples", type=int, default=2)
@@ -59,7 +61,7 @@ def main() -> None:
     test, train = load_split(args.corpus, "test", args.limit), load_split(args.corpus, "train")
     fgd = load_or_train_fgd(DEFAULT_STEM, train, epochs=15)
     classifier = train_classifier(train)
-    directory = resolve_model("default")
+    directory = resolve_model(args.model)
     model = GestureModel(directory)
     model.load()
     systems = [("offline", runtime_generator(directory))] + [
