@@ -67,16 +67,6 @@ class WindowedDecoder:
     def decode(self, ready: int, available: int, total: int | None) -> Iterator[tuple[int, np.ndarray]]:
         """Decode frames below `ready`; yields (first frame, normalised poses [N,t,6J]) for frames that
         are final, at most `chunk_frames` at a time."""
-        try:
-            yield from self._decode(ready, available, total)
-        finally:
-            self._decoder.pause()  # until the next call, the step engine need not wait for this generation
-
-    def close(self) -> None:
-        """The generation is over (finished or abandoned)."""
-        self._decoder.release()
-
-    def _decode(self, ready: int, available: int, total: int | None) -> Iterator[tuple[int, np.ndarray]]:
         while True:
             stop = self.start + self.window
             last = total is not None and stop >= total
@@ -102,9 +92,24 @@ class WindowedDecoder:
             if self.lookahead is not None and self._encoded < min(stop, self.frame + 1 + self.lookahead, available):
                 self._encode(min(stop, available))
                 self._decoder.set_memory(self._cross)
-            self._decode_frame()
+            self._decode_run(self._run_end(end, final, ready, min(stop, available)))
             if self.frame - self.emitted == self.chunk_frames and self.frame <= final or self.frame == final:
                 yield from self._flush(self.frame)
+
+    def close(self) -> None:
+        """The generation is over (finished or abandoned)."""
+        self._decoder.release()
+
+    def _run_end(self, end: int, final: int, ready: int, encodable: int) -> int:
+        """Where the run of steps from the current frame stops: at the window's end, the first frame
+        not ready, the next chunk to send, or (live) the first frame that would hear less than its
+        lookahead from the current encoding when more audio could be encoded."""
+        stop = min(end, ready)
+        if self.frame < final:
+            stop = min(stop, final, self.emitted + self.chunk_frames)
+        if self.lookahead is not None and self._encoded < encodable:
+            stop = min(stop, self._encoded - self.lookahead)
+        return stop
 
     def _encode(self, stop: int) -> None:
         speech, self._mode, self._mode_time = self._inputs(self.start, stop)
@@ -119,9 +124,15 @@ class WindowedDecoder:
         self._encode(min(self.start + self.window, available))
         self._decoder.start(self._cross, self._eta)
 
-    def _decode_frame(self) -> None:
+    def _decode_run(self, stop: int) -> None:
+        """Decode the frames up to `stop` as one run of the step decoder."""
         k = self.frame - self.start
-        pose = self._decoder.step(int(self._mode[0, k]), float(self._mode_time[0, k]))
+        count = stop - self.frame
+        self._decoder.run(self._mode[0, k:k + count], self._mode_time[0, k:k + count], self._after_step)
+
+    def _after_step(self, pose: np.ndarray) -> None:
+        """The decoder made the current frame's poses [N,6J]: keep them, or the pose already sent."""
+        k = self.frame - self.start
         self.frame += 1
         if self.start > 0 and k < self._forced:  # a seed frame: feed the pose already sent
             self._offset = self._poses[:, k] - pose

@@ -14,10 +14,15 @@ get the whole window from the start.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 import onnxruntime as ort
+
+# called after each step of a run with the poses it made [N,6J] (a buffer the next step overwrites),
+# on whichever thread ran the step
+AfterStep = Callable[[np.ndarray], None]
 
 CACHE_BLOCK = 32  # slots: a step reads fewer than this many empty ones; a 300-frame window regrows 9 times
 
@@ -66,8 +71,10 @@ class StepDecoder:
     """decoder_step.onnx run frame by frame for one batch of N samples over windows of at most W frames.
 
     Call `start(cross, eta)` at the beginning of each window, then `step(mode, mode_time)` once per
-    frame (`set_memory(cross)` between steps where the window's encoding changes); `force(pose)` replaces the pose fed to the next step (teacher forcing of seed frames).
-    `growing_cache` says the graph's cache axis is dynamic (see the module docstring)."""
+    frame or `run(modes, mode_times, after_step)` for several (`set_memory(cross)` between steps where
+    the window's encoding changes); `force(pose)` replaces the pose fed to the next step (teacher
+    forcing of seed frames). `growing_cache` says the graph's cache axis is dynamic (see the module
+    docstring). runtime.step_engine.BatchedStepDecoder has the same interface but `step`."""
 
     def __init__(self, session: ort.InferenceSession, num_samples: int, layers: int, heads: int,
                  head_dim: int, window: int, pose_dim: int, latent_dim: int, growing_cache: bool = False) -> None:
@@ -147,12 +154,15 @@ class StepDecoder:
         self.position = t + 1
         return self._pose
 
+    def run(self, modes: np.ndarray, mode_times: np.ndarray, after_step: AfterStep) -> None:
+        """Decode len(modes) frames from the current position, frame i with modes[i] and mode_times[i],
+        calling after_step(poses [N,6J]) after each (it may `force` the next step's input)."""
+        for mode, mode_time in zip(modes.tolist(), mode_times.tolist()):
+            after_step(self.step(mode, mode_time))
+
     def force(self, pose: np.ndarray) -> None:
         """Feed `pose` [N,6J] or [6J] to the next step instead of the one just decoded."""
         self.prev_pose[...] = pose
-
-    def pause(self) -> None:
-        """A run of steps ends; nothing to do for a decoder of its own (runtime.step_engine's waits less)."""
 
     def release(self) -> None:
         """The generation is done; its buffers go with the object (runtime.step_engine's rows are freed)."""

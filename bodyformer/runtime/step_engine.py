@@ -1,34 +1,42 @@
 """One decoder-step loop for every generation of a model version (continuous batching, as LLM servers do).
 
 Each generation (every sample of every request and live stream) holds rows of one set of arrays:
-its memory, its cache, its inputs. A generation's `step` adds its rows to the next batch; the first
-thread to ask while no batch is running runs it (there is no engine thread, so a generation alone
-steps on its own thread, with no hand-over): decoder_batch.onnx (export.graphs.BatchDecoderStepGraph)
-once over every row in use, keeping the outputs of the rows that asked. It runs as soon as every
-generation that is decoding has asked, or `gather_seconds` after it began to wait, so a generation
-busy elsewhere (encoding, waiting for audio) never holds the others up.
+its memory, its cache, its inputs. It hands the engine a run of steps (the frames it may decode
+before it has something to send: the rest of a window, a stream's chunk) with a function to call
+after each step. The first thread to ask while nobody runs the batches becomes the runner: per step
+it runs decoder_batch.onnx (export.graphs.BatchDecoderStepGraph) once over every row in use, keeps
+the outputs of the rows whose generation has a run, and calls their after-step functions itself, so
+no generation's thread wakes between the steps of its run (waking every thread every step cost more
+than the batch saved). A generation that asks meanwhile joins at the next step. When the runner's
+own run is done it hands the role to a generation whose run is not, so there is no engine thread,
+and a generation alone steps on its own thread with no hand-over. Between steps the runner lets in
+any thread waiting to write its rows (a window's memory, a teacher-forced pose).
 
-Rows whose generation did not ask this time are computed too, on whatever their inputs hold, and
-their outputs dropped: rows never move, so nothing is copied per step, and a row's arithmetic
-depends on nothing but its own inputs (the graph has no reduction across rows). The cache and the
-memory axes are padded, and masked per row, to the longest any row needs, in blocks of CACHE_BLOCK
-(the arrays are remade when that changes, which is rare): attending over a whole window every step
-would cost 1.6x at 8 rows. The padding is the one thing a neighbour changes, and only by float
-rounding (softmax sums over more masked zeros); alone, a request gives the same bytes every time.
-Against the per-generation StepDecoder (decoder_step.onnx) motion differs by float rounding only;
+Rows whose generation has no run are computed too, on whatever their inputs hold, and their outputs
+dropped: rows never move, so nothing is copied per step, and a row's arithmetic depends on nothing
+but its own inputs (the graph has no reduction across rows). The cache and the memory axes are
+padded, and masked per row, to the longest any row needs, in blocks of CACHE_BLOCK (the arrays are
+remade when that changes, which is rare): attending over a whole window every step would cost 1.6x
+at 8 rows. The padding is the one thing a neighbour changes, and only by float rounding (softmax
+sums over more masked zeros); alone, a request gives the same bytes every time. Against the
+per-generation StepDecoder (decoder_step.onnx) motion differs by float rounding only;
 bench/engine_bench.py measures both.
 """
 from __future__ import annotations
 
 import threading
+from collections import deque
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
 import onnxruntime as ort
 
-from bodyformer.runtime.sessions import CACHE_BLOCK, cache_names
+from bodyformer.runtime.sessions import CACHE_BLOCK, AfterStep, cache_names
 
 _GROWTH = 8  # rows added at a time when the arrays are full
+_LET_IN_SECONDS = 0.002  # the longest the runner waits between two steps for threads writing their rows
 
 
 @dataclass
@@ -43,22 +51,37 @@ class _Shapes:
 
 class StepEngine:
     def __init__(self, session: ort.InferenceSession, layers: int, heads: int, head_dim: int, window: int,
-                 pose_dim: int, latent_dim: int, gather_seconds: float = 0.002) -> None:
+                 pose_dim: int, latent_dim: int) -> None:
         self._session = session
         self._shapes = _Shapes(layers, heads, head_dim, window, pose_dim, latent_dim)
         self._cross_names, self._cached_names, self._new_names = cache_names(layers)
-        self.gather_seconds = gather_seconds
-        self._lock = threading.Condition()
+        # the arrays and rows; re-entrant, since after-step functions run by the runner `force` poses
+        self._lock = threading.Condition(threading.RLock())
+        self._waiting = 0  # threads other than the runner waiting for the lock
+        self._waiting_lock = threading.Lock()
+        self._runner = threading.Lock()  # held by the thread running the batches
+        self._asked: deque[BatchedStepDecoder] = deque()  # runs not yet in the batch
+        self._active: list[BatchedStepDecoder] = []  # runs in the batch (the runner's)
         self._capacity = 0
         self._length = 0  # of the memory and cache axes
         self._used = np.zeros(0, bool)  # per row: held by a generation
-        self._asked: list[BatchedStepDecoder] = []
-        self._decoding: set[BatchedStepDecoder] = set()  # generations in a run of steps
         self._holders: set[BatchedStepDecoder] = set()  # every generation holding rows
-        self._running = False  # a thread is gathering or running a batch
         self.batches = 0  # steps run, and rows they served: the mean batch is their ratio
         self.rows_served = 0
         self._allocate(_GROWTH, CACHE_BLOCK)
+
+    @contextmanager
+    def _arrays(self) -> Iterator[None]:
+        """The arrays to write, from a generation's own thread: the runner lets it in between two steps."""
+        with self._waiting_lock:
+            self._waiting += 1
+        with self._lock:
+            with self._waiting_lock:
+                self._waiting -= 1
+            try:
+                yield
+            finally:
+                self._lock.notify_all()
 
     # --- rows ------------------------------------------------------------------------------------
     def _allocate(self, capacity: int, length: int) -> None:
@@ -92,7 +115,7 @@ class StepEngine:
 
     def decoder(self, num_samples: int) -> BatchedStepDecoder:
         """A StepDecoder-like stepper whose steps this engine batches; `release()` it when done."""
-        with self._lock:
+        with self._arrays():
             while self._free_run(num_samples) is None:
                 self._allocate(self._capacity + max(_GROWTH, num_samples), self._length)
             start = self._free_run(num_samples)
@@ -110,48 +133,53 @@ class StepEngine:
         return None
 
     def _release(self, decoder: BatchedStepDecoder) -> None:
-        with self._lock:
+        with self._arrays():
             self._used[decoder.rows] = False
-            self._decoding.discard(decoder)
             self._holders.discard(decoder)
-            self._lock.notify_all()
 
     # --- steps -----------------------------------------------------------------------------------
-    def _step(self, decoder: BatchedStepDecoder) -> None:
-        """`decoder`'s rows through the next batch: run it here if no other thread is running one."""
-        with self._lock:
-            decoder.stepped = False
-            self._asked.append(decoder)
-            self._decoding.add(decoder)
-            self._lock.notify_all()
-            while not decoder.stepped:
-                if self._running:
-                    self._lock.wait()
-                    continue
-                self._running = True
-                try:  # wait for the other decoding generations' steps, a little
-                    self._lock.wait_for(lambda: len(self._asked) >= len(self._decoding), self.gather_seconds)
-                    asked, self._asked = self._asked, []
-                    self._run(int(np.flatnonzero(self._used).max()) + 1, asked)
-                    for other in asked:
-                        other.stepped = True
+    def _run_steps(self, decoder: BatchedStepDecoder) -> None:
+        """`decoder`'s run through the batches: run them on this thread while nobody else does."""
+        self._asked.append(decoder)
+        while decoder.left:
+            if self._runner.acquire(blocking=False):
+                try:
+                    self._run_batches_until(decoder)
                 finally:
-                    self._running = False
-                    self._lock.notify_all()
+                    self._runner.release()
+                    self._hand_over()
+            else:
+                decoder.woken.wait()
+                decoder.woken.clear()
 
-    def _pause(self, decoder: BatchedStepDecoder) -> None:
+    def _hand_over(self) -> None:
+        """Wake a generation whose run is not done, to run the batches (one that asked after this
+        runner's last look at the queue tries the runner's lock itself)."""
+        waiting = next((d for d in (*self._active, *self._asked) if d.left), None)
+        if waiting is not None:
+            waiting.woken.set()
+
+    def _run_batches_until(self, decoder: BatchedStepDecoder) -> None:
         with self._lock:
-            self._decoding.discard(decoder)
-            self._lock.notify_all()
+            while decoder.left:
+                while self._asked:
+                    self._active.append(self._asked.popleft())
+                self._run(int(np.flatnonzero(self._used).max()) + 1, self._active)
+                for done in (d for d in self._active if not d.left and d is not decoder):
+                    done.woken.set()
+                self._active = [d for d in self._active if d.left]
+                if self._waiting:  # let in a thread writing its rows; it notifies on leaving
+                    self._lock.wait(_LET_IN_SECONDS)
 
-    def _run(self, rows: int, asked: list[BatchedStepDecoder]) -> None:
-        """One batch over rows [0, rows); under the lock, so rows and arrays hold still."""
+    def _run(self, rows: int, active: list[BatchedStepDecoder]) -> None:
+        """One step of every run in `active` through one batch over rows [0, rows); under the lock,
+        so rows and arrays hold still."""
         self._fit_length()
         a = self.arrays
-        for decoder in asked:
+        for decoder in active:
             a["step"][decoder.rows] = decoder.position
-            a["mode"][decoder.rows] = decoder.next_mode
-            a["mode_time"][decoder.rows] = decoder.next_mode_time
+            a["mode"][decoder.rows] = decoder.modes[decoder.done_steps]
+            a["mode_time"][decoder.rows] = decoder.mode_times[decoder.done_steps]
         if rows != self._bound_rows:
             self._binding = self._session.io_binding()
             outputs = ("pose", *self._new_names)
@@ -162,7 +190,7 @@ class StepEngine:
             self._bound_rows = rows
         self._session.run_with_iobinding(self._binding)
         self.batches += 1
-        for decoder in asked:
+        for decoder in active:
             r, t = decoder.rows, decoder.position
             for i in range(0, len(self._cached_names), 2):
                 a[self._cached_names[i]][r, ..., t] = a[self._new_names[i]][r, ..., 0]  # keys [R,H,dh,W]
@@ -170,12 +198,12 @@ class StepEngine:
             a["prev_pose"][r] = a["pose"][r]
             decoder.pose[...] = a["pose"][r]
             self.rows_served += r.stop - r.start
+            decoder.finish_step()
 
 
 class BatchedStepDecoder:
-    """StepDecoder's interface (runtime.sessions) over rows of a StepEngine: `start`, `set_memory`, `step`,
-    `force`, `prev_pose`; `pause()` when a run of steps ends (a live stream waiting for audio), `release()`
-    when the generation is done."""
+    """StepDecoder's interface (runtime.sessions) over rows of a StepEngine: `start`, `set_memory`, `run`,
+    `force`, `prev_pose`; `release()` when the generation is done."""
 
     def __init__(self, engine: StepEngine, rows: slice) -> None:
         self._engine, self.rows = engine, rows
@@ -183,12 +211,16 @@ class BatchedStepDecoder:
         N = rows.stop - rows.start
         self.window = s.window
         self.position = 0
-        self.next_mode = 0
-        self.next_mode_time = 0.0
         self.memory_frames = 0  # of the current window's memory
         self.pose = np.zeros((N, s.pose_dim), np.float32)
-        self.stepped = False  # this step's batch has run
         self.released = False
+        # the run in progress: its inputs, the steps done and left, the function called after each
+        self.modes: np.ndarray = np.zeros(0, np.int64)
+        self.mode_times: np.ndarray = np.zeros(0, np.float32)
+        self.done_steps = self.left = 0
+        self._after_step: AfterStep | None = None
+        self._error: BaseException | None = None
+        self.woken = threading.Event()  # the run is done, or the runner handed this thread its role
 
     @property
     def prev_pose(self) -> np.ndarray:
@@ -196,7 +228,7 @@ class BatchedStepDecoder:
 
     def start(self, cross: list[np.ndarray], eta: np.ndarray) -> None:
         """Begin a window (see StepDecoder.start)."""
-        with self._engine._lock:
+        with self._engine._arrays():
             self._engine.arrays["eta"][self.rows] = eta
         self.set_memory(cross)
         self.position = 0
@@ -205,7 +237,7 @@ class BatchedStepDecoder:
         """New encoder outputs for this window (per layer keys [1,H,dh,T], values [1,H,T,dh])."""
         e = self._engine
         T = cross[1].shape[2]
-        with e._lock:  # the arrays may be remade meanwhile, and the rows are read by every batch
+        with e._arrays():  # the arrays may be remade meanwhile, and the rows are read by every batch
             self.memory_frames = T
             e._fit_length()
             for i, name in enumerate(e._cross_names):
@@ -215,21 +247,33 @@ class BatchedStepDecoder:
                     e.arrays[name][self.rows, :, :T] = cross[i]
             e.arrays["memory_frames"][self.rows] = T
 
-    def step(self, mode: int, mode_time: float) -> np.ndarray:
-        """Decode the frame at the current position (see StepDecoder.step)."""
-        if self.position >= self.window:
+    def run(self, modes: np.ndarray, mode_times: np.ndarray, after_step: AfterStep) -> None:
+        """Decode len(modes) frames (see StepDecoder.run); `after_step` may run on another generation's
+        thread, the one running the batches, while this one waits."""
+        if self.position + len(modes) > self.window:
             raise ValueError(f"window of {self.window} frames is full")
-        self.next_mode, self.next_mode_time = mode, mode_time
-        self._engine._step(self)
+        if len(modes) == 0:
+            return
+        self.modes, self.mode_times, self._after_step = modes, mode_times, after_step
+        self.done_steps, self.left, self._error = 0, len(modes), None
+        self._engine._run_steps(self)
+        if self._error is not None:
+            raise self._error
+
+    def finish_step(self) -> None:
+        """The batch has made this run's next step (in `pose`): advance and call its after-step function.
+        An error there ends the run and is raised on this generation's own thread."""
         self.position += 1
-        return self.pose
+        self.done_steps += 1
+        self.left -= 1
+        try:
+            self._after_step(self.pose)
+        except BaseException as error:  # noqa: BLE001 - handed to the generation's thread, which raises it
+            self._error, self.left = error, 0
 
     def force(self, pose: np.ndarray) -> None:
-        with self._engine._lock:
+        with self._engine._arrays():
             self._engine.arrays["prev_pose"][self.rows] = pose
-
-    def pause(self) -> None:
-        self._engine._pause(self)
 
     def release(self) -> None:
         """Give the rows back (once: they may be another generation's afterwards)."""
