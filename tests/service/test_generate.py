@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import base64
 import io
+import re
 import sys
 import zipfile
 
@@ -39,6 +40,9 @@ def test_rest_json(server, speech):
     assert len(body["parents"]) == len(body["joints"]) and body["parents"][0] == -1
     assert np.allclose(np.linalg.norm(q, axis=-1), 1, atol=1e-4)
     assert not np.allclose(q[0], q[1]), "different seeds give different motion"
+    # six decimals, as documented, not a float32's 17-digit double
+    numbers = re.findall(r"-?\d+\.\d+", response.text.split('"samples"', 1)[1])
+    assert numbers and max(len(n.split(".")[1]) for n in numbers) <= 6
 
 
 def test_same_seed_same_motion_and_no_words(server, speech):

@@ -11,6 +11,8 @@ import binascii
 import json
 from functools import partial
 
+import numpy as np
+import orjson
 from fastapi import APIRouter, Request, Response
 from starlette.datastructures import UploadFile
 
@@ -110,15 +112,21 @@ async def _read_json(request: Request) -> tuple[GenerateParams, bytes, WordTimin
 
 
 # Encoders run on the inference thread (they get the finished Motion): (content, media type, file name).
+def rounded_quaternions(quaternions: np.ndarray) -> np.ndarray:
+    """Quaternions as the JSON answers write them: float64 rounded to JSON_DECIMALS (rounded in float32,
+    each number would print as its float32's 17-digit double, 0.7229200005531311 for 0.72292)."""
+    return quaternions.astype(np.float64).round(JSON_DECIMALS)
+
+
 def _encode_json(motion: Motion) -> tuple[bytes, str, None]:
     header = motion.header
-    quaternions = motion.quaternions.round(JSON_DECIMALS)
+    quaternions = rounded_quaternions(motion.quaternions)
     body = {"model": header.model, "version": header.version, "fps": header.fps, "joints": header.joints,
             "parents": header.parents, "humanoid_bones": header.humanoid_bones, "has_words": header.has_words,
             "modes": header.modes, "words": header.words,
             "words_format": header.words_format, "warnings": header.warnings,
-            "samples": [{"seed": seed, "frames": quaternions[i].tolist()} for i, seed in enumerate(header.seeds)]}
-    return json.dumps(body, separators=(",", ":")).encode(), "application/json", None
+            "samples": [{"seed": seed, "frames": quaternions[i]} for i, seed in enumerate(header.seeds)]}
+    return orjson.dumps(body, option=orjson.OPT_SERIALIZE_NUMPY), "application/json", None
 
 
 def _encode_file(motion: Motion, answer_format: str) -> tuple[bytes, str, str]:

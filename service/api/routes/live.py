@@ -15,11 +15,11 @@ from __future__ import annotations
 import json
 from collections.abc import AsyncIterator
 
-import numpy as np
+import orjson
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
 from bodyformer.speech.words import Word
-from service.api.routes.generate import JSON_DECIMALS
+from service.api.routes.generate import rounded_quaternions
 from service.errors import InvalidInput, as_service_error, http_status
 from service.logs import RequestContext, request_id
 from service.messages import FrameChunk, LiveAudio, LiveEnd, LiveEvent, LiveStart, LiveWord, MotionHeader, StreamEnd
@@ -39,7 +39,7 @@ async def live(websocket: WebSocket, model: str) -> None:
     try:
         start = to_live_start(model, await _json_message(websocket, "start"))
         async for event in dataplane.generate_live(start, live_events(websocket), ctx):
-            await websocket.send_text(json.dumps(event_message(event)))
+            await websocket.send_text(orjson.dumps(event_message(event), option=orjson.OPT_SERIALIZE_NUMPY).decode())
     except WebSocketDisconnect:  # the client went away: nothing to answer
         ctx.emit("cancelled", "disconnected")
         return
@@ -125,5 +125,5 @@ def event_message(event: MotionHeader | FrameChunk | StreamEnd) -> dict:
                 "joints": event.joints, "parents": event.parents, "seeds": event.seeds}
     if isinstance(event, FrameChunk):
         return {"type": "frames", "start_frame": event.start_frame,
-                "samples": np.round(event.quaternions, JSON_DECIMALS).tolist()}  # [N][t][J][4]
+                "samples": rounded_quaternions(event.quaternions)}  # [N][t][J][4]
     return {"type": "end", "frames": event.frames, "compute_seconds": round(event.compute_seconds, 4)}
