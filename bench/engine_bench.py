@@ -145,20 +145,14 @@ def main() -> None:
     (args.out / "results.json").write_text(json.dumps(report, indent=2))
 
 
-def _median_ms(work, repeats: int = 15) -> float:
-    work()
-    times = []
-    for _ in range(repeats):
-        started = time.perf_counter()
-        work()
-        times.append(time.perf_counter() - started)
-    return 1000 * float(np.median(times))
-
-
 def request_costs(clients: int) -> dict:
+    from bodyformer.runtime.bench import median_time
     from bodyformer.runtime.model import GestureModel
     from bodyformer.runtime.store import resolve_model
     from bodyformer.speech.words import Word
+
+    def median_ms(work) -> float:
+        return 1000 * median_time(work, 15)
 
     directory = resolve_model("default")
     models = {engine: GestureModel(directory, step_engine=engine) for engine in (False, True)}
@@ -168,10 +162,10 @@ def request_costs(clients: int) -> dict:
     words = [Word(w["word"], w["start"], w["end"]) for w in json.loads(WORDS.read_text())]
     model = models[True]
     features = model.features(audio, words)
-    c = {"features_ms": _median_ms(lambda: model.features(audio, words)),
-         "features_audio_only_ms": _median_ms(lambda: model.features(audio)),
-         "generate_n1_ms": _median_ms(lambda: model.generate(features, 1, seed=1)),
-         "generate_n8_ms": _median_ms(lambda: model.generate(features, 8, seed=1))}
+    c = {"features_ms": median_ms(lambda: model.features(audio, words)),
+         "features_audio_only_ms": median_ms(lambda: model.features(audio)),
+         "generate_n1_ms": median_ms(lambda: model.generate(features, 1, seed=1)),
+         "generate_n8_ms": median_ms(lambda: model.generate(features, 8, seed=1))}
 
     def concurrent(engine: bool) -> float:  # requests per second, `clients` threads, 3 requests each
         def client() -> None:
