@@ -77,11 +77,13 @@ class CrossModalObjective(nn.Module):
         mu, logvar = m.posterior_params(motion, mode, mode_time)  # [B,d] each
         eta = mu + torch.exp(0.5 * logvar) * torch.randn_like(mu)  # reparameterised draw from q
         prev = m.shift(motion)
-        heard = live_right_context(motion.shape[0], c.right_context_cut, m.config.n_encoder_layers + 1,
-                                   motion.device) if c.right_context_cut else None
+        right_context = live_right_context(motion.shape[0], c.right_context_cut, m.config.n_encoder_layers + 1,
+                                           motion.device) if c.right_context_cut else None
         if sampled_share > 0:
-            prev = self._own_inputs(speech, mode, mode_time, prev, eta.detach(), motion_dropout, sampled_share, heard)
-        pred = m(speech, mode, mode_time, frame_dropout(prev, motion_dropout), eta, right_context=heard)  # [B,T,6J]
+            prev = self._own_inputs(speech, mode, mode_time, prev, eta.detach(), motion_dropout, sampled_share,
+                                    right_context)
+        pred = m(speech, mode, mode_time, frame_dropout(prev, motion_dropout), eta,
+                 right_context=right_context)  # [B,T,6J]
         frames = gesture_frame_weights(batch["gesture"], c.gesture_weight) if c.gesture_weight != 1.0 else None
         mse = weighted_mse(pred, motion, self.joint_weights, frames)
         magnitude = magnitude_loss(pred, motion, self.joint_weights, frames)
