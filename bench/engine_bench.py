@@ -3,7 +3,8 @@
     .venv/bin/python bench/engine_bench.py [--seconds 10] [--clients 8] [--streams 4,8,16,24]
 
 1. REST throughput and latency with `--clients` clients sending the 5 s clip (N=1) back to back,
-   the step engine off and on, alternated over two rounds so both see the same machine.
+   the step engine off and on, alternated over two rounds so both see the same machine; with the
+   server's and the clients' CPU time per request (they share the cores) and the engine's mean batch.
 2. Live streams at real-time pace (the 5 s clip in 100 ms chunks, words as they end, lookahead
    0.5 s), more at once until one is late: each stream's first frame and the p95 of (frame sent -
    its own audio sent) against lookahead + 100 ms; the most streams held on time.
@@ -20,6 +21,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
+import resource
 import sys
 import threading
 import time
@@ -58,6 +61,21 @@ def rest_round(server: Server, clients: int, seconds: float) -> dict:
         thread.join()
     return {"requests_per_second": len(latencies) / seconds, "p50_ms": 1000 * np.median(latencies),
             "p95_ms": 1000 * np.percentile(latencies, 95), "errors": len(errors)}
+
+
+def engine_counts(server: Server) -> tuple[float, float]:
+    """The default model's step-engine counters from /metrics: (steps, rows served); zeros when off."""
+    _, text = server.get("/metrics")
+    counts = {}
+    for name in ("steps", "rows"):
+        found = re.search(rf"^bodyformer_engine_{name}_total{{[^}}]*}} (\S+)$", text.decode(), re.MULTILINE)
+        counts[name] = float(found[1]) if found else 0.0
+    return counts["steps"], counts["rows"]
+
+
+def client_cpu_seconds() -> float:
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    return usage.ru_utime + usage.ru_stime
 
 
 def live_round(server: Server, streams: int) -> dict:
@@ -201,12 +219,22 @@ def rest(args: argparse.Namespace, store: Path, report: dict) -> None:
             try:
                 server.wait_ready()
                 rest_round(server, args.clients, 2.0)  # warm-up
+                steps, rows, server_cpu, client_cpu = *engine_counts(server), server.cpu_seconds(), client_cpu_seconds()
                 figures = rest_round(server, args.clients, args.seconds)
+                requests = figures["requests_per_second"] * args.seconds
+                steps, rows = (after - before for after, before in zip(engine_counts(server), (steps, rows)))
+                figures["mean_batch"] = rows / steps if steps else None
+                # the 2 cores are shared by the server and this process's clients
+                figures["server_cpu_ms_per_request"] = 1000 * (server.cpu_seconds() - server_cpu) / requests
+                figures["client_cpu_ms_per_request"] = 1000 * (client_cpu_seconds() - client_cpu) / requests
             finally:
                 server.stop()
             report["rest"][engine].append(figures)
+            batch = f", mean batch {figures['mean_batch']:.1f}" if figures["mean_batch"] else ""
             print(f"  round {round_ + 1}, engine {engine:3s}: {figures['requests_per_second']:5.1f} req/s, "
-                  f"p50 {figures['p50_ms']:4.0f} ms, p95 {figures['p95_ms']:4.0f} ms, {figures['errors']} errors")
+                  f"p50 {figures['p50_ms']:4.0f} ms, p95 {figures['p95_ms']:4.0f} ms, {figures['errors']} errors; "
+                  f"CPU per request: server {figures['server_cpu_ms_per_request']:.0f} ms, "
+                  f"clients {figures['client_cpu_ms_per_request']:.0f} ms{batch}")
     on = np.mean([r["requests_per_second"] for r in report["rest"]["on"]])
     off = np.mean([r["requests_per_second"] for r in report["rest"]["off"]])
     print(f"  throughput with the engine on / off: {on / off:.2f}x")

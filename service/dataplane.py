@@ -50,6 +50,7 @@ class DataPlane:
         self._draining = False
         self._closed = False
         self._listeners: list[Callable[[], None]] = []
+        metrics.watch_engines(self._engine_counts)
 
     # --- readiness and the repository ----------------------------------------------------
     def on_change(self, listener: Callable[[], None]) -> None:
@@ -62,6 +63,14 @@ class DataPlane:
                 sum(v.state is State.READY for v in entry.versions.values()))
         for listener in self._listeners:
             listener()
+
+    def _engine_counts(self) -> Iterator[tuple[str, str, int, int]]:
+        for entry in self.registry.entries():
+            for version in list(entry.versions.values()):
+                model = version.model if version.state is State.READY else None
+                counts = None if model is None else model.engine_counts
+                if counts is not None:
+                    yield entry.name, str(version.version), *counts
 
     def live(self) -> bool:
         return not self._closed

@@ -1,10 +1,12 @@
 """Prometheus metrics, in a registry of their own per app (tests build several apps in one process)."""
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
 
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram, generate_latest
+from prometheus_client.core import CounterMetricFamily
+from prometheus_client.registry import Collector
 
 from service.errors import as_service_error
 from service.logs import RequestContext
@@ -34,6 +36,11 @@ class Metrics:
         self.models_loaded = Gauge("bodyformer_models_loaded", "Model versions loaded and ready",
                                    ("model",), registry=r)
 
+    def watch_engines(self, counts: Callable[[], Iterable[tuple[str, str, int, int]]]) -> None:
+        """Export the step engines' counters, read at each scrape from `counts()`: (model, version, steps,
+        rows served) per loaded version with an engine. rate(rows) / rate(steps) is the mean batch."""
+        self.registry.register(_EngineCollector(counts))
+
     @staticmethod
     def labels(ctx: RequestContext) -> tuple[str, str, str]:
         return ctx.model or "", str(ctx.version or ""), ctx.transport
@@ -55,3 +62,19 @@ class Metrics:
 
     def render(self) -> bytes:
         return generate_latest(self.registry)
+
+
+class _EngineCollector(Collector):
+    def __init__(self, counts: Callable[[], Iterable[tuple[str, str, int, int]]]) -> None:
+        self._counts = counts
+
+    def collect(self) -> Iterator[CounterMetricFamily]:
+        steps = CounterMetricFamily("bodyformer_engine_steps", "Batched decoder steps run by the step engine",
+                                    labels=("model", "version"))
+        rows = CounterMetricFamily("bodyformer_engine_rows", "Sample rows those steps decoded (rows / steps: "
+                                   "the mean batch)", labels=("model", "version"))
+        for model, version, step_count, row_count in self._counts():
+            steps.add_metric((model, version), step_count)
+            rows.add_metric((model, version), row_count)
+        yield steps
+        yield rows

@@ -99,6 +99,11 @@ class Server:
             except Exception:  # the process ended
                 return
 
+    def cpu_seconds(self) -> float:
+        """User and system CPU time the server process has used."""
+        times = self.ps.cpu_times()
+        return times.user + times.system
+
     def rss(self) -> int:
         return self.ps.memory_info().rss
 

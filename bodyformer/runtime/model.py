@@ -66,6 +66,13 @@ class GestureModel:
         return self._decoder is not None
 
     @property
+    def engine_counts(self) -> tuple[int, int] | None:
+        """(decoder steps run, rows they served) by this version's step engine since it loaded; their
+        ratio is the mean batch. None without an engine (turned off, or a version without decoder_batch)."""
+        engine = self._engine
+        return None if engine is None else (engine.batches, engine.rows_served)
+
+    @property
     def growing_cache(self) -> bool:
         """Whether the decoder graph's self-attention cache axis is dynamic (see runtime.sessions);
         graphs exported before it could grow have the window's length fixed."""

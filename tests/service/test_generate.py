@@ -197,6 +197,10 @@ def test_rest_models_and_metrics(server, speech):
     assert f'bodyformer_requests_total{{model="{MODEL}",transport="rest",version="1"}}' in text
     assert "bodyformer_compute_seconds_bucket" in text and "bodyformer_frames_generated_total" in text
     assert f'bodyformer_models_loaded{{model="{MODEL}"}} 1.0' in text
+    # the step engine decoded that request: at least one step, each serving at least one row
+    steps = float(re.search(rf'bodyformer_engine_steps_total{{model="{MODEL}",version="1"}} (\S+)', text)[1])
+    rows = float(re.search(rf'bodyformer_engine_rows_total{{model="{MODEL}",version="1"}} (\S+)', text)[1])
+    assert steps >= 1 and rows >= steps
     assert server.rest.get("/docs").status_code == 200
     schema = server.rest.get("/openapi.json").json()
     assert "multipart/form-data" in schema["paths"]["/v1/models/{model}/generate"]["post"]["requestBody"]["content"]
