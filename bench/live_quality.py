@@ -28,14 +28,19 @@ from bodyformer.runtime.store import resolve_model
 CHUNK_SECONDS = 0.1
 
 
-def live_generator(model: GestureModel, lookahead: float):
-    """A MotionGenerator streaming each recording through a LiveGeneration."""
+def live_generator(model: GestureModel, lookahead: float, words_ahead: bool = False):
+    """A MotionGenerator streaming each recording through a LiveGeneration; `words_ahead`: every word
+    is sent before the first audio, as a TTS engine that knows its text and timings can."""
     rate = model.manifest.audio_rate
 
     def generate(recording: EvaluationRecording, num_samples: int, seed: int) -> np.ndarray:
         audio, step = recording.read_audio(rate), int(CHUNK_SECONDS * rate)
         live = model.live(rate, num_samples, seed, 1.0, lookahead, chunk_frames=20)
         pending, chunks = list(recording.words), []
+        if words_ahead:
+            for word in pending:
+                live.add_word(word)
+            pending = []
         for first in range(0, len(audio), step):
             live.add_audio(audio[first:first + step])
             while pending and pending[0].end <= (first + step) / rate:
@@ -57,6 +62,9 @@ def main() -> None:
     parser.add_argument("--corpus", type=Path, default=Path("corpus/demo"))
     parser.add_argument("--limit", type=int, default=20, help="test recordings (the split's first)")
     parser.add_argument("--samples", type=int, default=2)
+    parser.add_argument("--words-ahead", action="store_true",
+                        help="send every word before the audio (a TTS engine), not each once it has been spoken")
+    parser.add_argument("--lookaheads", default="0.25,0.5,1.0", help="live lookaheads in seconds")
     args = parser.parse_args()
     test, train = load_split(args.corpus, "test", args.limit), load_split(args.corpus, "train")
     fgd = load_or_train_fgd(DEFAULT_STEM, train, epochs=15)
@@ -65,7 +73,8 @@ def main() -> None:
     model = GestureModel(directory)
     model.load()
     systems = [("offline", runtime_generator(directory))] + [
-        (f"live, lookahead {lookahead:g} s", live_generator(model, lookahead)) for lookahead in (0.25, 0.5, 1.0)]
+        (f"live, lookahead {lookahead:g} s", live_generator(model, lookahead, args.words_ahead))
+        for lookahead in map(float, args.lookaheads.split(","))]
     print(f"{directory}, {len(test)} test recordings x {args.samples} samples")
     print(f"{'system':24s} {'FGD':>7s} {'semantic':>9s} " + " ".join(f"{'vel ' + m:>8s}" for m in MODE_NAMES))
     for name, generate in systems:

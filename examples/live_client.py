@@ -1,9 +1,10 @@
 """Gestures while the speaker is still talking, over gRPC's GenerateLive:
-`.venv/bin/python examples/live_client.py AUDIO.wav [WORDS.json] [--target HOST:PORT] [--lookahead 0.5]`.
+`.venv/bin/python examples/live_client.py AUDIO.wav [WORDS.json] [--target HOST:PORT] [--lookahead 0.5] [--words-ahead]`.
 
-Sends the WAV in real time in 100 ms chunks of 16-bit PCM (each word once its end has been
-spoken, as a recogniser or TTS engine would know it), and prints each frame's latency: when it
-came back, less when its own audio was sent.
+Sends the WAV in real time in 100 ms chunks of 16-bit PCM, each word once its end has been spoken
+(as a recogniser knows it) or, with --words-ahead, every word before the audio (as a TTS engine
+knows its text and timings: the motion is then closer to a whole clip's, see the README), and
+prints each frame's latency: when it came back, less when its own audio was sent.
 """
 from __future__ import annotations
 
@@ -38,12 +39,15 @@ class LiveTimes:
 
 def live_requests(pcm: np.ndarray, rate: int, words: list[dict] | None, times: LiveTimes,
                   chunk_seconds: float = 0.1, real_time: bool = True, cancel: threading.Event | None = None,
-                  **start) -> Iterator[gesture_pb2.LiveRequest]:
+                  words_ahead: bool = False, **start) -> Iterator[gesture_pb2.LiveRequest]:
     """A LiveStart (`start`: its fields), then `pcm` (int16) in chunks paced like speech (or as fast
-    as the server takes them), each word once its end has been sent, then the end."""
+    as the server takes them), each word once its end has been sent (or all of them first:
+    `words_ahead`), then the end."""
     yield gesture_pb2.LiveRequest(start=gesture_pb2.LiveStart(
         encoding=gesture_pb2.AUDIO_ENCODING_PCM_S16LE, sample_rate=rate, **start))
     pending = list(words or [])
+    while words_ahead and pending:
+        yield gesture_pb2.LiveRequest(word=gesture_pb2.Word(**pending.pop(0)))
     step = int(chunk_seconds * rate)
     times.started = time.monotonic()
     for first in range(0, len(pcm), step):
@@ -80,6 +84,7 @@ def main() -> None:
     parser.add_argument("--target", default="localhost:50051")
     parser.add_argument("--lookahead", type=float, default=0.5, help="seconds of audio heard past each frame")
     parser.add_argument("--model", default="default")
+    parser.add_argument("--words-ahead", action="store_true", help="send every word before the audio, as a TTS engine can")
     args = parser.parse_args()
     pcm, rate = sf.read(args.audio, dtype="int16")
     if pcm.ndim > 1:
@@ -90,7 +95,8 @@ def main() -> None:
     with grpc.insecure_channel(args.target) as channel:
         stub = gesture_pb2_grpc.GestureServiceStub(channel)
         header, status = read_responses(stub.GenerateLive(live_requests(
-            pcm, rate, words, times, model=args.model, seed=7, lookahead_seconds=args.lookahead)), times)
+            pcm, rate, words, times, words_ahead=args.words_ahead, model=args.model, seed=7,
+            lookahead_seconds=args.lookahead)), times)
     latencies = times.latencies(header.fps)
     for index, latency in zip(sorted(times.frames), latencies):
         print(f"frame {index:5d} at {index / header.fps:6.2f} s: {1000 * latency:6.0f} ms after its audio")

@@ -9,7 +9,9 @@ become known, and the features of any range of frames computed over what has arr
   word costs one encoding of the utterance it extends.
 - Modes, with words: speaking_modes over every word known so far, so an utterance in progress is
   long-speaking (LS) as soon as its known words span more than LONG_SPEAKING_SECONDS (2 s), and
-  short-speaking (SS) until then; frames already sent keep the mode they were decoded with.
+  short-speaking (SS) until then; frames already sent keep the mode they were decoded with. Words
+  sent ahead of their audio count with their own times, so their utterance's frames get the modes
+  a whole clip gives them.
   Without words (no word event yet): voice activity over the range's audio.
 - Audio at another rate is resampled as it arrives (`StreamingResampler`).
 """
@@ -173,7 +175,7 @@ class StreamingSpeech:
         ranged = self._featurizer.compute(audio, words if self.words else None, mel)
         if not self.words:
             return ranged
-        known = [Word(w.word, w.start, min(w.end, stop / self.fps)) for w in self.words if w.start < stop / self.fps]
-        mode, mode_time = speaking_modes([w for w in known if w.end > w.start], stop, self.fps,
-                                         self._featurizer.pause)
+        # every word known so far, at its own times: words sent ahead of their audio (a TTS engine knows its
+        # text) make an utterance LS from its start, as a whole clip's modes do
+        mode, mode_time = speaking_modes(self.words, stop, self.fps, self._featurizer.pause)
         return SpeechFeatures(ranged.features, mode[start:], mode_time[start:], self.fps, True, tuple(words))

@@ -8,10 +8,11 @@ import pytest
 import soundfile as sf
 from scipy.signal import resample_poly
 
+from bodyformer.constants import MODE_LS, MODE_SS
 from bodyformer.nn.config import TINY
 from bodyformer.runtime.decoding import decoding_window_starts
 from bodyformer.runtime.model import GestureModel
-from bodyformer.speech.streaming import StreamingResampler
+from bodyformer.speech.streaming import StreamingResampler, StreamingSpeech
 from bodyformer.speech.words import Word, WordTimingError
 from modelkit import export_random_model
 from motionchecks import assert_joins_without_seams
@@ -66,6 +67,28 @@ def test_fed_everything_first_it_makes_the_whole_clip_motion(one_window_model, s
     streamed = np.concatenate([c.rotations for c in live.advance()], axis=1)
     whole = model.generate(model.features(audio, words if with_words else None), 2, 7).rotations
     assert streamed.tobytes() == whole.tobytes()
+
+
+def test_words_sent_ahead_of_their_audio_give_the_whole_clip_modes(one_window_model, speech):
+    """A TTS engine knows its words before it plays them: sent first, they give every frame that has
+    arrived the mode the whole clip gives it; sent once spoken, a long utterance is SS until its
+    words span 2 s."""
+    audio, rate, words = speech
+    model = one_window_model
+    whole = model.features(audio, words)
+    first_ls = int(np.flatnonzero(whole.mode == MODE_LS)[0])
+    heard = int(3.5 * rate)  # the long utterance (2.3 to 5.4 s) has begun; 1.1 s of it has been spoken
+    for ahead in (True, False):
+        live = StreamingSpeech(model.featurizer, rate)
+        live.add_audio(audio[:heard])
+        for word in words if ahead else [w for w in words if w.end <= heard / rate]:
+            live.add_word(word)
+        frames = live.available_frames
+        mode = live.features(0, frames).mode
+        if ahead:
+            assert np.array_equal(mode, whole.mode[:frames])
+        else:
+            assert mode[first_ls] == MODE_SS and first_ls < frames
 
 
 @pytest.mark.parametrize("lookahead", [0.25, 1.0])

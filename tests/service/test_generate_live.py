@@ -167,10 +167,15 @@ def test_shutdown_ends_live_streams_with_a_final_status(model_store, make_server
     stop.set()
 
 
-def test_example_client_prints_latencies(server, speech, monkeypatch, capsys, tmp_path):
-    wav = tmp_path / "speech.wav"
+@pytest.mark.parametrize("words", ["none", "as spoken", "ahead"])
+def test_example_client_prints_latencies(server, speech, monkeypatch, capsys, tmp_path, words):
+    """The example client, without words, with each word once spoken, and with every word sent before
+    the audio (as a TTS engine can): every frame comes back, with its latency."""
+    wav, words_json = tmp_path / "speech.wav", tmp_path / "words.json"
     wav.write_bytes(speech.wav)
-    monkeypatch.setattr(sys, "argv", ["live_client.py", str(wav), "--target",
+    words_json.write_text(speech.words_json)
+    extra = {"none": [], "as spoken": [str(words_json)], "ahead": [str(words_json), "--words-ahead"]}[words]
+    monkeypatch.setattr(sys, "argv", ["live_client.py", str(wav), *extra, "--target",
                                       f"127.0.0.1:{server.app.state.grpc_port}", "--lookahead", "0.25"])
     live_client.main()
     out = capsys.readouterr().out
