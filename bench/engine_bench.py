@@ -65,12 +65,13 @@ def rest_round(server: Server, clients: int, seconds: float) -> dict:
 
 def engine_counts(server: Server) -> tuple[float, float]:
     """The default model's step-engine counters from /metrics: (steps, rows served); zeros when off."""
-    _, text = server.get("/metrics")
-    counts = {}
-    for name in ("steps", "rows"):
-        found = re.search(rf"^bodyformer_engine_{name}_total{{[^}}]*}} (\S+)$", text.decode(), re.MULTILINE)
-        counts[name] = float(found[1]) if found else 0.0
-    return counts["steps"], counts["rows"]
+    text = server.get("/metrics")[1].decode()
+
+    def total(name: str) -> float:
+        found = re.search(rf"^bodyformer_engine_{name}_total{{[^}}]*}} (\S+)$", text, re.MULTILINE)
+        return float(found[1]) if found else 0.0
+
+    return total("steps"), total("rows")
 
 
 def client_cpu_seconds() -> float:

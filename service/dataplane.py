@@ -67,8 +67,8 @@ class DataPlane:
     def _engine_counts(self) -> Iterator[tuple[str, str, int, int]]:
         for entry in self.registry.entries():
             for version in list(entry.versions.values()):
-                model = version.model if version.state is State.READY else None
-                counts = None if model is None else model.engine_counts
+                ready = version.state is State.READY and version.model is not None
+                counts = version.model.engine_counts if ready else None
                 if counts is not None:
                     yield entry.name, str(version.version), *counts
 
