@@ -103,7 +103,7 @@ class GestureModel:
             n = m.network
             self._engine = StepEngine(create_session(d / m.graphs["decoder_batch"].file, self.threads),
                                       n.n_decoder_layers, n.n_heads, m.head_dim, m.window_frames, m.pose_dim,
-                                      m.latent_dim)
+                                      m.latent_dim, self._decoder if self.growing_cache else None)
 
     def unload(self) -> None:
         self._encoder = self._decoder = self._featurizer = self._engine = None

@@ -53,7 +53,7 @@ def create_session(path: str | Path, threads: int = 1, profile_prefix: str | Non
     return ort.InferenceSession(str(path), sess_options=options, providers=["CPUExecutionProvider"])
 
 
-def _bind(binding: ort.IOBinding, name: str, array: np.ndarray, output: bool = False) -> None:
+def bind_array(binding: ort.IOBinding, name: str, array: np.ndarray, output: bool = False) -> None:
     value = ort.OrtValue.ortvalue_from_numpy(array)
     (binding.bind_ortvalue_output if output else binding.bind_ortvalue_input)(name, value)
 
@@ -97,9 +97,9 @@ class StepDecoder:
         self._binding = session.io_binding()
         for name, array in (("prev_pose", self.prev_pose), ("step", self._step), ("mode", self._mode),
                             ("mode_time", self._mode_time), ("eta", self._eta)):
-            _bind(self._binding, name, array)
+            bind_array(self._binding, name, array)
         for name, array in (("pose", self._pose), *zip(new_names, self._new)):
-            _bind(self._binding, name, array, output=True)
+            bind_array(self._binding, name, array, output=True)
         self._resize_cache(self._first_length)
         self.position = 0
 
@@ -113,7 +113,7 @@ class StepDecoder:
             kept = tuple(slice(0, n) for n in np.minimum(new.shape, previous.shape))
             new[kept] = previous[kept]
         for name, array in zip(self._cached_names, self._cache):
-            _bind(self._binding, name, array)
+            bind_array(self._binding, name, array)
 
     @property
     def cache_length(self) -> int:
@@ -133,7 +133,7 @@ class StepDecoder:
         window re-encoded with the audio that arrived since); the cache and position stay."""
         self._cross = [np.ascontiguousarray(a, dtype=np.float32) for a in cross]
         for name, array in zip(self._cross_names, self._cross):
-            _bind(self._binding, name, array)
+            bind_array(self._binding, name, array)
 
     def step(self, mode: int, mode_time: float) -> np.ndarray:
         """Decode the frame at the current position (with that frame's mode and mode time); returns

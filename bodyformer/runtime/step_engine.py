@@ -12,15 +12,22 @@ own run is done it hands the role to a generation whose run is not, so there is 
 and a generation alone steps on its own thread with no hand-over. Between steps the runner lets in
 any thread waiting to write its rows (a window's memory, a teacher-forced pose).
 
+While one generation holds every row in use, its steps run decoder_step.onnx instead, on views of
+the same rows: that graph reads the one memory its samples share where the batched graph reads a copy
+per row, and masks nothing, so a request alone decodes as fast as without the engine (15 s of speech
+at N=8 took 1.34x as long through the batched graph). A neighbour arriving or leaving switches graphs
+between two steps; the rows carry everything either graph needs.
+
 Rows whose generation has no run are computed too, on whatever their inputs hold, and their outputs
 dropped: rows never move, so nothing is copied per step, and a row's arithmetic depends on nothing
-but its own inputs (the graph has no reduction across rows). The cache and the memory axes are
-padded, and masked per row, to the longest any row needs, in blocks of CACHE_BLOCK (the arrays are
-remade when that changes, which is rare): attending over a whole window every step would cost 1.6x
-at 8 rows. The padding is the one thing a neighbour changes, and only by float rounding (softmax
-sums over more masked zeros); alone, a request gives the same bytes every time. Against the
-per-generation StepDecoder (decoder_step.onnx) motion differs by float rounding only;
-bench/engine_bench.py measures both.
+but its own inputs (the graph has no reduction across rows). The memory axes are padded, and
+masked per row, to the longest memory any row has, the cache axes to the furthest step any row has
+made, both in blocks of CACHE_BLOCK (the arrays of an axis are remade when it changes: the cache's
+every CACHE_BLOCK steps): attending over a whole window every step would cost 1.6x at 8 rows. The
+padding is the one thing a neighbour changes, and only by float rounding (softmax sums over more
+masked zeros); alone, a request gives the same bytes every time, those of a StepDecoder of its own.
+Among neighbours, motion differs from that by float rounding only; bench/engine_bench.py measures
+both.
 """
 from __future__ import annotations
 
@@ -33,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 import onnxruntime as ort
 
-from bodyformer.runtime.sessions import CACHE_BLOCK, AfterStep, cache_names
+from bodyformer.runtime.sessions import CACHE_BLOCK, AfterStep, bind_array, cache_names
 
 _GROWTH = 8  # rows added at a time when the arrays are full
 _LET_IN_SECONDS = 0.002  # the longest the runner waits between two steps for threads writing their rows
@@ -51,8 +58,13 @@ class _Shapes:
 
 class StepEngine:
     def __init__(self, session: ort.InferenceSession, layers: int, heads: int, head_dim: int, window: int,
-                 pose_dim: int, latent_dim: int) -> None:
+                 pose_dim: int, latent_dim: int, alone_session: ort.InferenceSession | None = None) -> None:
+        """`session` runs decoder_batch.onnx; `alone_session`, decoder_step.onnx with a growing cache,
+        runs the steps of a generation alone (None: those go through the batch too)."""
         self._session = session
+        self._alone_session = alone_session
+        self._alone_binding: tuple[BatchedStepDecoder, ort.IOBinding] | None = None  # for the rows as they are
+        self._alone_step = np.zeros(1, np.int64)
         self._shapes = _Shapes(layers, heads, head_dim, window, pose_dim, latent_dim)
         self._cross_names, self._cached_names, self._new_names = cache_names(layers)
         # the arrays and rows; re-entrant, since after-step functions run by the runner `force` poses
@@ -63,12 +75,14 @@ class StepEngine:
         self._asked: deque[BatchedStepDecoder] = deque()  # runs not yet in the batch
         self._active: list[BatchedStepDecoder] = []  # runs in the batch (the runner's)
         self._capacity = 0
-        self._length = 0  # of the memory and cache axes
+        self._memory_length = self._cache_length = 0  # of the memory axes, and of the cache axes
         self._used = np.zeros(0, bool)  # per row: held by a generation
+        self._rows_in_use = 0  # rows [0, this) hold every row in use
         self._holders: set[BatchedStepDecoder] = set()  # every generation holding rows
         self.batches = 0  # steps run, and rows they served: the mean batch is their ratio
         self.rows_served = 0
-        self._allocate(_GROWTH, CACHE_BLOCK)
+        self.alone_steps = 0  # of those steps, the ones run through decoder_step.onnx
+        self._allocate(_GROWTH, CACHE_BLOCK, CACHE_BLOCK)
 
     @contextmanager
     def _arrays(self) -> Iterator[None]:
@@ -84,42 +98,54 @@ class StepEngine:
                 self._lock.notify_all()
 
     # --- rows ------------------------------------------------------------------------------------
-    def _allocate(self, capacity: int, length: int) -> None:
-        """(Re)make every array with `capacity` rows and memory and cache axes `length` long, keeping
-        what the old ones hold."""
-        s, R, W = self._shapes, capacity, length
+    def _allocate(self, capacity: int, memory_length: int, cache_length: int) -> None:
+        """Arrays with `capacity` rows, memory axes `memory_length` and cache axes `cache_length` long;
+        an array whose shape changes is remade, keeping what the old one holds."""
+        s, R, T, C = self._shapes, capacity, memory_length, cache_length
         H, dh = s.heads, s.head_dim
         shapes = {"prev_pose": (R, s.pose_dim), "eta": (R, s.latent_dim), "mode_time": (R,), "pose": (R, s.pose_dim)}
         ints = {"step": (R,), "mode": (R,), "memory_frames": (R,)}
         for i in range(s.layers):
-            for names in (self._cross_names, self._cached_names):
+            for names, W in ((self._cross_names, T), (self._cached_names, C)):
                 shapes[names[2 * i]], shapes[names[2 * i + 1]] = (R, H, dh, W), (R, H, W, dh)
             shapes[self._new_names[2 * i]], shapes[self._new_names[2 * i + 1]] = (R, H, dh, 1), (R, H, 1, dh)
+        shapes.update(ints)
         old = getattr(self, "arrays", {})
-        self.arrays = {name: np.zeros(shape, np.float32) for name, shape in shapes.items()}
-        self.arrays.update({name: np.zeros(shape, np.int64) for name, shape in ints.items()})
-        for name, array in old.items():
-            kept = tuple(slice(0, n) for n in np.minimum(array.shape, self.arrays[name].shape))
-            self.arrays[name][kept] = array[kept]
+        self.arrays = {}
+        for name, shape in shapes.items():
+            kept = old.get(name)
+            if kept is not None and kept.shape == shape:
+                self.arrays[name] = kept
+                continue
+            self.arrays[name] = np.zeros(shape, np.int64 if name in ints else np.float32)
+            if kept is not None:  # the rows in use, as much of each axis as both arrays have
+                overlap = (slice(0, self._rows_in_use), *(slice(0, n) for n in np.minimum(kept.shape, shape)[1:]))
+                self.arrays[name][overlap] = kept[overlap]
         self._used = np.concatenate([self._used, np.zeros(R - len(self._used), bool)])
-        self._capacity, self._length = R, W
+        self._capacity, self._memory_length, self._cache_length = R, T, C
         self._bound_rows = -1
+        self._alone_binding = None
 
     def _fit_length(self) -> None:
-        """Memory and cache axes as long as the blocks the longest need of any row takes (at most the
-        window): its memory, or its cache with the slot of its next step."""
-        needed = max((max(d.position + 1, d.memory_frames) for d in self._holders), default=1)
-        length = min(-(-needed // CACHE_BLOCK) * CACHE_BLOCK, self._shapes.window)
-        if length != self._length:
-            self._allocate(self._capacity, length)
+        """Memory axes as long as the blocks the longest memory of any row takes, cache axes as the
+        blocks the furthest step of any row takes (with its own slot), both at most the window: a
+        step attends over about the frames made so far, as StepDecoder's growing cache does."""
+        def blocks(frames: int) -> int:
+            return min(-(-max(frames, 1) // CACHE_BLOCK) * CACHE_BLOCK, self._shapes.window)
+
+        memory = blocks(max((d.memory_frames for d in self._holders), default=1))
+        cache = blocks(max((d.position + 1 for d in self._holders), default=1))
+        if (memory, cache) != (self._memory_length, self._cache_length):
+            self._allocate(self._capacity, memory, cache)
 
     def decoder(self, num_samples: int) -> BatchedStepDecoder:
         """A StepDecoder-like stepper whose steps this engine batches; `release()` it when done."""
         with self._arrays():
             while self._free_run(num_samples) is None:
-                self._allocate(self._capacity + max(_GROWTH, num_samples), self._length)
+                self._allocate(self._capacity + max(_GROWTH, num_samples), self._memory_length, self._cache_length)
             start = self._free_run(num_samples)
             self._used[start:start + num_samples] = True
+            self._rows_in_use = max(self._rows_in_use, start + num_samples)
             decoder = BatchedStepDecoder(self, slice(start, start + num_samples))
             self._holders.add(decoder)
         return decoder
@@ -135,7 +161,9 @@ class StepEngine:
     def _release(self, decoder: BatchedStepDecoder) -> None:
         with self._arrays():
             self._used[decoder.rows] = False
+            self._rows_in_use = int(np.flatnonzero(self._used).max(initial=-1)) + 1
             self._holders.discard(decoder)
+            self._alone_binding = None
 
     # --- steps -----------------------------------------------------------------------------------
     def _run_steps(self, decoder: BatchedStepDecoder) -> None:
@@ -164,7 +192,7 @@ class StepEngine:
             while decoder.left:
                 while self._asked:
                     self._active.append(self._asked.popleft())
-                self._run(int(np.flatnonzero(self._used).max()) + 1, self._active)
+                self._run(self._rows_in_use, self._active)
                 for done in (d for d in self._active if not d.left and d is not decoder):
                     done.woken.set()
                 self._active = [d for d in self._active if d.left]
@@ -180,15 +208,15 @@ class StepEngine:
             a["step"][decoder.rows] = decoder.position
             a["mode"][decoder.rows] = decoder.modes[decoder.done_steps]
             a["mode_time"][decoder.rows] = decoder.mode_times[decoder.done_steps]
-        if rows != self._bound_rows:
-            self._binding = self._session.io_binding()
-            outputs = ("pose", *self._new_names)
-            for name, array in a.items():
-                value = ort.OrtValue.ortvalue_from_numpy(array[:rows])  # a view: no copy on CPU
-                (self._binding.bind_ortvalue_output if name in outputs else
-                 self._binding.bind_ortvalue_input)(name, value)
-            self._bound_rows = rows
-        self._session.run_with_iobinding(self._binding)
+        if self._alone_session is not None and len(self._holders) == 1 and len(active) == 1:
+            self._run_alone(active[0])
+        else:
+            if rows != self._bound_rows:
+                self._binding = self._session.io_binding()
+                for name, array in a.items():
+                    bind_array(self._binding, name, array[:rows], output=name == "pose" or name in self._new_names)
+                self._bound_rows = rows
+            self._session.run_with_iobinding(self._binding)
         self.batches += 1
         for decoder in active:
             r, t = decoder.rows, decoder.position
@@ -199,6 +227,23 @@ class StepEngine:
             decoder.pose[...] = a["pose"][r]
             self.rows_served += r.stop - r.start
             decoder.finish_step()
+
+    def _run_alone(self, decoder: BatchedStepDecoder) -> None:
+        """The step of the one generation holding rows, through decoder_step.onnx on views of its rows
+        (a slice of the first axis is contiguous, so the views share the arrays' memory)."""
+        if self._alone_binding is None or self._alone_binding[0] is not decoder:
+            binding, r, a = self._alone_session.io_binding(), decoder.rows, self.arrays
+            for name in ("prev_pose", "mode", "mode_time", "eta", *self._cached_names):
+                bind_array(binding, name, a[name][r])
+            for name, array in zip(self._cross_names, decoder.memory):
+                bind_array(binding, name, array)
+            for name in ("pose", *self._new_names):
+                bind_array(binding, name, a[name][r], output=True)
+            bind_array(binding, "step", self._alone_step)
+            self._alone_binding = decoder, binding
+        self._alone_step[0] = decoder.position
+        self._alone_session.run_with_iobinding(self._alone_binding[1])
+        self.alone_steps += 1
 
 
 class BatchedStepDecoder:
@@ -212,6 +257,7 @@ class BatchedStepDecoder:
         self.window = s.window
         self.position = 0
         self.memory_frames = 0  # of the current window's memory
+        self.memory: list[np.ndarray] = []  # that memory as given (the engine's rows hold it padded)
         self.pose = np.zeros((N, s.pose_dim), np.float32)
         self.released = False
         # the run in progress: its inputs, the steps done and left, the function called after each
@@ -239,6 +285,8 @@ class BatchedStepDecoder:
         T = cross[1].shape[2]
         with e._arrays():  # the arrays may be remade meanwhile, and the rows are read by every batch
             self.memory_frames = T
+            self.memory = [np.ascontiguousarray(a, dtype=np.float32) for a in cross]
+            e._alone_binding = None
             e._fit_length()
             for i, name in enumerate(e._cross_names):
                 if i % 2 == 0:

@@ -15,19 +15,23 @@ def unbatched(model_dir):
     return model
 
 
-def test_batched_steps_make_the_motion_of_unbatched_ones(model, unbatched, features):
+def test_a_generation_alone_makes_the_bytes_of_a_step_decoder_of_its_own(model, unbatched, features):
     features = features(3 * model.manifest.window_frames)  # several windows
-    batched = model.generate(features, 3, seed=4).rotations
-    alone = unbatched.generate(features, 3, seed=4).rotations
-    assert model._engine is not None and unbatched._engine is None
-    assert np.abs(batched - alone).max() < 1e-5
+    alone_before, steps_before = model._engine.alone_steps, model._engine.batches
+    through_engine = model.generate(features, 3, seed=4).rotations
+    own_decoder = unbatched.generate(features, 3, seed=4).rotations
+    assert unbatched._engine is None
+    alone_steps = model._engine.alone_steps - alone_before
+    assert alone_steps == model._engine.batches - steps_before >= through_engine.shape[1]  # all decoder_step.onnx's
+    assert through_engine.tobytes() == own_decoder.tobytes()
 
 
-def test_a_request_makes_the_same_motion_with_or_without_neighbours(model, features):
+def test_a_request_makes_the_same_motion_with_or_without_neighbours(model, unbatched, features):
     clip = features(70)
     alone = model.generate(clip, 2, seed=9).rotations
+    assert alone.tobytes() == unbatched.generate(clip, 2, seed=9).rotations.tobytes()
     assert model.generate(clip, 2, seed=9).rotations.tobytes() == alone.tobytes()
-    results, batches_before = {}, model._engine.batches
+    results, batches_before, alone_before = {}, model._engine.batches, model._engine.alone_steps
 
     def run(i: int) -> None:
         time.sleep(0.002 * i)  # neighbours at other frames, with other lengths and sample counts
@@ -40,9 +44,11 @@ def test_a_request_makes_the_same_motion_with_or_without_neighbours(model, featu
     for thread in threads:
         thread.join()
     rows = model._engine.rows_served
-    assert np.abs(results[0] - alone).max() < 1e-5  # the padding a neighbour brings changes rounding only
+    assert np.abs(results[0] - alone).max() < 1e-5  # the batched graph and its padding change rounding only
     steps = model._engine.batches - batches_before
+    batched = steps - (model._engine.alone_steps - alone_before)
     assert steps < sum(r.shape[0] * r.shape[1] for r in results.values()) / 2, "the steps were not batched"
+    assert batched > results[0].shape[1] / 2, "the request spent most of its steps alone, not among neighbours"
     assert rows > 0 and not model._engine._holders  # every generation gave its rows back
 
 
