@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 import onnxruntime as ort
 
-from bodyformer.runtime.sessions import CACHE_BLOCK, AfterStep, bind_array, cache_names
+from bodyformer.runtime.sessions import CACHE_BLOCK, AfterStep, bind_array, cache_names, grown_cache_length
 
 _GROWTH = 8  # rows added at a time when the arrays are full
 _LET_IN_SECONDS = 0.002  # the longest the runner waits between two steps for threads writing their rows
@@ -130,11 +130,10 @@ class StepEngine:
         """Memory axes as long as the blocks the longest memory of any row takes, cache axes as the
         blocks the furthest step of any row takes (with its own slot), both at most the window: a
         step attends over about the frames made so far, as StepDecoder's growing cache does."""
-        def blocks(frames: int) -> int:
-            return min(-(-max(frames, 1) // CACHE_BLOCK) * CACHE_BLOCK, self._shapes.window)
-
-        memory = blocks(max((d.memory_frames for d in self._holders), default=1))
-        cache = blocks(max((d.position + 1 for d in self._holders), default=1))
+        window = self._shapes.window
+        longest_memory = max((d.memory_frames for d in self._holders), default=1)
+        memory = min(-(-max(longest_memory, 1) // CACHE_BLOCK) * CACHE_BLOCK, window)
+        cache = grown_cache_length(max((d.position for d in self._holders), default=0), window)
         if (memory, cache) != (self._memory_length, self._cache_length):
             self._allocate(self._capacity, memory, cache)
 
@@ -208,7 +207,7 @@ class StepEngine:
             a["step"][decoder.rows] = decoder.position
             a["mode"][decoder.rows] = decoder.modes[decoder.done_steps]
             a["mode_time"][decoder.rows] = decoder.mode_times[decoder.done_steps]
-        if self._alone_session is not None and len(self._holders) == 1 and len(active) == 1:
+        if self._alone_session is not None and len(self._holders) == 1:  # `active` is that one generation
             self._run_alone(active[0])
         else:
             if rows != self._bound_rows:
