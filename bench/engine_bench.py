@@ -198,8 +198,22 @@ def request_costs(clients: int) -> dict:
             thread.join()
         return 3 * clients / (time.perf_counter() - started)
 
-    for engine in (False, True, False, True):
-        c.setdefault(f"in_process_rps_{'on' if engine else 'off'}", []).append(concurrent(engine))
+    engine = models[True]._engine
+    runner_seconds = wall_seconds = 0.0
+    for on in (False, True, False, True):
+        before = (engine.batches, engine.rows_served, engine.step_seconds, engine.graph_seconds)
+        started = time.perf_counter()
+        c.setdefault(f"in_process_rps_{'on' if on else 'off'}", []).append(concurrent(on))
+        if on:
+            wall_seconds += time.perf_counter() - started
+            steps, rows, step_seconds, graph_seconds = (after - first for after, first in zip(
+                (engine.batches, engine.rows_served, engine.step_seconds, engine.graph_seconds), before))
+            runner_seconds += step_seconds
+            c.setdefault("steps", []).append({"steps": steps, "mean_batch": rows / steps,
+                                              "graph_ms_per_step": 1000 * graph_seconds / steps,
+                                              "bookkeeping_ms_per_step": 1000 * (step_seconds - graph_seconds) / steps})
+    # the runner is one thread: the share of the wall time it spends in steps is how close it is to the ceiling
+    c["runner_busy_share"] = runner_seconds / wall_seconds
     f, g1, g8 = c["features_ms"], c["generate_n1_ms"], c["generate_n8_ms"]
     # the same cores busy either way: off, each request does f + g1; on, eight share one N=8 generation
     c["engine_ceiling"] = (f + g1) / (f + g8 / 8)
@@ -209,6 +223,10 @@ def request_costs(clients: int) -> dict:
           f"N=8 in one generation {g8:.1f} ms ({g8 / g1:.2f}x N=1)")
     print(f"  {clients} threads of whole requests: engine off {off:.1f}, on {on:.1f} req/s ({on / off:.2f}x); "
           f"the most batching can give when the cores are busy either way: {c['engine_ceiling']:.2f}x")
+    s = c["steps"]
+    print(f"  engine on: the runner spent {100 * c['runner_busy_share']:.0f}% of the wall time in steps; a step of "
+          f"{np.mean([x['mean_batch'] for x in s]):.1f} rows took {np.mean([x['graph_ms_per_step'] for x in s]):.2f} ms "
+          f"in the graph and {np.mean([x['bookkeeping_ms_per_step'] for x in s]):.2f} ms around it")
     return c
 
 

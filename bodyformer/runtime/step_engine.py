@@ -32,6 +32,7 @@ both.
 from __future__ import annotations
 
 import threading
+import time
 from collections import deque
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -82,6 +83,8 @@ class StepEngine:
         self.batches = 0  # steps run, and rows they served: the mean batch is their ratio
         self.rows_served = 0
         self.alone_steps = 0  # of those steps, the ones run through decoder_step.onnx
+        # where the runner's time goes: in the steps (graph and bookkeeping), and of that in the graph
+        self.step_seconds = self.graph_seconds = 0.0
         self._allocate(_GROWTH, CACHE_BLOCK, CACHE_BLOCK)
 
     @contextmanager
@@ -111,16 +114,17 @@ class StepEngine:
             shapes[self._new_names[2 * i]], shapes[self._new_names[2 * i + 1]] = (R, H, dh, 1), (R, H, 1, dh)
         shapes.update(ints)
         old = getattr(self, "arrays", {})
-        self.arrays = {}
+        arrays = {}
         for name, shape in shapes.items():
             kept = old.get(name)
             if kept is not None and kept.shape == shape:
-                self.arrays[name] = kept
+                arrays[name] = kept
                 continue
-            self.arrays[name] = np.zeros(shape, np.int64 if name in ints else np.float32)
+            arrays[name] = np.zeros(shape, np.int64 if name in ints else np.float32)
             if kept is not None:  # the rows in use, as much of each axis as both arrays have
                 overlap = (slice(0, self._rows_in_use), *(slice(0, n) for n in np.minimum(kept.shape, shape)[1:]))
-                self.arrays[name][overlap] = kept[overlap]
+                arrays[name][overlap] = kept[overlap]
+        self.arrays = arrays  # whole: a generation reads its rows' prev_pose without the lock
         self._used = np.concatenate([self._used, np.zeros(R - len(self._used), bool)])
         self._capacity, self._memory_length, self._cache_length = R, T, C
         self._bound_rows = -1
@@ -201,12 +205,14 @@ class StepEngine:
     def _run(self, rows: int, active: list[BatchedStepDecoder]) -> None:
         """One step of every run in `active` through one batch over rows [0, rows); under the lock,
         so rows and arrays hold still."""
+        started = time.perf_counter()
         self._fit_length()
         a = self.arrays
         for decoder in active:
             a["step"][decoder.rows] = decoder.position
             a["mode"][decoder.rows] = decoder.modes[decoder.done_steps]
             a["mode_time"][decoder.rows] = decoder.mode_times[decoder.done_steps]
+        graph_started = time.perf_counter()
         if self._alone_session is not None and len(self._holders) == 1:  # `active` is that one generation
             self._run_alone(active[0])
         else:
@@ -216,6 +222,7 @@ class StepEngine:
                     bind_array(self._binding, name, array[:rows], output=name == "pose" or name in self._new_names)
                 self._bound_rows = rows
             self._session.run_with_iobinding(self._binding)
+        self.graph_seconds += time.perf_counter() - graph_started
         self.batches += 1
         for decoder in active:
             r, t = decoder.rows, decoder.position
@@ -226,6 +233,7 @@ class StepEngine:
             decoder.pose[...] = a["pose"][r]
             self.rows_served += r.stop - r.start
             decoder.finish_step()
+        self.step_seconds += time.perf_counter() - started
 
     def _run_alone(self, decoder: BatchedStepDecoder) -> None:
         """The step of the one generation holding rows, through decoder_step.onnx on views of its rows

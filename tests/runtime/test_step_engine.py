@@ -50,6 +50,7 @@ def test_a_request_makes_the_same_motion_with_or_without_neighbours(model, unbat
     assert steps < sum(r.shape[0] * r.shape[1] for r in results.values()) / 2, "the steps were not batched"
     assert batched > results[0].shape[1] / 2, "the request spent most of its steps alone, not among neighbours"
     assert rows > 0 and not model._engine._holders  # every generation gave its rows back
+    assert model._engine.step_seconds > model._engine.graph_seconds > 0  # the runner's time, as the bench reads it
 
 
 def test_an_abandoned_stream_gives_its_rows_back(model, features):
