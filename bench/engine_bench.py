@@ -13,7 +13,8 @@
 4. Where a request's time goes, in process (`--parts cost`): features with and without words (the
    difference is the text encoder), generation at N=1 and N=8, and `--clients` threads each running
    whole requests with the engine off and on. From them, the most the engine can give: batching
-   shares the decoder steps, never the features.
+   shares the decoder steps, never the features; and where the one thread running the batches
+   spends its time (in steps, and of that in decoder_batch.onnx).
 
 Ratios in one run are what to compare; absolute figures depend on what else the machine runs.
 """
