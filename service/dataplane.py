@@ -64,7 +64,7 @@ class DataPlane:
         for listener in self._listeners:
             listener()
 
-    def _engine_counts(self) -> Iterator[tuple[str, str, int, int]]:
+    def _engine_counts(self) -> Iterator[tuple[str, str, int, int, float]]:
         for entry in self.registry.entries():
             for version in list(entry.versions.values()):
                 ready = version.state is State.READY and version.model is not None

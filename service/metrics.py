@@ -36,9 +36,10 @@ class Metrics:
         self.models_loaded = Gauge("bodyformer_models_loaded", "Model versions loaded and ready",
                                    ("model",), registry=r)
 
-    def watch_engines(self, counts: Callable[[], Iterable[tuple[str, str, int, int]]]) -> None:
+    def watch_engines(self, counts: Callable[[], Iterable[tuple[str, str, int, int, float]]]) -> None:
         """Export the step engines' counters, read at each scrape from `counts()`: (model, version, steps,
-        rows served) per loaded version with an engine. rate(rows) / rate(steps) is the mean batch."""
+        rows served, seconds in steps) per loaded version with an engine. rate(rows) / rate(steps) is the
+        mean batch; rate(busy seconds) near 1, one thread running batches all the time: add replicas."""
         self.registry.register(_EngineCollector(counts))
 
     @staticmethod
@@ -65,7 +66,7 @@ class Metrics:
 
 
 class _EngineCollector(Collector):
-    def __init__(self, counts: Callable[[], Iterable[tuple[str, str, int, int]]]) -> None:
+    def __init__(self, counts: Callable[[], Iterable[tuple[str, str, int, int, float]]]) -> None:
         self._counts = counts
 
     def collect(self) -> Iterator[CounterMetricFamily]:
@@ -73,8 +74,12 @@ class _EngineCollector(Collector):
                                     labels=("model", "version"))
         rows = CounterMetricFamily("bodyformer_engine_rows", "Sample rows those steps decoded (rows / steps: "
                                    "the mean batch)", labels=("model", "version"))
-        for model, version, step_count, row_count in self._counts():
+        busy = CounterMetricFamily("bodyformer_engine_busy_seconds", "Seconds the thread running the step "
+                                   "engine's batches spent in steps (rate near 1: saturated)", labels=("model", "version"))
+        for model, version, step_count, row_count, seconds in self._counts():
             steps.add_metric((model, version), step_count)
             rows.add_metric((model, version), row_count)
+            busy.add_metric((model, version), seconds)
         yield steps
         yield rows
+        yield busy

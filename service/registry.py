@@ -55,7 +55,7 @@ class ServedModel(Protocol):
     plane calls. Nothing in the service uses a model otherwise."""
 
     manifest: ModelManifest
-    engine_counts: tuple[int, int] | None  # the step engine's (steps, rows served); None without one
+    engine_counts: tuple[int, int, float] | None  # the step engine's (steps, rows served, seconds in steps); None without one
 
     def load(self) -> None: ...
 

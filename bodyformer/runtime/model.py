@@ -66,11 +66,12 @@ class GestureModel:
         return self._decoder is not None
 
     @property
-    def engine_counts(self) -> tuple[int, int] | None:
-        """(decoder steps run, rows they served) by this version's step engine since it loaded; their
-        ratio is the mean batch. None without an engine (turned off, or a version without decoder_batch)."""
+    def engine_counts(self) -> tuple[int, int, float] | None:
+        """(decoder steps run, rows they served, seconds spent in them) by this version's step engine since
+        it loaded: rows / steps is the mean batch; the seconds, one thread's, near the wall time mean that
+        thread is saturated. None without an engine (turned off, or a version without decoder_batch)."""
         engine = self._engine
-        return None if engine is None else (engine.batches, engine.rows_served)
+        return None if engine is None else (engine.batches, engine.rows_served, engine.step_seconds)
 
     @property
     def growing_cache(self) -> bool:

@@ -200,7 +200,8 @@ def test_rest_models_and_metrics(server, speech):
     # the step engine decoded that request: at least one step, each serving at least one row
     steps = float(re.search(rf'bodyformer_engine_steps_total{{model="{MODEL}",version="1"}} (\S+)', text)[1])
     rows = float(re.search(rf'bodyformer_engine_rows_total{{model="{MODEL}",version="1"}} (\S+)', text)[1])
-    assert steps >= 1 and rows >= steps
+    busy = float(re.search(rf'bodyformer_engine_busy_seconds_total{{model="{MODEL}",version="1"}} (\S+)', text)[1])
+    assert steps >= 1 and rows >= steps and busy > 0
     assert server.rest.get("/docs").status_code == 200
     schema = server.rest.get("/openapi.json").json()
     assert "multipart/form-data" in schema["paths"]["/v1/models/{model}/generate"]["post"]["requestBody"]["content"]
