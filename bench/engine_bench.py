@@ -200,15 +200,17 @@ def request_costs(clients: int) -> dict:
         return 3 * clients / (time.perf_counter() - started)
 
     engine = models[True]._engine
+
+    def counters() -> tuple[float, ...]:
+        return engine.batches, engine.rows_served, engine.step_seconds, engine.graph_seconds
+
     runner_seconds = wall_seconds = 0.0
     for on in (False, True, False, True):
-        before = (engine.batches, engine.rows_served, engine.step_seconds, engine.graph_seconds)
-        started = time.perf_counter()
+        before, started = counters(), time.perf_counter()
         c.setdefault(f"in_process_rps_{'on' if on else 'off'}", []).append(concurrent(on))
         if on:
             wall_seconds += time.perf_counter() - started
-            steps, rows, step_seconds, graph_seconds = (after - first for after, first in zip(
-                (engine.batches, engine.rows_served, engine.step_seconds, engine.graph_seconds), before))
+            steps, rows, step_seconds, graph_seconds = (after - first for after, first in zip(counters(), before))
             runner_seconds += step_seconds
             c.setdefault("steps", []).append({"steps": steps, "mean_batch": rows / steps,
                                               "graph_ms_per_step": 1000 * graph_seconds / steps,

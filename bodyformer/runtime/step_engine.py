@@ -136,7 +136,7 @@ class StepEngine:
         step attends over about the frames made so far, as StepDecoder's growing cache does."""
         window = self._shapes.window
         longest_memory = max((d.memory_frames for d in self._holders), default=1)
-        memory = min(-(-max(longest_memory, 1) // CACHE_BLOCK) * CACHE_BLOCK, window)
+        memory = grown_cache_length(max(longest_memory, 1) - 1, window)  # F frames fill the blocks F slots do
         cache = grown_cache_length(max((d.position for d in self._holders), default=0), window)
         if (memory, cache) != (self._memory_length, self._cache_length):
             self._allocate(self._capacity, memory, cache)
