@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from bodyformer.cli.errors import CommandError
 from bodyformer.cli.model_option import add_model_arguments, model_directory
 
 
@@ -25,8 +26,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--without-words", action="store_true",
                         help="also evaluate the main model sent the audio alone, as a request without word "
                              "timings (its speaking modes then come from voice activity)")
+    parser.add_argument("--checkpoints", nargs="+", type=Path, metavar="CHECKPOINT",
+                        help="instead of a model, training checkpoints (e.g. RUN/epoch-*.pt, which `bodyformer "
+                             "train` keeps at each free-running epoch): each is exported with --prior-scale and "
+                             "scored on the split (default val); writes CHECKPOINTS.md with the one to choose")
+    parser.add_argument("--prior-scale", type=float, default=0.35,
+                        help="with --checkpoints: the prior's spread, as `bodyformer export --prior-scale`")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--split", default="test")
+    parser.add_argument("--split", default=None, help="the split to score (default: test; val with --checkpoints)")
     parser.add_argument("--limit", type=int, default=None, help="only the first N recordings of the split")
     parser.add_argument("--temperature", type=float, default=1.0)
     parser.add_argument("--fgd", type=Path, default=None,
@@ -57,12 +64,49 @@ def run(args: argparse.Namespace) -> int:
     from bodyformer.evaluate.pipeline import EvaluationConfig, run_evaluation
 
     torch.set_num_threads(args.threads)
+    if args.checkpoints:
+        return _rank_checkpoints(args)
     ablations = {name: model_generator(model, args) for name, model in args.ablation}
     seeds = {name: model_generator(model, args) for name, model in args.seed_run}
     if args.without_words:
         ablations[f"{args.name}, speech without words"] = model_generator(args.model, args, with_words=False)
     config = EvaluationConfig(corpus=args.corpus, out=args.out, num_samples=args.num_samples, seed=args.seed,
-                              split=args.split, limit=args.limit, fgd_stem=args.fgd or DEFAULT_STEM)
+                              split=args.split or "test", limit=args.limit, fgd_stem=args.fgd or DEFAULT_STEM)
     report = run_evaluation(config, (args.name, model_generator(args.model, args)), ablations, seeds=seeds)
     print(f"wrote {report}")
+    return 0
+
+
+def _rank_checkpoints(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from bodyformer.evaluate.checkpoint_figures import ValidationRecordings, checkpoint_figures
+    from bodyformer.evaluate.checkpoint_report import write_checkpoint_report
+    from bodyformer.train.checkpoint import load_checkpoint
+
+    missing = [str(path) for path in args.checkpoints if not path.is_file()]
+    if missing:
+        raise CommandError(f"no such checkpoint: {', '.join(missing)}")
+    if args.prior_scale <= 0:
+        raise CommandError(f"--prior-scale {args.prior_scale}: must be positive")
+    split = args.split or "val"
+    try:
+        validation = ValidationRecordings.load(args.corpus, split, args.limit, args.num_samples, args.seed)
+    except FileNotFoundError as error:
+        raise CommandError(str(error)) from None
+    rows = []
+    for path in tqdm(args.checkpoints, desc="checkpoints", unit="ckpt"):
+        word_pca = next((p for p in (path.parent / "word_pca.npz", args.corpus / "word_pca.npz") if p.is_file()), None)
+        if word_pca is None:
+            raise CommandError(f"{path}: no word_pca.npz beside it or in {args.corpus} (the run's PCA, which "
+                               "`bodyformer train` writes into its run directory)")
+        state = load_checkpoint(path)
+        figures = checkpoint_figures(state, validation, word_pca, args.prior_scale, args.num_samples, args.seed)
+        rows.append({"checkpoint": str(path), "epoch": state["epoch"], **figures})
+    notes = [f"Corpus `{args.corpus}`, split `{split}`: {len(validation.recordings)} recordings, "
+             f"{args.num_samples} samples each, prior spread x {args.prior_scale:g} "
+             "(`bodyformer evaluate --checkpoints`; evaluate.checkpoint_figures defines the choice score)."]
+    report = write_checkpoint_report(args.out, rows, notes)
+    best = min(rows, key=lambda row: row["choice_score"])
+    print(f"wrote {report}; lowest choice score {best['choice_score']:.3f}: {best['checkpoint']}")
     return 0

@@ -35,9 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from bodyformer.export.version_dir import ModelFacts, model_prior, write_version_dir
+    from bodyformer.export.version_dir import checkpoint_facts, model_prior, write_version_dir
     from bodyformer.motion.bvh import read_bvh
     from bodyformer.runtime.prior import mixture_prior
     from bodyformer.train.checkpoint import load_model
@@ -58,10 +56,8 @@ def run(args: argparse.Namespace) -> int:
     skeleton = args.skeleton or (min(args.corpus.glob("train/*.bvh"), default=None) if args.corpus else None)
     if word_pca is None or skeleton is None:
         raise CommandError("give --corpus (the training corpus), or both --word-pca and --skeleton")
-    facts = ModelFacts(
-        name=args.name or args.out.resolve().parent.name,
-        normalisation={k: np.asarray(v) for k, v in state["normalisation"].items()},
-        word_pca=word_pca, skeleton=read_bvh(skeleton), joint_names=tuple(state["joint_names"]),
+    facts = checkpoint_facts(
+        state, args.name or args.out.resolve().parent.name, word_pca, read_bvh(skeleton),
         training_data=args.training_data or (f"corpus {args.corpus}" if args.corpus else ""),
         evaluation={"best_val": state.get("best_val"), "prior": state.get("prior_fit", "learned"),
                     "prior_form": prior.kind, "prior_scale": args.prior_scale}, seed_frames=args.seed_frames,

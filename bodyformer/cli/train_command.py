@@ -95,7 +95,8 @@ def run(args: argparse.Namespace) -> int:
             dist.barrier()
         window = data.train.speech.shape[1]
         model_config, train_config = _configs(args, data.train.motion.shape[-1], window)
-        trainer = Trainer(model_config, train_config, data, args.out, ddp)
+        validation = _validation_recordings(args, train_config) if ddp.is_main else None
+        trainer = Trainer(model_config, train_config, data, args.out, ddp, validation)
         if ddp.is_main:
             print(f"bodyformer train: {trainer.model.num_parameters() / 1e6:.2f}M parameters, "
                   f"{len(data.train)} training / {len(data.val)} validation windows of {window} frames, "
@@ -108,3 +109,19 @@ def run(args: argparse.Namespace) -> int:
     finally:
         teardown_distributed(ddp)
     return 0
+
+
+def _validation_recordings(args: argparse.Namespace, train_config):
+    """The whole validation recordings free-running epochs are scored on, where the config asks."""
+    from bodyformer.evaluate.checkpoint_figures import ValidationRecordings
+
+    if not train_config.free_run_figures:
+        return None
+    if args.corpus is None:
+        raise CommandError("free_run_figures scores whole validation recordings: train with --corpus, not --windows")
+    if not train_config.free_run_every:
+        raise CommandError("free_run_figures scores the free-running epochs: set free_run_every too (e.g. 3)")
+    try:
+        return ValidationRecordings.load(args.corpus, num_samples=train_config.free_run_samples)
+    except FileNotFoundError as error:
+        raise CommandError(f"free_run_figures: {error}") from None

@@ -41,6 +41,13 @@ class ModelFacts:
     pause_seconds: float = DEFAULT_PAUSE
 
 
+def checkpoint_facts(state: dict, name: str, word_pca: Path, skeleton: BVH, **provenance) -> ModelFacts:
+    """The facts of a training checkpoint (its normalisation and joints), with those it does not hold
+    (`provenance`: ModelFacts' other fields)."""
+    return ModelFacts(name=name, normalisation={k: np.asarray(v) for k, v in state["normalisation"].items()},
+                      word_pca=word_pca, skeleton=skeleton, joint_names=tuple(state["joint_names"]), **provenance)
+
+
 def reference_skeleton(source: BVH, joint_names: tuple[str, ...]) -> BVH:
     """One frame on the model's joints: the rest pose (no rotation) at the source's first root position."""
     skeleton = source.subset(list(joint_names))

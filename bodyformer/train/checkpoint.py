@@ -28,13 +28,18 @@ def load_checkpoint(path: Path, map_location: str | torch.device = "cpu") -> dic
 
 
 def load_model(path: Path, map_location: str | torch.device = "cpu") -> tuple[BodyFormer, dict]:
-    """The model of a checkpoint, in eval mode, and the checkpoint itself (stats, joints, fps...).
-    Shapes are checked: a state dict that does not match its own config is an error."""
+    """The model of a checkpoint, in eval mode, and the checkpoint itself (stats, joints, fps...)."""
     state = load_checkpoint(path, map_location)
+    return model_from_state(state, str(path)).to(map_location), state
+
+
+def model_from_state(state: dict, source: str = "checkpoint") -> BodyFormer:
+    """The model of a checkpoint's state (its "model_config" and "model"), in eval mode. Shapes are
+    checked: a state dict that does not match its own config is an error naming `source`."""
     model = BodyFormer(BodyFormerConfig.from_dict(state["model_config"]))
     expected = model.state_dict()
     mismatched = [k for k, v in state["model"].items() if k in expected and expected[k].shape != v.shape]
     if mismatched:
-        raise ValueError(f"{path}: parameter shapes do not match the config: {mismatched[:5]}")
+        raise ValueError(f"{source}: parameter shapes do not match the config: {mismatched[:5]}")
     model.load_state_dict(state["model"], strict=True)
-    return model.to(map_location).eval(), state
+    return model.eval()

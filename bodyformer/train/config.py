@@ -66,6 +66,13 @@ class TrainConfig(DictConfig):
     # validation windows are generated on the model's own outputs (0: never)
     free_run_every: int = 0
     free_run_windows: int = 32
+    # at those epochs, also export the checkpoint and sample whole validation recordings as `bodyformer
+    # evaluate` does (evaluate.checkpoint_figures: FGD, semantic accuracy, strokes found, onset, speed
+    # per mode), free_run_samples each with the prior's spread x free_run_prior_scale, and choose the
+    # checkpoint on their choice_score; needs --corpus (its labels and recordings)
+    free_run_figures: bool = False
+    free_run_samples: int = 4
+    free_run_prior_scale: float = 0.35
     spec_augment_max: float = 0.2  # zero up to this fraction of consecutive frames, audio and words apart
     # frame-level dropout of the decoder's pose inputs, annealed over this fraction of phase 2's steps
     # (the paper: over its warmup)

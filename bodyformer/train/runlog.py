@@ -8,7 +8,12 @@ from pathlib import Path
 EPOCH_COLUMNS = ("phase", "epoch", "split", "step", "lr", "loss", "msm", "mmm", "mse", "magnitude", "kl",
                  "kl_window", "kl_weight", "motion_dropout", "sampled_share", "metric", "speech_only_mse",
                  "free_speed_NS", "free_speed_SS", "free_speed_LS", "free_diversity", "free_speed_error",
-                 "free_metric", "frames_per_second", "seconds")
+                 "free_metric",
+                 # evaluate.checkpoint_figures: whole validation recordings, where free_run_figures asks
+                 "val_fgd", "val_fgd_ratio", "val_semantic_trained", "val_semantic_held_out", "val_stroke_found",
+                 "val_onset_ms", "val_speed_ratio_NS", "val_speed_ratio_SS", "val_speed_ratio_LS", "val_speed_error",
+                 "val_diversity_mm", "val_raised_hand_s", "choice_score",
+                 "frames_per_second", "seconds")
 
 
 class RunLog:

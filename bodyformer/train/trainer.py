@@ -18,6 +18,7 @@ from torch.utils.data import DataLoader, DistributedSampler
 from tqdm import tqdm
 
 from bodyformer.constants import N_MELS
+from bodyformer.evaluate.checkpoint_figures import ValidationRecordings, checkpoint_figures
 from bodyformer.nn import BodyFormer, BodyFormerConfig
 from bodyformer.train.checkpoint import load_checkpoint, save_checkpoint
 from bodyformer.train.config import TrainConfig
@@ -78,12 +79,14 @@ def build_optimizer(module: nn.Module, lr: float, config: TrainConfig) -> torch.
 
 class Trainer:
     def __init__(self, model_config: BodyFormerConfig, config: TrainConfig, data: TrainingData, run_dir: Path,
-                 ddp: Distributed = Distributed()):
+                 ddp: Distributed = Distributed(), validation: ValidationRecordings | None = None):
+        """`validation`: whole recordings to score free-running epochs on (config.free_run_figures)."""
         self.model_config = model_config
         self.config = config
         self.data = data
         self.run_dir = Path(run_dir)
         self.ddp = ddp
+        self.validation = validation
         self.device = ddp.device
         torch.manual_seed(config.seed)  # the same initial weights on every rank
         self.model = BodyFormer(model_config).to(self.device)
@@ -159,29 +162,40 @@ class Trainer:
                                                     step, int(c.motion_dropout_fraction * total_steps))
             seconds = time.perf_counter() - started
             val = self._validate(phase, objective)
-            aggregate = None  # fitted once an epoch, for free-running validation and the checkpoint alike
+            servable = None  # a free-running epoch's checkpoint as it would be served, kept whole
             if phase == CROSSMODAL and self._free_runs(epoch, epochs):
                 aggregate = self._aggregate_posterior() if c.prior_fit == "aggregate" else None
+                servable = self._with_sampling_prior(self._model_state(phase, epoch + 1, step), aggregate)
                 val |= self._validate_free_running(self._sampling_prior(aggregate))
                 # teacher-forced fit plus how far the free-running speed is from the capture's: the
                 # teacher-forced metric alone could not rank two seeds whose FGD differed by 60
                 val["free_metric"] = val["metric"] + val["free_speed_error"]
+                if self.validation is not None:
+                    # seeds as `bodyformer evaluate` draws them by default, so its figures agree
+                    val |= checkpoint_figures(servable, self.validation, self.run_dir / "word_pca.npz",
+                                              c.free_run_prior_scale, c.free_run_samples)
             self.log.epoch(phase=phase, epoch=epoch + 1, split="train", step=step, lr=scheduler.get_last_lr()[0],
                            frames_per_second=frames * self.ddp.world_size / seconds, seconds=seconds, **train)
             if val:
                 self.log.epoch(phase=phase, epoch=epoch + 1, split="val", step=step, **val)
-            key = "free_metric" if c.free_run_every else "metric"
+            key = "choice_score" if self.validation is not None else "free_metric" if c.free_run_every else "metric"
             score = val.get(key, math.inf if c.free_run_every else train["loss"])
             improved = phase == CROSSMODAL and score < self.best_val
             if improved:
                 self.best_val, self.best_epoch = score, epoch + 1
+            if servable is not None:
+                servable |= {"best_val": self.best_val, "best_epoch": self.best_epoch}
             if self.ddp.is_main:
                 head = objective.speech_head.state_dict() if phase == PRETRAIN else None
-                state_now = self._state(phase, epoch + 1, step, optimizer, scheduler, head)
-                save_checkpoint(self.run_dir / "last.pt", state_now)
+                state_now = self._model_state(phase, epoch + 1, step, head)
+                save_checkpoint(self.run_dir / "last.pt", state_now | {"optimizer": optimizer.state_dict(),
+                                                                      "scheduler": scheduler.state_dict()})
                 if improved:
-                    best = {k: v for k, v in state_now.items() if k not in ("optimizer", "scheduler")}
-                    save_checkpoint(self.run_dir / "best.pt", self._with_sampling_prior(best, aggregate))
+                    save_checkpoint(self.run_dir / "best.pt", servable or self._with_sampling_prior(state_now, None))
+                if servable is not None:
+                    # every free-running epoch is kept, so the run's checkpoint can be chosen again
+                    # on other measures (`bodyformer evaluate --checkpoints`)
+                    save_checkpoint(self.run_dir / f"epoch-{epoch + 1:03d}.pt", servable)
             summary = {"phase": phase, "epoch": epoch + 1, "step": step, "train": train, "val": val,
                        "best_val": self.best_val, "frames_per_second": frames * self.ddp.world_size / seconds}
         return summary
@@ -298,11 +312,11 @@ class Trainer:
         objective.train()
         return {k: float(v / count) for k, v in sums.items()}
 
-    def _state(self, phase, epoch, step, optimizer, scheduler, pretrain_head) -> dict:
+    def _model_state(self, phase: str, epoch: int, step: int, pretrain_head: dict | None = None) -> dict:
+        """The checkpoint without the optimiser's state: the model, its configs, statistics and skeleton."""
         stats = stats_to_tensors(self.data.stats)
         return {"model_config": self.model_config.to_dict(), "train_config": self.config.to_dict(),
                 "model": self.model.state_dict(), "pretrain_head": pretrain_head,
-                "optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict(),
                 "phase": phase, "epoch": epoch, "step": step,
                 "best_val": self.best_val, "best_epoch": self.best_epoch,
                 "normalisation": stats, "joint_names": list(self.data.joint_names),

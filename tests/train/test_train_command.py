@@ -71,7 +71,34 @@ def test_train_from_a_built_corpus(tmp_path):
                  progress=False)
     run = tmp_path / "run"
     assert main(["train", "--corpus", str(corpus), "--config", "tiny", "--out", str(run), "--epochs-pretrain", "1",
-                 "--epochs", "1", "--threads", "1", "--text-encoder", str(TEXT_ENCODER)]) == 0
+                 "--epochs", "2", "--threads", "1", "--text-encoder", str(TEXT_ENCODER),
+                 "--set", "free_run_every=1", "--set", "free_run_figures=true", "--set", "free_run_samples=2"]) == 0
     assert (run / "windows" / "train.npz").exists() and (run / "word_pca.npz").exists()
     state = load_checkpoint(run / "last.pt")
     assert len(state["joint_names"]) * 6 == state["model_config"]["pose_dim"]
+    # each free-running epoch scored whole validation recordings as `bodyformer evaluate` does, was
+    # kept, and best.pt is the epoch with the lowest choice score
+    rows = [r for r in csv.DictReader((run / "epochs.csv").open()) if r["phase"] == "crossmodal" and r["split"] == "val"]
+    scores = [float(r["choice_score"]) for r in rows]
+    assert len(scores) == 2 and all(score > 0 for score in scores)
+    for row in rows:
+        assert 0 <= float(row["val_stroke_found"]) <= 1 and float(row["val_fgd"]) > 0
+    # the FGD ratio is to one reference, real train motion on these recordings, scored once
+    references = [float(r["val_fgd"]) / float(r["val_fgd_ratio"]) for r in rows]
+    assert references[0] > 0 and references[1] == pytest.approx(references[0])
+    best = load_checkpoint(run / "best.pt")
+    assert best["best_epoch"] == 1 + scores.index(min(scores)) and best["best_val"] == pytest.approx(min(scores))
+    kept = sorted(path.name for path in run.glob("epoch-*.pt"))
+    assert kept == ["epoch-001.pt", "epoch-002.pt"] and "optimizer" not in load_checkpoint(run / kept[0])
+
+    # the kept epochs ranked again afterwards, on the same figures
+    report = tmp_path / "ranked"
+    assert main(["evaluate", "--checkpoints", *(str(run / name) for name in kept), "--corpus", str(corpus),
+                 "--out", str(report), "--num-samples", "2"]) == 0
+    ranked = json.loads((report / "checkpoints.json").read_text())
+    assert [row["epoch"] for row in ranked] == [1, 2]
+    assert [row["val_fgd"] for row in ranked] == pytest.approx([float(r["val_fgd"]) for r in rows], rel=1e-4)
+    table = (report / "CHECKPOINTS.md").read_text()
+    assert f"**{run / kept[scores.index(min(scores))]}**" in table and (report / "checkpoints.png").stat().st_size
+    assert main(["evaluate", "--checkpoints", str(run / "epoch-009.pt"), "--corpus", str(corpus),
+                 "--out", str(report)]) == 2
