@@ -78,7 +78,7 @@ def figures(result: SystemResult, validation: ValidationRecordings) -> dict[str,
     if result.semantic is not None:
         s = result.semantic
         out |= {"val_semantic_trained": s.accuracy_trained, "val_semantic_held_out": s.accuracy_held_out,
-                "val_stroke_found": s.detected, "val_onset_ms": s.onset_error_ms}
+                "val_stroke_found": s.detected, "val_onset_ms": s.onset_error_ms, "val_onset_lag_ms": s.onset_lag_ms}
     return out | {"choice_score": choice_score(out)}
 
 

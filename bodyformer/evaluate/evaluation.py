@@ -1,6 +1,7 @@
 """Run every generator over a test split and collect the figures the report shows."""
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -28,6 +29,7 @@ class SemanticScore:
     accuracy_trained: float  # on phrasings seen in training; nan without such gestures
     accuracy_held_out: float
     onset_error_ms: float  # mean |detected onset - phrase start| where an onset was found
+    onset_lag_ms: float  # median of (detected onset - phrase start): positive where strokes come late
     detected: float  # fraction of (gesture, sample) pairs where any stroke started
     count_trained: int
     count_held_out: int
@@ -84,7 +86,7 @@ def semantic_score(classifier: GestureClassifier, test: list[EvaluationRecording
                    samples: dict[str, np.ndarray]) -> SemanticScore:
     """Label what each sample does around each trigger phrase of the test split."""
     hits: dict[bool, list[bool]] = {False: [], True: []}
-    onset_errors, detections = [], []
+    onset_lags, detections = [], []
     for recording in test:
         for label in recording.gestures:
             phrase_start = label.phrase_span[0]
@@ -95,10 +97,11 @@ def semantic_score(classifier: GestureClassifier, test: list[EvaluationRecording
                 hits[label.held_out].append(found.label == label.gesture)
                 detections.append(found.onset is not None)
                 if found.onset is not None:
-                    onset_errors.append(abs(found.onset / FPS - phrase_start) * 1000.0)
+                    onset_lags.append((found.onset / FPS - phrase_start) * 1000.0)
     return SemanticScore(
         accuracy_trained=_mean(hits[False]), accuracy_held_out=_mean(hits[True]),
-        onset_error_ms=_mean(onset_errors), detected=_mean(detections),
+        onset_error_ms=_mean(np.abs(onset_lags)),
+        onset_lag_ms=float(np.median(onset_lags)) if onset_lags else math.nan, detected=_mean(detections),
         count_trained=len(hits[False]), count_held_out=len(hits[True]))
 
 

@@ -100,14 +100,16 @@ def _semantic_section(everyone: list[SystemResult]) -> list[str]:
              "over each sample from 0.5 s before to 1.0 s after each trigger phrase starts, trying "
              "every gesture at its median length; the most confident gesture (probability 0.5 or "
              "more) is the detection. Accuracy counts (gesture, sample) pairs whose detection is the "
-             "placed gesture; onset error is |stroke onset - phrase start|.", "",
+             "placed gesture; onset error is the mean |stroke onset - phrase start|, and onset lag the "
+             "median of (stroke onset - phrase start): positive where strokes come late. The detector "
+             "itself misplaces some onsets by a second or more, which the mean feels and the median not.", "",
              "| system | accuracy, trained phrasings | accuracy, held-out phrasings | stroke found | "
-             "onset error (ms) |", "| --- | --- | --- | --- | --- |"]
+             "onset error (ms) | onset lag (ms) |", "| --- | --- | --- | --- | --- | --- |"]
     for s in everyone:
         m = s.semantic
         lines.append(f"| {s.name} | {_percent(m.accuracy_trained)} (n={m.count_trained}) | "
                      f"{_percent(m.accuracy_held_out)} (n={m.count_held_out}) | {_percent(m.detected)} | "
-                     f"{_number(m.onset_error_ms, 0)} |")
+                     f"{_number(m.onset_error_ms, 0)} | {_number(m.onset_lag_ms, 0)} |")
     return lines
 
 

@@ -114,3 +114,18 @@ def test_the_cli_evaluates_a_talking_with_hands_corpus_without_gesture_labels(ta
     assert model["maje_mm"] > 0 and model["fgd"] > 0
     assert any(v["mean"] > 0 for v in model["velocity"].values())
 
+
+
+def test_the_onset_lag_is_signed_and_follows_a_delayed_copy_of_the_capture(tiny_corpus):
+    from bodyformer.constants import FPS
+    from bodyformer.evaluate.evaluation import semantic_score, train_classifier
+
+    test = load_split(tiny_corpus, "test")
+    classifier = train_classifier(load_split(tiny_corpus, "train"))
+    truth = semantic_score(classifier, test, {r.id: r.ground_truth_positions[None] for r in test})
+    delay = FPS // 2  # half a second late
+    late = {r.id: np.concatenate([np.repeat(r.ground_truth_positions[:1], delay, axis=0),
+                                  r.ground_truth_positions[:-delay]])[None] for r in test}
+    delayed = semantic_score(classifier, test, late)
+    assert delayed.onset_lag_ms - truth.onset_lag_ms == pytest.approx(500, abs=100)
+    assert delayed.onset_error_ms > truth.onset_error_ms  # the mean of |lag| feels it too
