@@ -73,6 +73,10 @@ class TrainConfig(DictConfig):
     free_run_figures: bool = False
     free_run_samples: int = 4
     free_run_prior_scale: float = 0.35
+    # phase 2 validates, chooses and keeps an exponential moving average of the weights with this decay
+    # (0: the weights themselves); the trained weights go on training. From epoch to epoch the free-running
+    # figures of one run jumped (FGD 505 at epoch 12, 108 at 24: demo v4's card, the 30-epoch run)
+    ema_decay: float = 0.0
     spec_augment_max: float = 0.2  # zero up to this fraction of consecutive frames, audio and words apart
     # frame-level dropout of the decoder's pose inputs, annealed over this fraction of phase 2's steps
     # (the paper: over its warmup)
