@@ -29,7 +29,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--checkpoints", nargs="+", type=Path, metavar="CHECKPOINT",
                         help="instead of a model, training checkpoints (e.g. RUN/epoch-*.pt, which `bodyformer "
                              "train` keeps at each free-running epoch): each is exported with --prior-scale and "
-                             "scored on the split (default val); writes CHECKPOINTS.md with the one to choose")
+                             "scored on the split (default val); writes CHECKPOINTS.md with the one to choose, "
+                             "and a row for each --ablation model, scored alike")
     parser.add_argument("--prior-scale", type=float, default=0.35,
                         help="with --checkpoints: the prior's spread, as `bodyformer export --prior-scale`")
     parser.add_argument("--seed", type=int, default=0)
@@ -80,7 +81,7 @@ def run(args: argparse.Namespace) -> int:
 def _rank_checkpoints(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
-    from bodyformer.evaluate.checkpoint_figures import ValidationRecordings, checkpoint_figures
+    from bodyformer.evaluate.checkpoint_figures import ValidationRecordings, checkpoint_figures, model_figures
     from bodyformer.evaluate.checkpoint_report import write_checkpoint_report
     from bodyformer.train.checkpoint import load_checkpoint
 
@@ -103,10 +104,14 @@ def _rank_checkpoints(args: argparse.Namespace) -> int:
         state = load_checkpoint(path)
         figures = checkpoint_figures(state, validation, word_pca, args.prior_scale, args.num_samples, args.seed)
         rows.append({"checkpoint": str(path), "epoch": state["epoch"], **figures})
+    others = [{"checkpoint": name, **model_figures(model_directory(args, model), validation, args.num_samples,
+                                                   args.seed)} for name, model in args.ablation]
     notes = [f"Corpus `{args.corpus}`, split `{split}`: {len(validation.recordings)} recordings, "
              f"{args.num_samples} samples each, prior spread x {args.prior_scale:g} "
              "(`bodyformer evaluate --checkpoints`; evaluate.checkpoint_figures defines the choice score)."]
-    report = write_checkpoint_report(args.out, rows, notes)
+    if others:
+        notes.append("Rows without an epoch are exported models (`--ablation`), scored alike as they are exported.")
+    report = write_checkpoint_report(args.out, rows, notes, others)
     best = min(rows, key=lambda row: row["choice_score"])
     print(f"wrote {report}; lowest choice score {best['choice_score']:.3f}: {best['checkpoint']}")
     return 0

@@ -63,8 +63,15 @@ def checkpoint_figures(state: dict, validation: ValidationRecordings, word_pca: 
     with tempfile.TemporaryDirectory(prefix="bodyformer-checkpoint-") as store:
         version = Path(store) / "checkpoint" / "1"
         write_version_dir(model, facts, version, prior=model_prior(model).scaled(prior_scale))
-        result = evaluate_system("checkpoint", runtime_generator(version), validation.recordings, validation.fgd,
-                                 validation.classifier, num_samples, seed)
+        return model_figures(version, validation, num_samples, seed)
+
+
+def model_figures(model_dir: Path, validation: ValidationRecordings, num_samples: int = 4,
+                  seed: int = 0) -> dict[str, float]:
+    """The same figures for an exported version directory, e.g. the served model beside a run's
+    checkpoints."""
+    result = evaluate_system(str(model_dir), runtime_generator(model_dir), validation.recordings, validation.fgd,
+                             validation.classifier, num_samples, seed)
     return figures(result, validation)
 
 

@@ -23,9 +23,10 @@ SHOWN = (("choice_score", "choice score", 1.0), ("val_fgd", "FGD", 1.0), ("val_f
          ("val_raised_hand_s", "raised hand (s)", 1.0))
 
 
-def write_checkpoint_report(out_dir: Path, rows: list[dict], notes: list[str]) -> Path:
+def write_checkpoint_report(out_dir: Path, rows: list[dict], notes: list[str], others: list[dict] = ()) -> Path:
     """`rows`: one per checkpoint, each with "checkpoint" (a path), "epoch" and its figures (from
-    checkpoint_figures), in training order. The lowest choice score is marked as the choice."""
+    checkpoint_figures), in training order; the lowest choice score is marked as the choice.
+    `others`: exported models scored alike for comparison, each with "checkpoint" (its name)."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     best = min(rows, key=lambda row: row["choice_score"])
@@ -34,13 +35,14 @@ def write_checkpoint_report(out_dir: Path, rows: list[dict], notes: list[str]) -
              f"Chosen (lowest choice score): **{best['checkpoint']}** (epoch {best['epoch']}).", "",
              "| checkpoint | epoch | " + " | ".join(title for _, title, _ in shown) + " |",
              "| --- | --- |" + " --- |" * len(shown)]
-    for row in rows:
+    for row in [*rows, *others]:
         name = f"**{row['checkpoint']}**" if row is best else row["checkpoint"]
         cells = [_cell(row.get(key), scale) for key, _, scale in shown]
-        lines.append(f"| {name} | {row['epoch']} | " + " | ".join(cells) + " |")
+        lines.append(f"| {name} | {row.get('epoch', '-')} | " + " | ".join(cells) + " |")
     lines += ["", f"![figures against the epoch]({CHECKPOINTS_PLOT})", ""]
     _plot(rows, shown, out_dir / CHECKPOINTS_PLOT)
-    (out_dir / "checkpoints.json").write_text(json.dumps(rows, indent=2, default=float))
+    (out_dir / "checkpoints.json").write_text(json.dumps({"checkpoints": rows, "others": list(others)}, indent=2,
+                                                         default=float))
     path = out_dir / CHECKPOINTS_FILE
     path.write_text("\n".join(lines))
     return path

@@ -93,9 +93,16 @@ def test_train_from_a_built_corpus(tmp_path):
 
     # the kept epochs ranked again afterwards, on the same figures
     report = tmp_path / "ranked"
+    exported = tmp_path / "store" / "tiny" / "1"  # a kept epoch exports as best.pt does
+    assert main(["export", "--checkpoint", str(run / kept[0]), "--corpus", str(corpus), "--out", str(exported),
+                 "--prior-scale", "0.35"]) == 0
     assert main(["evaluate", "--checkpoints", *(str(run / name) for name in kept), "--corpus", str(corpus),
-                 "--out", str(report), "--num-samples", "2"]) == 0
+                 "--out", str(report), "--num-samples", "2", "--ablation", f"exported={exported}"]) == 0
     ranked = json.loads((report / "checkpoints.json").read_text())
+    # scored alike: the same figures as its checkpoint's row
+    assert [row["checkpoint"] for row in ranked["others"]] == ["exported"]
+    assert ranked["others"][0]["val_fgd"] == pytest.approx(ranked["checkpoints"][0]["val_fgd"], rel=1e-4)
+    ranked = ranked["checkpoints"]
     assert [row["epoch"] for row in ranked] == [1, 2]
     assert [row["val_fgd"] for row in ranked] == pytest.approx([float(r["val_fgd"]) for r in rows], rel=1e-4)
     table = (report / "CHECKPOINTS.md").read_text()
