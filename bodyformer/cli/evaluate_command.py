@@ -83,7 +83,7 @@ def _rank_checkpoints(args: argparse.Namespace) -> int:
 
     from bodyformer.evaluate.checkpoint_figures import ValidationRecordings, checkpoint_figures, model_figures
     from bodyformer.evaluate.checkpoint_report import write_checkpoint_report
-    from bodyformer.train.checkpoint import load_checkpoint
+    from bodyformer.train.checkpoint import load_checkpoint, run_word_pca
 
     missing = [str(path) for path in args.checkpoints if not path.is_file()]
     if missing:
@@ -97,7 +97,7 @@ def _rank_checkpoints(args: argparse.Namespace) -> int:
         raise CommandError(str(error)) from None
     rows = []
     for path in tqdm(args.checkpoints, desc="checkpoints", unit="ckpt"):
-        word_pca = next((p for p in (path.parent / "word_pca.npz", args.corpus / "word_pca.npz") if p.is_file()), None)
+        word_pca = run_word_pca(path, args.corpus)
         if word_pca is None:
             raise CommandError(f"{path}: no word_pca.npz beside it or in {args.corpus} (the run's PCA, which "
                                "`bodyformer train` writes into its run directory)")

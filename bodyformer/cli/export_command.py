@@ -38,7 +38,7 @@ def run(args: argparse.Namespace) -> int:
     from bodyformer.export.version_dir import checkpoint_facts, model_prior, write_version_dir
     from bodyformer.motion.bvh import read_bvh
     from bodyformer.runtime.prior import mixture_prior
-    from bodyformer.train.checkpoint import load_model
+    from bodyformer.train.checkpoint import load_model, run_word_pca
 
     model, state = load_model(args.checkpoint)
     if args.prior_scale <= 0:
@@ -50,9 +50,7 @@ def run(args: argparse.Namespace) -> int:
         prior = mixture_prior(*(state["posterior_mixture"][k].numpy() for k in ("mu", "logvar")))
     else:
         prior = model_prior(model)
-    run_pca = args.checkpoint.parent / "word_pca.npz"  # `bodyformer train` keeps the run's PCA there
-    word_pca = args.word_pca or (run_pca if run_pca.is_file() else None) or \
-        (args.corpus / "word_pca.npz" if args.corpus else None)
+    word_pca = args.word_pca or run_word_pca(args.checkpoint, args.corpus)
     skeleton = args.skeleton or (min(args.corpus.glob("train/*.bvh"), default=None) if args.corpus else None)
     if word_pca is None or skeleton is None:
         raise CommandError("give --corpus (the training corpus), or both --word-pca and --skeleton")

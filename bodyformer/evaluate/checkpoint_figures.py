@@ -14,18 +14,17 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from bodyformer.constants import FPS
+from bodyformer.constants import FPS, MODE_NAMES
 from bodyformer.evaluate.evaluation import SystemResult, evaluate_system, ground_truth_result, train_classifier
 from bodyformer.evaluate.fgd import DEFAULT_STEM, FGD
 from bodyformer.evaluate.generators import runtime_generator, unmatched_generator
 from bodyformer.evaluate.ground_truth import EvaluationRecording, load_split
 from bodyformer.evaluate.pipeline import load_or_train_fgd
 from bodyformer.evaluate.semantic import GestureClassifier
+from bodyformer.evaluate.velocity import ModeVelocity
 from bodyformer.export.version_dir import checkpoint_facts, model_prior, write_version_dir
 from bodyformer.motion.bvh import BVH
 from bodyformer.train.checkpoint import model_from_state
-
-MODES = ("NS", "SS", "LS")
 
 
 @dataclass(frozen=True)
@@ -37,7 +36,7 @@ class ValidationRecordings:
     fgd: FGD
     classifier: GestureClassifier | None  # None: the corpus has no gesture labels
     unmatched_fgd: float  # "Unmatch, train motion" on these recordings: the FGD ratio's denominator
-    truth: SystemResult  # the ground truth scored like a system: the reference speeds
+    truth_velocity: ModeVelocity  # the ground truth's speed per mode, the reference of the speed ratios
 
     @classmethod
     def load(cls, corpus: Path, split: str = "val", limit: int | None = None, num_samples: int = 4,
@@ -50,7 +49,7 @@ class ValidationRecordings:
         unmatched = evaluate_system("Unmatch, train motion", unmatched_generator(recordings, train), recordings,
                                     fgd, None, num_samples, seed)
         return cls(recordings, train[0].source.read_motion(FPS), fgd, classifier, unmatched.fgd,
-                   ground_truth_result(recordings, fgd, classifier))
+                   ground_truth_result(recordings, fgd, None).velocity)
 
 
 def checkpoint_figures(state: dict, validation: ValidationRecordings, word_pca: Path, prior_scale: float,
@@ -77,7 +76,7 @@ def model_figures(model_dir: Path, validation: ValidationRecordings, num_samples
 
 def figures(result: SystemResult, validation: ValidationRecordings) -> dict[str, float]:
     """The figures issue 13 sets targets on, named for the training log, and their `choice_score`."""
-    speeds = {mode: result.velocity.mean[i] / validation.truth.velocity.mean[i] for i, mode in enumerate(MODES)}
+    speeds = {mode: result.velocity.mean[i] / validation.truth_velocity.mean[i] for i, mode in enumerate(MODE_NAMES)}
     out = {"val_fgd": result.fgd, "val_fgd_ratio": result.fgd / validation.unmatched_fgd,
            "val_diversity_mm": result.diversity_mm, "val_raised_hand_s": result.holds.raised_s,
            **{f"val_speed_ratio_{mode}": ratio for mode, ratio in speeds.items()},

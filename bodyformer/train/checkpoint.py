@@ -27,6 +27,13 @@ def load_checkpoint(path: Path, map_location: str | torch.device = "cpu") -> dic
     return state
 
 
+def run_word_pca(checkpoint: Path, corpus: Path | None = None) -> Path | None:
+    """The word PCA a checkpoint's features were made with: the run's own, which `bodyformer train`
+    writes beside its checkpoints, else `<corpus>/word_pca.npz`; None where neither exists."""
+    candidates = [Path(checkpoint).parent / "word_pca.npz", *([Path(corpus) / "word_pca.npz"] if corpus else [])]
+    return next((path for path in candidates if path.is_file()), None)
+
+
 def load_model(path: Path, map_location: str | torch.device = "cpu") -> tuple[BodyFormer, dict]:
     """The model of a checkpoint, in eval mode, and the checkpoint itself (stats, joints, fps...)."""
     state = load_checkpoint(path, map_location)
