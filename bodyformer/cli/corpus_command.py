@@ -24,6 +24,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                        help="voices heard only in val and test (none: every voice is also in train)")
     build.add_argument("--workers", type=int, default=1,
                        help="processes; the corpus is the same for any number (default: %(default)s)")
+    build.add_argument("--whole-clips", action="store_true",
+                       help="play every gesture take to its end, as demo corpus v2 did, instead of retracting "
+                            "it when its utterance ends")
     build.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
@@ -32,6 +35,8 @@ def run(args: argparse.Namespace) -> int:
 
     config = CorpusConfig(source=args.source, out=args.out, hours=args.hours, seed=args.seed,
                           workers=args.workers)
+    if args.whole_clips:
+        config = replace(config, end_after_utterance_seconds=None)
     if args.voices is not None:
         config = replace(config, voices=tuple(args.voices))
     if args.held_out_voices is not None:

@@ -7,20 +7,23 @@ from bodyformer.data.gesture_clips import Motion
 from bodyformer.motion.rotations import matrix_to_quaternion, quaternion_to_matrix, slerp
 
 
-def fade_weights(num_frames: int, fade: int) -> np.ndarray:
-    """[num_frames] weights rising 0 -> 1 over `fade` frames and falling back at the end (smoothstep)."""
+def fade_weights(num_frames: int, fade: int, fade_out: int | None = None) -> np.ndarray:
+    """[num_frames] weights rising 0 -> 1 over `fade` frames and falling back over the last
+    `fade_out` (default `fade`), smoothstep."""
     k = np.arange(num_frames, dtype=np.float64)
-    ramp = np.minimum(np.minimum((k + 1) / (fade + 1), (num_frames - k) / (fade + 1)), 1.0)
+    fade_out = fade if fade_out is None else fade_out
+    ramp = np.minimum(np.minimum((k + 1) / (fade + 1), (num_frames - k) / (fade_out + 1)), 1.0)
     return ramp * ramp * (3 - 2 * ramp)  # zero velocity at both ends of the fade
 
 
-def crossfade(base: Motion, insert: Motion, start: int, fade: int) -> Motion:
-    """`base` with `insert` placed from frame `start` on, faded in and out over `fade` frames.
+def crossfade(base: Motion, insert: Motion, start: int, fade: int, fade_out: int | None = None) -> Motion:
+    """`base` with `insert` placed from frame `start` on, faded in over `fade` frames and out over
+    `fade_out` (default `fade`).
 
     Frames of `insert` that fall outside `base` are dropped (the weights still fade as if they
     were there, so a gesture cut at a recording's end stays continuous).
     """
-    weights = fade_weights(insert.num_frames, fade)
+    weights = fade_weights(insert.num_frames, fade, fade_out)
     first, stop = max(start, 0), min(start + insert.num_frames, base.num_frames)
     if stop <= first:
         return base

@@ -3,7 +3,9 @@ the words that call for them ("goodbye" with a wave, "this way" with a guiding a
 
 A recording is a run of utterances and silent gaps. An utterance is one short remark or two or
 three sentences; some hold one gesture phrase from the lexicon. The gesture's stroke lands on
-its phrase with a random lead or lag and is crossfaded into the idle base. Every recording
+its phrase with a random lead or lag and is crossfaded into the idle base. It retracts when its
+utterance ends (corpus v3): a captured take runs on for a random 2 to 7 s, and a model cannot
+learn an end that nothing in the speech announces, so it held the hand up instead. Every recording
 draws from its own random stream (seed, index), so the corpus is the same for a seed whatever
 the order or number of worker processes.
 """
@@ -54,6 +56,12 @@ class CorpusConfig:
     short_probability: float = 0.35  # of an utterance being a single short sentence
     lag_seconds: tuple[float, float] = (-0.3, 0.2)  # stroke start minus phrase start
     fade_seconds: float = 0.3
+    # a gesture's clip is cut this long after its utterance's last word (None: every clip plays to
+    # its end, demo corpus v2), but never before `least_stroke_seconds` of its stroke, and then
+    # retracts to the idle pose over `retract_seconds`
+    end_after_utterance_seconds: float | None = 0.3
+    least_stroke_seconds: float = 1.5
+    retract_seconds: float = 0.5
     gap_seconds: tuple[float, float] = (0.6, 1.6)
     long_gap_seconds: tuple[float, float] = (2.0, 5.0)
     long_gap_probability: float = 0.25
@@ -176,7 +184,7 @@ class RecordingBuilder:
             if gesture_at is not None:
                 placed = self._choose_gesture(rng, sentences[gesture_at], utterance, phrase_chars, style, training)
                 t = max(t, free - placed["clip_offset"])
-                free = t + placed["clip_offset"] + placed["clip"].seconds + config.fade_seconds
+                free = t + placed["clip_offset"] + placed["seconds"] + config.fade_seconds
             pieces.append((t, utterance, beats.draw_beat_style(rng) if config.beats else None))
             words += [Word(w.word, t + w.start, t + w.end) for w in utterance.words]
             if placed is not None:
@@ -234,9 +242,19 @@ class RecordingBuilder:
         clip: GestureClip = _pick(rng, same_style or allowed)
         lag = float(rng.uniform(*self.config.lag_seconds))
         phrase_start, phrase_end = spoken[0].start, spoken[-1].end
+        offset = phrase_start + lag - clip.stroke[0] / FPS  # relative to the utterance: the stroke lands on the phrase
         return {"clip": clip, "sentence": sentence, "lag": lag, "phrase": (phrase_start, phrase_end),
-                # where the clip starts, relative to the utterance, so its stroke lands on the phrase
-                "clip_offset": phrase_start + lag - clip.stroke[0] / FPS}
+                "clip_offset": offset, "seconds": self._gesture_seconds(clip, offset, utterance.words[-1].end)}
+
+    def _gesture_seconds(self, clip: GestureClip, offset: float, utterance_end: float) -> float:
+        """How much of the clip plays: until shortly after the utterance ends, at least
+        `least_stroke_seconds` into its stroke, at most the whole take."""
+        config = self.config
+        if config.end_after_utterance_seconds is None:
+            return clip.seconds
+        end = max(utterance_end + config.end_after_utterance_seconds,
+                  offset + clip.stroke[0] / FPS + config.least_stroke_seconds)
+        return min(clip.seconds, end - offset)
 
     def _motion(self, rng: np.random.Generator, style: str, num_frames: int, words: list[Word],
                 gestures: list[dict], pieces: list[tuple[float, Utterance, beats.BeatStyle | None]]
@@ -260,11 +278,14 @@ class RecordingBuilder:
         translations[:, 0] += offset
         motion = Motion(rotations, translations)
         fade = int(round(self.config.fade_seconds * FPS))
+        retract = int(round(self.config.retract_seconds * FPS))
         clips = {clip.name: clip for clip in self.library.clips}
         for gesture in gestures:
             clip = clips[gesture["clip"]]
             start = int(round(gesture["clip_start"] * FPS))
-            motion = crossfade(motion, clip.motion, start, fade)
+            played = int(round((gesture["clip_end"] - gesture["clip_start"]) * FPS))
+            cut = played < clip.motion.num_frames
+            motion = crossfade(motion, clip.motion.slice(0, played), start, fade, retract if cut else fade)
         return motion, idle_clip.name
 
 
@@ -281,15 +302,16 @@ def _gesture_label(plan: RecordingPlan, placed: dict, utterance_start: float) ->
     clip: GestureClip = placed["clip"]
     sentence: lexicon.Sentence = placed["sentence"]
     clip_start = utterance_start + placed["clip_offset"]
+    clip_end = clip_start + placed["seconds"]
     return {
         "recording": plan.id, "split": plan.split, "class": sentence.gesture, "phrase": sentence.phrase,
         "held_out": lexicon.is_held_out(sentence.phrase),
         "phrase_start": round(utterance_start + placed["phrase"][0], 3),
         "phrase_end": round(utterance_start + placed["phrase"][1], 3),
         "stroke_start": round(clip_start + clip.stroke[0] / FPS, 3),
-        "stroke_end": round(clip_start + clip.stroke[1] / FPS, 3),
+        "stroke_end": round(min(clip_start + clip.stroke[1] / FPS, clip_end), 3),
         "lag": round(placed["lag"], 3), "clip": clip.name, "clip_style": clip.style,
-        "clip_start": round(clip_start, 3), "clip_end": round(clip_start + clip.seconds, 3),
+        "clip_start": round(clip_start, 3), "clip_end": round(clip_end, 3),
     }
 
 

@@ -8,6 +8,7 @@ from bodyformer.constants import AUDIO_RATE, FPS
 from bodyformer.data.gesture_clips import LICENCE, Motion, joint_speed
 from bodyformer.data.genea_reader import read_corpus
 from bodyformer.motion.bvh import read_bvh
+from bodyformer.speech.modes import split_utterances
 
 
 def _recordings(corpus: Path):
@@ -79,6 +80,32 @@ def test_strokes_move_more_than_neutral_speech(corpus):
             assert stroke.mean() > 2 * speed[near].mean(), g
             compared += 1
     assert compared >= 1
+
+
+def test_gestures_retract_when_their_utterance_ends(corpus):
+    """A take runs on for seconds after its phrase; nothing in the speech says when it ends, so the
+    corpus ends it with its utterance and the hands are down half a second later."""
+    labels = json.loads((corpus / "labels.json").read_text())
+    checked = 0
+    for recording in _recordings(corpus):
+        words = recording.read_words()
+        ends = [words[u[-1]].end for u in split_utterances(words)]
+        bvh = recording.read_motion()
+        names = bvh.skeleton.names
+        positions = bvh.positions()
+        gestures = sorted((g for g in labels["gestures"] if g["recording"] == recording.id),
+                          key=lambda g: g["clip_start"])
+        for g, following in zip(gestures, [*gestures[1:], None]):
+            utterance_end = min(e for e in ends if e >= g["phrase_end"] - 1e-3)
+            assert g["clip_end"] <= max(utterance_end + 0.3, g["stroke_start"] + 1.5) + 0.01, g
+            after = slice(int((g["clip_end"] + 0.5) * FPS) + 1, int((g["clip_end"] + 1.0) * FPS))
+            if following is not None and following["clip_start"] < g["clip_end"] + 1.0 or after.stop > len(positions):
+                continue
+            for hand, shoulder in (("Hand_L", "UpperArm_L"), ("Hand_R", "UpperArm_R")):
+                below = positions[after, names.index(hand), 1] < positions[after, names.index(shoulder), 1] - 20
+                assert below.all(), (g, hand)
+            checked += 1
+    assert checked >= 1
 
 
 def test_same_seed_gives_identical_files(corpus, build_small, tmp_path):
