@@ -47,7 +47,8 @@ def test_bench_runs_on_the_default_model(bodyformer):
 
 def test_an_unknown_version_names_the_ones_there(bodyformer):
     line = one_line_error(bodyformer("generate", SPEECH, "--model", "demo@7", "-o", "out"))
-    assert line == "bodyformer generate: model 'demo@7' not found: demo has versions 3, 4"
+    versions = sorted(int(p.name) for p in (ROOT / "model_store" / "demo").iterdir() if p.name.isdigit())
+    assert line == f"bodyformer generate: model 'demo@7' not found: demo has versions {', '.join(map(str, versions))}"
 
 
 def test_evaluate_resolves_the_default_model_before_reading_the_corpus(bodyformer):
