@@ -4,8 +4,9 @@ the words that call for them ("goodbye" with a wave, "this way" with a guiding a
 A recording is a run of utterances and silent gaps. An utterance is one short remark or two or
 three sentences; some hold one gesture phrase from the lexicon. The gesture's stroke lands on
 its phrase with a random lead or lag and is crossfaded into the idle base. It retracts when its
-utterance ends (corpus v3): a captured take runs on for a random 2 to 7 s, and a model cannot
-learn an end that nothing in the speech announces, so it held the hand up instead. Every recording
+utterance ends (corpus v3): played whole, a captured take ran on a median 2.3 s past its
+utterance (up to 7 s), and a model cannot learn an end that nothing in the speech announces, so
+it held the hand up instead. Every recording
 draws from its own random stream (seed, index), so the corpus is the same for a seed whatever
 the order or number of worker processes.
 """
