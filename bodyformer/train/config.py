@@ -37,6 +37,10 @@ class TrainConfig(DictConfig):
     # diagonal Gaussian moment-matched to the posteriors of the training windows, written into the
     # checkpoint's prior), so that sampling covers what the posterior learned to encode
     prior_fit: str = "learned"
+    # this share of training windows decodes with another window's posterior draw (detached), as served
+    # samples draw eta independently of the motion they make: the decoder must then find the gesture
+    # in the words, and learns to make sense of a latent that does not match them
+    latent_swap: float = 0.0
     # scheduled sampling (Mihaylova and Martins 2019): this share of the decoder's pose inputs, ramped
     # up with the dropout annealing, comes from the model's own output of an earlier no-grad pass;
     # each further pass feeds the previous pass's output (a deeper rollout)

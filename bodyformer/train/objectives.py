@@ -76,6 +76,8 @@ class CrossModalObjective(nn.Module):
         speech = spec_augment(speech, c.spec_augment_max)
         mu, logvar = m.posterior_params(motion, mode, mode_time)  # [B,d] each
         eta = mu + torch.exp(0.5 * logvar) * torch.randn_like(mu)  # reparameterised draw from q
+        if c.latent_swap > 0:
+            eta = swap_latents(eta, c.latent_swap)
         prev = m.shift(motion)
         right_context = live_right_context(motion.shape[0], c.right_context_cut, m.config.n_encoder_layers + 1,
                                            motion.device) if c.right_context_cut else None
@@ -104,6 +106,14 @@ class CrossModalObjective(nn.Module):
                             right_context=right_context))
             prev = torch.where(use_own, own, shifted_truth)
         return prev
+
+
+def swap_latents(eta: torch.Tensor, share: float) -> torch.Tensor:
+    """eta [B,d] with `share` of the rows replaced by the next row's draw, detached: a draw from the
+    aggregate posterior that knows nothing of the window it decodes. No gradient reaches the posterior
+    through a swapped row, which would teach it to describe another window."""
+    swapped = torch.rand(eta.shape[0], 1, device=eta.device) < share  # [B,1]
+    return torch.where(swapped, eta.detach().roll(1, dims=0), eta)
 
 
 def live_right_context(batch: int, share: float, hops: int, device: torch.device) -> torch.Tensor:

@@ -19,7 +19,7 @@ from bodyformer.train.data import drop_words, training_data, vary_recording
 from bodyformer.train.losses import (gesture_frame_weights, joint_variance_weights, kl_term, magnitude_loss,
                                      scheduled_sampling_share, weighted_mse)
 from bodyformer.runtime.prior import mixture_prior
-from bodyformer.train.objectives import free_running, live_right_context, window_posteriors
+from bodyformer.train.objectives import free_running, live_right_context, swap_latents, window_posteriors
 from bodyformer.train.trainer import Trainer
 
 torch.set_num_threads(1)
@@ -106,6 +106,19 @@ def test_live_cut_windows_hear_at_most_a_second_past_each_pose():
     assert not (live_right_context(100, 0.0, hops, torch.device("cpu")) < 1 << 20).any()
 
 
+def test_swapped_latents_come_from_other_windows_and_carry_no_gradient():
+    torch.manual_seed(0)
+    eta = torch.randn(64, 8, requires_grad=True)
+    out = swap_latents(eta, 0.5)
+    swapped = ~torch.isclose(out, eta).all(dim=1)
+    assert 0.3 < swapped.float().mean() < 0.7
+    # a swapped row is the row before it, so it describes another window
+    assert torch.equal(out[swapped], eta.detach().roll(1, dims=0)[swapped])
+    out.sum().backward()
+    assert torch.equal(eta.grad[:, 0], (~swapped).float())
+    assert torch.equal(swap_latents(eta, 0.0), eta)
+
+
 def test_aggregate_posterior_moment_matches_the_posteriors(windows):
     data = training_data(windows, val_fraction=0.34, seed=0)
     model = BodyFormer(MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16)).eval()
@@ -136,7 +149,7 @@ def test_v4_levers_train_and_export_the_aggregate_prior(windows, tmp_path):
     # with the later switches too: a posterior blind to time (v6) and live-cut right contexts
     model_config = MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16, posterior_positions=False)
     config = TRAIN_CONFIGS["tiny"].with_(**(V4_LEVERS | {"free_run_every": 1, "gesture_weight": 3.0,
-                                                         "right_context_cut": 0.5}))
+                                                         "right_context_cut": 0.5, "latent_swap": 0.5}))
     summary = Trainer(model_config, config, data, tmp_path).fit()
     val = summary["val"]
     assert {"free_speed_NS", "free_speed_SS", "free_speed_LS", "free_diversity", "kl_window"} <= set(val)
