@@ -168,6 +168,7 @@ def main() -> None:
 def request_costs(clients: int) -> dict:
     from bodyformer.runtime.bench import median_time
     from bodyformer.runtime.model import GestureModel
+    from bodyformer.runtime.sessions import limit_blas_threads
     from bodyformer.runtime.store import resolve_model
     from bodyformer.speech.words import Word
 
@@ -178,6 +179,7 @@ def request_costs(clients: int) -> dict:
     models = {engine: GestureModel(directory, step_engine=engine) for engine in (False, True)}
     for model in models.values():
         model.load()
+    limit_blas_threads(1)  # as `bodyformer serve` does
     audio, _ = sf.read(CLIP, dtype="float32")
     words = [Word(w["word"], w["start"], w["end"]) for w in json.loads(WORDS.read_text())]
     model = models[True]

@@ -5,6 +5,7 @@ import math
 
 import uvicorn
 
+from bodyformer.runtime.sessions import limit_blas_threads
 from service import logs
 from service.app import create_app
 from service.settings import Settings
@@ -26,6 +27,7 @@ class _Server(uvicorn.Server):
 def run(settings: Settings) -> None:
     logs.configure(settings.log_level)
     app = create_app(settings)
+    limit_blas_threads(settings.onnx_threads)  # after create_app has imported numpy and scipy
     config = uvicorn.Config(app, host=settings.host, port=settings.port, log_config=None, access_log=False,
                             lifespan="on", timeout_graceful_shutdown=math.ceil(settings.shutdown_grace_seconds))
     _Server(config, app.state.dataplane.begin_shutdown).run()

@@ -43,7 +43,7 @@ class Settings(BaseSettings):
     request_timeout_seconds: float = Field(120.0, gt=0)  # a gRPC deadline may shorten it
 
     # Inference runs on this many threads, off the event loop; each onnxruntime session gets
-    # `onnx_threads` intra-op threads, so the two multiply to the cores used.
+    # `onnx_threads` intra-op threads, and numpy's BLAS as many, so the two multiply to the cores used.
     inference_threads: int = Field(2, gt=0)
     onnx_threads: int = Field(1, gt=0)
     stream_chunk_frames: int = Field(10, gt=0)  # 0.5 s at 20 fps

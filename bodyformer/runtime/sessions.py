@@ -1,4 +1,4 @@
-"""onnxruntime plumbing: session options, and a decoder stepper whose buffers are bound once.
+"""onnxruntime plumbing: session options and threads, and a decoder stepper whose buffers are bound once.
 
 A decoder step is small (a few hundred microseconds of arithmetic), so what surrounds it dominates:
 creating OrtValues, allocating outputs, copying the cache. `StepDecoder` allocates every input and
@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 import onnxruntime as ort
+from threadpoolctl import threadpool_limits
 
 # called after each step of a run with the poses it made [N,6J] (a buffer the next step overwrites),
 # on whichever thread ran the step
@@ -51,6 +52,18 @@ def create_session(path: str | Path, threads: int = 1, profile_prefix: str | Non
         options.enable_profiling = True
         options.profile_file_prefix = profile_prefix
     return ort.InferenceSession(str(path), sess_options=options, providers=["CPUExecutionProvider"])
+
+
+def limit_blas_threads(threads: int) -> threadpool_limits:
+    """Cap the BLAS pools of numpy and scipy (OpenBLAS) at `threads` each, for the whole process.
+
+    A server runs one thread per generation, and each does its own numpy math (log-mel, the word PCA,
+    rotations), as each onnxruntime session runs on its caller's thread. OpenBLAS would instead spread
+    each product over every core and then busy-wait for the next one: with one client at a time the
+    service used both cores of this machine for the work of one (81 ms of CPU a request against 41 ms
+    with the pools capped at 1). Call it once the libraries are loaded, since it caps those it finds;
+    the returned limiter's `restore_original_limits()` undoes it."""
+    return threadpool_limits(limits=threads, user_api="blas")
 
 
 def bind_array(binding: ort.IOBinding, name: str, array: np.ndarray, output: bool = False) -> None:

@@ -4,7 +4,9 @@ import pytest
 
 from bodyformer.nn.config import TINY
 from bodyformer.runtime.manifest import ModelManifest
-from bodyformer.runtime.sessions import CACHE_BLOCK, StepDecoder, create_session, mean_cache_length
+from threadpoolctl import threadpool_info
+
+from bodyformer.runtime.sessions import CACHE_BLOCK, StepDecoder, create_session, limit_blas_threads, mean_cache_length
 from modelkit import export_random_model
 
 WINDOW = 3 * CACHE_BLOCK + 5  # the cache grows three times, the last time to less than a block
@@ -51,3 +53,20 @@ def test_growing_cache_decodes_what_the_whole_window_cache_decodes(graphs):
     assert all(t < length for t, length in enumerate(first_window))  # the step's own slot is always there
     assert lengths[WINDOW] == CACHE_BLOCK  # shrunk back at the window's start
     assert np.mean(first_window) == mean_cache_length(WINDOW, True) < WINDOW
+
+
+def test_blas_pools_run_on_the_calling_thread_once_capped():
+    """numpy's and scipy's OpenBLAS each get one thread, as `bodyformer serve` sets them, and the math is
+    the same."""
+    import scipy.linalg  # noqa: F401  (scipy's own OpenBLAS, loaded as the service loads it)
+
+    rng = np.random.default_rng(0)
+    a, b = rng.standard_normal((400, 257)), rng.standard_normal((257, 300))
+    before = a @ b
+    limiter = limit_blas_threads(1)
+    try:
+        pools = [pool for pool in threadpool_info() if pool["user_api"] == "blas"]
+        assert len(pools) >= 2 and all(pool["num_threads"] == 1 for pool in pools)
+        np.testing.assert_allclose(a @ b, before, rtol=1e-12)
+    finally:
+        limiter.restore_original_limits()
