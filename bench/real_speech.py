@@ -1,7 +1,7 @@
 """Real human speech without word timings: do the hands move while a person talks, and less in
 the pauses?
 
-    .venv/bin/python bench/real_speech.py [--models default demo@4] [--samples 4] [--corpus corpus/demo]
+    .venv/bin/python bench/real_speech.py [--models default demo@5] [--samples 4] [--corpus corpus/demo]
 
 The speech is the 30 s two-speaker telephone conversation that pyannote.audio (MIT) ships as its
 tutorial sample, with its speaker turns (RTTM): real voices, real pauses, no word timings. It is

@@ -57,12 +57,24 @@ def reference_skeleton(source: BVH, joint_names: tuple[str, ...]) -> BVH:
     return BVH.from_rotations(skeleton.skeleton, rest, skeleton.root_positions()[:1], FPS)
 
 
+def _prior_phrase(evaluation: dict) -> str:
+    """What the samples are drawn from, as `bodyformer export` recorded it in the evaluation figures."""
+    if evaluation.get("prior_form") == "mixture":
+        form = "a mixture of the training windows' posteriors"
+    elif evaluation.get("prior") == "aggregate":
+        form = "a Gaussian fitted to the aggregate posterior of the training windows"
+    else:
+        form = "a learned prior"
+    scale = evaluation.get("prior_scale")
+    return form if scale in (None, 1.0) else f"{form} (spread x {scale:g})"
+
+
 def _model_card(manifest: ModelManifest, config: BodyFormerConfig, parameters: int) -> str:
     figures = "\n".join(f"| {k} | {v} |" for k, v in manifest.evaluation.items()) or "| (to fill) | |"
     return f"""# {manifest.name} v{manifest.version}
 
 BodyFormer (Pang, Qin et al., ACM TOG 2023): speech (27 log-mel + 32 word-PCA numbers a frame at
-{manifest.fps} fps) to local joint rotations of {manifest.num_joints} joints, sampled from a learned prior.
+{manifest.fps} fps) to local joint rotations of {manifest.num_joints} joints, sampled from {_prior_phrase(manifest.evaluation)}.
 
 ## Data
 {manifest.training_data or "(to fill: corpus, size, splits)"}

@@ -7,6 +7,7 @@ import shutil
 import numpy as np
 
 from bodyformer.motion import read_bvh
+from bodyformer.runtime.store import resolve_model
 from clikit import EXAMPLES, ROOT, one_line_error
 
 SPEECH, WORDS = str(EXAMPLES / "speech.wav"), str(EXAMPLES / "speech_words.json")
@@ -21,7 +22,7 @@ def test_generate_uses_the_default_model_from_anywhere(bodyformer):
 
 def test_the_store_comes_from_the_environment_and_default_from_the_first_name(bodyformer, tmp_path):
     store = tmp_path / "store"
-    shutil.copytree(ROOT / "model_store" / "demo" / "4", store / "another" / "1")
+    shutil.copytree(resolve_model("demo", ROOT / "model_store"), store / "another" / "1")
     (store / "another" / "1" / "model.json").write_text(json.dumps(
         {**json.loads((store / "another" / "1" / "model.json").read_text()), "name": "another", "version": 1}))
     (store / "text-encoders").symlink_to(ROOT / "model_store" / "text-encoders")

@@ -46,6 +46,7 @@ def test_export_command_writes_a_loadable_version(tmp_path):
     std = np.exp(0.5 * np.load(out / "prior.npz")["logvar"])
     assert np.allclose(std, 0.5 * np.exp(0.5 * model.prior.logvar.detach().numpy()), rtol=1e-5)
     assert ModelManifest.load(out).evaluation["prior_scale"] == 0.5
+    assert "sampled from a learned prior (spread x 0.5)." in (out / "MODEL_CARD.md").read_text()
 
 
 def test_export_samples_the_posterior_mixture_when_asked(tmp_path, capsys):
@@ -74,3 +75,5 @@ def test_export_samples_the_posterior_mixture_when_asked(tmp_path, capsys):
     assert np.allclose(prior["component_mu"], mean + 0.5 * (components.numpy() - mean), atol=1e-5)
     assert np.allclose(prior["mu"], mean, atol=1e-5)
     assert ModelManifest.load(tmp_path / "store" / "demo" / "5").evaluation["prior_form"] == "mixture"
+    card = (tmp_path / "store" / "demo" / "5" / "MODEL_CARD.md").read_text()
+    assert "sampled from a mixture of the training windows' posteriors (spread x 0.5)." in card

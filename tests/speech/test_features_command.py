@@ -11,6 +11,7 @@ import pytest
 
 from bodyformer.cli import main
 from bodyformer.constants import SPEECH_DIM
+from bodyformer.runtime.store import resolve_model
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -69,7 +70,7 @@ def test_with_a_model_version_directory(tmp_path, speech_dir, encoder_dir, capsy
         (version / name).write_bytes(b"")  # the features command reads only the PCA
     WordPCA.fit(np.random.default_rng(0).standard_normal((64, 384)), dim=32).save(version / "word_pca.npz")
     # a real model's manifest, on the test's text encoder
-    manifest = json.loads((ROOT / "model_store" / "demo" / "4" / "model.json").read_text())
+    manifest = json.loads((resolve_model("demo", ROOT / "model_store") / "model.json").read_text())
     (version / "model.json").write_text(json.dumps({**manifest, "version": 1, "text_encoder": "text-encoders/minilm"}))
     code = main(["features", str(speech_dir / "speech_22k_stereo.ogg"),
                  "--words", str(speech_dir / "words_google.json"), "--model-dir", str(version), "-o", str(tmp_path / "f.npz")])
