@@ -39,7 +39,8 @@ class TrainConfig(DictConfig):
     prior_fit: str = "learned"
     # this share of training windows decodes with another window's posterior draw (detached), as served
     # samples draw eta independently of the motion they make: the decoder must then find the gesture
-    # in the words, and learns to make sense of a latent that does not match them
+    # in the words, and learns to make sense of a latent that does not match them (at 0.5 on demo v6's
+    # recipe the motion went still and the gestures vague: README, "Train on your own corpus")
     latent_swap: float = 0.0
     # scheduled sampling (Mihaylova and Martins 2019): this share of the decoder's pose inputs, ramped
     # up with the dropout annealing, comes from the model's own output of an earlier no-grad pass;
