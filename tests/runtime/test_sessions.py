@@ -1,11 +1,11 @@
-"""The decoder stepper's growing self-attention cache decodes what a whole-window cache decodes."""
+"""The decoder stepper's growing self-attention cache decodes what a whole-window cache decodes, and the
+process's BLAS pools once capped."""
 import numpy as np
 import pytest
+from threadpoolctl import threadpool_info
 
 from bodyformer.nn.config import TINY
 from bodyformer.runtime.manifest import ModelManifest
-from threadpoolctl import threadpool_info
-
 from bodyformer.runtime.sessions import CACHE_BLOCK, StepDecoder, create_session, limit_blas_threads, mean_cache_length
 from modelkit import export_random_model
 
