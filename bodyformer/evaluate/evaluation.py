@@ -106,13 +106,14 @@ def semantic_score(classifier: GestureClassifier, test: list[EvaluationRecording
 
 
 def ground_truth_segment_accuracy(classifier: GestureClassifier, test: list[EvaluationRecording]) -> float:
-    """The classifier's accuracy on the test split's true stroke spans (its own sanity figure)."""
+    """The classifier's accuracy on the test split's true strokes, each from its labelled start (its own
+    sanity figure)."""
     right = []
     for recording in test:
         positions = recording.ground_truth_positions
         for label in recording.gesture_frames:
-            start, end = _stroke(label, recording.num_frames)
-            right.append(classifier.classify(positions, start, end) == label.gesture)
+            start, _ = _stroke(label, recording.num_frames)
+            right.append(classifier.classify(positions, start) == label.gesture)
     return _mean(right)
 
 

@@ -97,9 +97,10 @@ def _semantic_section(everyone: list[SystemResult]) -> list[str]:
         return [f"{SEMANTIC_NOT_MEASURED.capitalize()} (no `labels.json`, which the demo corpus builder "
                 "writes), so no gesture is known to be called for by the speech."]
     lines = ["A classifier trained on the train split's true strokes (and rest segments) slides "
-             "over each sample from 0.5 s before to 1.0 s after each trigger phrase starts, trying "
-             "every gesture at its median length; the most confident gesture (probability 0.5 or "
-             "more) is the detection. Accuracy counts (gesture, sample) pairs whose detection is the "
+             "over each sample from 0.5 s before to 1.0 s after each trigger phrase starts, with "
+             "candidates as long as the strokes' openings it was trained on (2.5 s); the most confident "
+             "gesture (probability 0.5 or more) is the detection, its onset the first frame of the "
+             "candidate whose speed reaches a tenth of the candidate's peak. Accuracy counts (gesture, sample) pairs whose detection is the "
              "placed gesture; onset error is the mean |stroke onset - phrase start|, and onset lag the "
              "median of (stroke onset - phrase start): positive where strokes come late. The detector "
              "itself misplaces some onsets by a second or more, which the mean feels and the median not.", "",

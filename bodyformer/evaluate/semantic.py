@@ -1,10 +1,15 @@
 """Semantic gesture accuracy: does the model make the gesture its trigger phrase calls for?
 
-A classifier is trained on ground-truth gesture strokes (plus rest segments as `none`) of the
-train split; around each trigger phrase of the test split it slides candidate strokes over the
-generated motion and keeps the most confident gesture: its class and its start (the onset).
+A classifier is trained on the openings of ground-truth gesture strokes (their first
+STROKE_OPENING_FRAMES, plus rest segments as `none`) of the train split; around each trigger phrase
+of the test split it slides candidates of that length over the generated motion and keeps the most
+confident gesture: its class and its start (the onset).
 A speed threshold for the onset was tried first; idle sway crossed it before the stroke began, so
-even the ground truth scored 54%.
+even the ground truth scored 54%. Until 2026-12-18 each class was tried at its own median stroke
+length (1.5 to 3.3 s); candidates of different lengths do not compare, and on the demo3 test split
+the ground truth itself scored 46% / 62% (trained / held-out phrasings, mean over classifier seeds
+0 to 4). With one length for every class it scores 79% / 70% there (validation: 74% / 73%, against
+65% / 71%).
 """
 from __future__ import annotations
 
@@ -19,7 +24,13 @@ NONE = "none"  # the class of rest segments, and the label when no stroke starts
 SEGMENT_FRAMES = 16  # every segment is resampled to this many frames before classifying
 SEARCH_STEP = 2  # frames between the starts of candidate strokes
 MIN_CONFIDENCE = 0.5  # a gesture is detected where its class probability reaches this
-ONSET_FRACTION = 0.25  # in the winning candidate, the stroke starts where speed reaches this of its peak
+# candidates and training strokes are a stroke's first 2.5 s, and in the winning candidate the stroke
+# starts where speed first reaches ONSET_FRACTION of its peak: both chosen on the ground truth of the
+# demo3 validation split (lengths 40 to 70 frames, fractions 0.1 to 0.4), where 50 frames recognised
+# about as many strokes as the longer ones and placed onsets nearest the labelled stroke starts; a
+# tenth of the peak puts the ground truth's onset error at 290 ms (a quarter: 322 ms)
+STROKE_OPENING_FRAMES = 50
+ONSET_FRACTION = 0.1
 JITTER_FRACTION = 0.15  # training strokes are also shown with ends moved by up to this of their length
 
 
@@ -58,20 +69,29 @@ def segment_features(positions: np.ndarray, start: int, end: int) -> np.ndarray:
 
 
 class GestureClassifier:
-    """Multinomial logistic regression on `segment_features`, with the strokes' lengths."""
+    """Multinomial logistic regression on `segment_features` of stroke openings."""
 
     def __init__(self, classes: list[str], weight: np.ndarray, bias: np.ndarray,
-                 mean: np.ndarray, std: np.ndarray, stroke_frames: dict[str, int]) -> None:
+                 mean: np.ndarray, std: np.ndarray, opening_frames: int) -> None:
         self.classes = classes
         self.weight, self.bias = weight, bias  # [D, K], [K]
         self.mean, self.std = mean, std  # feature standardisation, [D]
-        self.stroke_frames = stroke_frames  # each gesture class's median stroke length, frames
+        self.opening_frames = opening_frames  # how much of a stroke is classified, from its start
 
     @classmethod
     def fit(cls, segments: list[Segment], steps: int = 400, weight_decay: float = 1e-2,
             seed: int = 0) -> "GestureClassifier":
+        """Fit on `segments`: whole gesture strokes (cut here to their openings) and rest segments.
+
+        The opening is STROKE_OPENING_FRAMES, or the longest class median stroke length where strokes
+        are shorter: past that a candidate would hold mostly what follows the stroke.
+        """
         torch.manual_seed(seed)
         classes = sorted({s.label for s in segments})
+        medians = [np.median([s.end - s.start for s in segments if s.label == name]) for name in classes
+                   if name != NONE]
+        opening_frames = int(min(STROKE_OPENING_FRAMES, max(medians, default=STROKE_OPENING_FRAMES)))
+        segments = [s if s.label == NONE else _opening(s, opening_frames) for s in segments]
         # jittered copies: the detector's candidates rarely start exactly where a stroke does
         shown = [*segments, *_jittered(segments, np.random.default_rng(seed))]
         x = np.stack([segment_features(s.positions, s.start, s.end) for s in shown])
@@ -85,10 +105,8 @@ class GestureClassifier:
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
-        medians = {name: int(np.median([s.end - s.start for s in segments if s.label == name]))
-                   for name in classes if name != NONE}
         return cls(classes, linear.weight.detach().numpy().T.astype(np.float64),
-                   linear.bias.detach().numpy().astype(np.float64), mean, std, stroke_frames=medians)
+                   linear.bias.detach().numpy().astype(np.float64), mean, std, opening_frames)
 
     def _logits(self, features: np.ndarray) -> np.ndarray:
         return ((features - self.mean) / self.std) @ self.weight + self.bias  # [M, K]
@@ -105,38 +123,43 @@ class GestureClassifier:
         """Class names for feature rows [M, D]."""
         return [self.classes[i] for i in self._logits(features).argmax(axis=1)]
 
-    def classify(self, positions: np.ndarray, start: int, end: int) -> str:
-        return self.predict(segment_features(positions, start, end)[None])[0]
+    def classify(self, positions: np.ndarray, start: int) -> str:
+        """The class of the stroke that starts at frame `start`, judged on its opening."""
+        return self.predict(segment_features(positions, start, min(start + self.opening_frames,
+                                                                   positions.shape[0]))[None])[0]
 
     def detect(self, positions: np.ndarray, search_start: int, search_end: int) -> Detection:
         """The most confident gesture among candidate strokes that start in [search_start, search_end).
 
-        Each gesture class is tried at its own median stroke length: gestures differ in length (a
-        raise-up lasts 2 s, a wave 7 s), and a window classifies well only when it spans about one
-        stroke. Candidates start every SEARCH_STEP frames. The class with the highest log-odds wins
-        if its probability reaches MIN_CONFIDENCE. A linear classifier also likes candidates that
-        hold only part of the stroke, so the onset is found inside the winning candidate: its first
-        frame whose summed joint speed reaches ONSET_FRACTION of the candidate's peak. Where no
-        class is confident enough, nothing was gestured.
+        Candidates are `opening_frames` long and start every SEARCH_STEP frames. The class with the
+        highest log-odds wins if its probability reaches MIN_CONFIDENCE. A linear classifier also likes
+        candidates that hold only part of the stroke, so the onset is found inside the winning
+        candidate: its first frame whose summed joint speed reaches ONSET_FRACTION of the candidate's
+        peak. Where no class is confident enough, nothing was gestured.
         """
         total = positions.shape[0]
         starts = range(max(search_start, 0), min(search_end, total - 2), SEARCH_STEP)
         if not starts:
             return Detection(NONE, None)
-        candidates = []  # (log-odds, class, start, end): each class's best candidate
-        for name, length in self.stroke_frames.items():
-            spans = [(start, min(start + length, total)) for start in starts]
-            column = self._log_odds(np.stack([segment_features(positions, s, e) for s, e in spans]))[
-                :, self.classes.index(name)]
-            row = int(column.argmax())
-            candidates.append((float(column[row]), name, *spans[row]))
-        best = max(candidates, key=lambda candidate: candidate[0])
-        if best[0] < np.log(MIN_CONFIDENCE / (1.0 - MIN_CONFIDENCE)):
+        spans = [(start, min(start + self.opening_frames, total)) for start in starts]
+        log_odds = self._log_odds(np.stack([segment_features(positions, s, e) for s, e in spans]))  # [M, K]
+        if NONE in self.classes:
+            log_odds[:, self.classes.index(NONE)] = -np.inf
+        row, column = np.unravel_index(int(np.argmax(log_odds)), log_odds.shape)
+        if log_odds[row, column] < np.log(MIN_CONFIDENCE / (1.0 - MIN_CONFIDENCE)):
             return Detection(NONE, None)
-        _, name, start, end = best
+        start, end = spans[row]
         speed = summed_velocity_norm(positions[start:end])  # [end - start - 1]
         onset = start + int(np.argmax(speed >= ONSET_FRACTION * speed.max()))
-        return Detection(name, onset)
+        return Detection(self.classes[column], onset)
+
+
+def _opening(segment: Segment, frames: int) -> Segment:
+    """The segment's first `frames` frames, past its end where it is shorter (the candidates are all
+    that long), within its sequence."""
+    total = segment.positions.shape[0]
+    start = min(segment.start, total - 2)
+    return Segment(segment.positions, start, max(min(start + frames, total), start + 2), segment.label)
 
 
 def _jittered(segments: list[Segment], rng: np.random.Generator, copies: int = 4) -> list[Segment]:

@@ -29,9 +29,9 @@ def test_classifier_separates_two_synthetic_gesture_classes():
     rng = np.random.default_rng(0)
     classifier = GestureClassifier.fit(segments(rng, 20))
     test = [s for s in segments(rng, 10) if s.label != NONE]
-    predicted = [classifier.classify(s.positions, s.start, s.end) for s in test]
+    predicted = [classifier.classify(s.positions, s.start) for s in test]
     assert predicted == [s.label for s in test]
-    assert classifier.stroke_frames == {"raise": 20, "sweep": 20}
+    assert classifier.opening_frames == 20  # the strokes' length: shorter than STROKE_OPENING_FRAMES
 
 
 def test_detect_finds_the_onset_and_the_class_and_nothing_in_still_motion():
