@@ -100,8 +100,8 @@ def _semantic_section(everyone: list[SystemResult]) -> list[str]:
              "over each sample from 0.5 s before to 1.0 s after each trigger phrase starts, with "
              "candidates as long as the strokes' openings it was trained on (2.5 s); the most confident "
              "gesture (probability 0.5 or more) is the detection, its onset the first frame of the "
-             "candidate whose speed reaches a tenth of the candidate's peak. Accuracy counts (gesture, sample) pairs whose detection is the "
-             "placed gesture; onset error is the mean |stroke onset - phrase start|, and onset lag the "
+             "candidate whose speed reaches a tenth of the candidate's peak. Accuracy counts (gesture, "
+             "sample) pairs whose detection is the placed gesture; onset error is the mean |stroke onset - phrase start|, and onset lag the "
              "median of (stroke onset - phrase start): positive where strokes come late. The detector "
              "itself misplaces some onsets by a second or more, which the mean feels and the median not.", "",
              "| system | accuracy, trained phrasings | accuracy, held-out phrasings | stroke found | "

@@ -125,8 +125,8 @@ class GestureClassifier:
 
     def classify(self, positions: np.ndarray, start: int) -> str:
         """The class of the stroke that starts at frame `start`, judged on its opening."""
-        return self.predict(segment_features(positions, start, min(start + self.opening_frames,
-                                                                   positions.shape[0]))[None])[0]
+        span = _opening_span(start, self.opening_frames, positions.shape[0])
+        return self.predict(segment_features(positions, *span)[None])[0]
 
     def detect(self, positions: np.ndarray, search_start: int, search_end: int) -> Detection:
         """The most confident gesture among candidate strokes that start in [search_start, search_end).
@@ -141,7 +141,7 @@ class GestureClassifier:
         starts = range(max(search_start, 0), min(search_end, total - 2), SEARCH_STEP)
         if not starts:
             return Detection(NONE, None)
-        spans = [(start, min(start + self.opening_frames, total)) for start in starts]
+        spans = [_opening_span(start, self.opening_frames, total) for start in starts]
         log_odds = self._log_odds(np.stack([segment_features(positions, s, e) for s, e in spans]))  # [M, K]
         if NONE in self.classes:
             log_odds[:, self.classes.index(NONE)] = -np.inf
@@ -154,12 +154,17 @@ class GestureClassifier:
         return Detection(self.classes[column], onset)
 
 
+def _opening_span(start: int, frames: int, total: int) -> tuple[int, int]:
+    """Frames [start, end) of the `frames`-long opening of a stroke that starts at `start`, within a
+    sequence of `total` frames, at least two of them."""
+    start = min(start, total - 2)
+    return start, max(min(start + frames, total), start + 2)
+
+
 def _opening(segment: Segment, frames: int) -> Segment:
-    """The segment's first `frames` frames, past its end where it is shorter (the candidates are all
-    that long), within its sequence."""
-    total = segment.positions.shape[0]
-    start = min(segment.start, total - 2)
-    return Segment(segment.positions, start, max(min(start + frames, total), start + 2), segment.label)
+    """The segment's opening, past its end where it is shorter (the candidates are all that long)."""
+    return Segment(segment.positions, *_opening_span(segment.start, frames, segment.positions.shape[0]),
+                   segment.label)
 
 
 def _jittered(segments: list[Segment], rng: np.random.Generator, copies: int = 4) -> list[Segment]:
