@@ -41,43 +41,55 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     ablations.add_argument("--no-words", action="store_true", help="zero the word-vector columns")
 
 
-def _configs(args: argparse.Namespace, pose_dim: int, window: int):
-    from bodyformer.nn import BodyFormerConfig
+def _resumed_state(args: argparse.Namespace) -> dict | None:
+    """The configs of the run being resumed (RUN_DIR/last.pt), or None for a new run."""
     from bodyformer.train.checkpoint import load_checkpoint
-    from bodyformer.train.config import TRAIN_CONFIGS, TrainConfig
 
     last = args.out / "last.pt"
-    if args.resume and last.exists():
-        state = load_checkpoint(last)
-        model_config = BodyFormerConfig.from_dict(state["model_config"])
-        train_config = TrainConfig.from_dict(state["train_config"])
+    return load_checkpoint(last) if args.resume and last.exists() else None
+
+
+def _train_config(args: argparse.Namespace, resumed: dict | None):
+    """The schedule, resolved before the windows are made: its word_pca_fit decides their word columns."""
+    from bodyformer.train.config import TRAIN_CONFIGS, TrainConfig
+
+    if resumed is not None:
+        train_config = TrainConfig.from_dict(resumed["train_config"])
     else:
-        model_config = MODEL_CONFIGS[args.config].with_(
-            pose_dim=pose_dim, window=window, use_mpe=not args.no_mpe, use_audio=not args.no_audio,
-            use_words=not args.no_words)
         train_config = TRAIN_CONFIGS[args.config].with_(
             pretrain=not args.no_pretrain, pretrain_decoder=not args.no_decoder_pretrain)
     overrides = {"epochs_pretrain": args.epochs_pretrain, "epochs": args.epochs, "batch_size": args.batch_size,
                  "seed": args.seed}
     train_config = train_config.with_(**{k: v for k, v in overrides.items() if v is not None})
-    if args.set and args.resume and last.exists():
+    if args.set and resumed is not None:
         raise CommandError("--set does not apply to --resume: the run continues with the configs it started with")
     if args.set:
         try:
             train_config = train_config.with_settings(args.set)
         except ValueError as error:
             raise CommandError(f"--set {error}") from None
+    return train_config
+
+
+def _model_config(args: argparse.Namespace, resumed: dict | None, pose_dim: int, window: int):
+    from bodyformer.nn import BodyFormerConfig
+
+    if resumed is not None:
+        model_config = BodyFormerConfig.from_dict(resumed["model_config"])
+    else:
+        model_config = MODEL_CONFIGS[args.config].with_(
+            pose_dim=pose_dim, window=window, use_mpe=not args.no_mpe, use_audio=not args.no_audio,
+            use_words=not args.no_words)
     if model_config.pose_dim != pose_dim:
         raise CommandError(f"the corpus has pose_dim {pose_dim}, the run in {args.out} {model_config.pose_dim}: "
                            "train into a new --out, or resume on the corpus it was started on")
-    return model_config, train_config
+    return model_config
 
 
 def run(args: argparse.Namespace) -> int:
     import torch
     import torch.distributed as dist
 
-    from bodyformer.train.config import TRAIN_CONFIGS
     from bodyformer.train.corpus import prepare_run_data
     from bodyformer.train.trainer import Trainer, setup_distributed, teardown_distributed
 
@@ -88,13 +100,15 @@ def run(args: argparse.Namespace) -> int:
     try:
         if ddp.world_size > 1 and not ddp.is_main:
             dist.barrier()  # rank 0 computes the features and windows first; the others read its files
+        resumed = _resumed_state(args)
+        train_config = _train_config(args, resumed)
         data = prepare_run_data(args.out, MODEL_CONFIGS[args.config].window, args.corpus, args.windows,
-                                text_encoder, args.word_pca, TRAIN_CONFIGS[args.config].val_fraction,
-                                seed=0, progress=ddp.is_main, word_pca_fit=TRAIN_CONFIGS[args.config].word_pca_fit)
+                                text_encoder, args.word_pca, train_config.val_fraction,
+                                seed=0, progress=ddp.is_main, word_pca_fit=train_config.word_pca_fit)
         if ddp.world_size > 1 and ddp.is_main:
             dist.barrier()
         window = data.train.speech.shape[1]
-        model_config, train_config = _configs(args, data.train.motion.shape[-1], window)
+        model_config = _model_config(args, resumed, data.train.motion.shape[-1], window)
         validation = _validation_recordings(args, train_config) if ddp.is_main else None
         trainer = Trainer(model_config, train_config, data, args.out, ddp, validation)
         if ddp.is_main:

@@ -98,19 +98,44 @@ def normalisation_stats(windows: TrainingWindows, std_floor: float = 1e-2) -> No
 def fit_word_pca(corpus: str | Path, encoder: TextEncoder, dim: int = WORD_DIM,
                  pause: float = DEFAULT_PAUSE, fit_on: str = "tokens") -> WordPCA:
     """A WordPCA fitted on the word vectors of the corpus's TRAIN split, each utterance encoded
-    alone as the featurizer does: on every token's vector ("tokens", the paper), or on the mean
-    vector of each word type ("types"), so that each word counts once however often it is said."""
-    utterances = []
+    alone as the featurizer does: on every token's vector ("tokens", the paper), on the mean
+    vector of each word type ("types"), so that each word counts once however often it is said, or
+    ("classes") the types' PCA behind the directions that best separate the gesture classes of the
+    words inside labelled trigger phrases from each other and from the other words."""
+    if fit_on not in WORD_PCA_FITS:
+        raise ValueError(f"word_pca_fit {fit_on!r} is not one of {', '.join(WORD_PCA_FITS)}")
+    utterances, labels = [], []
     for recording in read_corpus(corpus, "train"):
         words = recording.read_words() or []
-        utterances += [[words[i].word for i in utterance] for utterance in split_utterances(words, pause)]
+        for utterance in split_utterances(words, pause):
+            utterances.append([words[i].word for i in utterance])
+            labels += [_word_class(recording, words[i].start, words[i].end) for i in utterance]
     if not utterances:
         raise ValueError(f"the train split of {corpus} has no transcribed words to fit a word PCA on")
     vectors = np.concatenate(encoder.encode_utterances(utterances))
+    if fit_on == "tokens":
+        return WordPCA.fit(vectors, dim)
+    types = np.array([word.lower() for utterance in utterances for word in utterance])
+    type_vectors = np.stack([vectors[types == t].mean(axis=0) for t in np.unique(types)])
     if fit_on == "types":
-        types = np.array([word.lower() for utterance in utterances for word in utterance])
-        vectors = np.stack([vectors[types == t].mean(axis=0) for t in np.unique(types)])
-    return WordPCA.fit(vectors, dim)
+        return WordPCA.fit(type_vectors, dim)
+    if len(set(labels)) < 2:
+        raise ValueError(f"word_pca_fit 'classes' needs gesture labels on trigger phrases; the train split of "
+                         f"{corpus} has none (use 'types')")
+    return WordPCA.fit_with_classes(vectors, np.array(labels), type_vectors, dim)
+
+
+WORD_PCA_FITS = ("tokens", "types", "classes")
+NO_GESTURE = "none"
+
+
+def _word_class(recording: Recording, start: float, end: float) -> str:
+    """The gesture class of the trigger phrase a word lies in (by its midpoint), or NO_GESTURE."""
+    middle = (start + end) / 2
+    for gesture in recording.gestures or ():
+        if gesture.phrase_span[0] <= middle <= gesture.phrase_span[1]:
+            return gesture.gesture
+    return NO_GESTURE
 
 
 def featurizer_key(featurizer: SpeechFeaturizer) -> str:

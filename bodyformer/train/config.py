@@ -64,8 +64,10 @@ class TrainConfig(DictConfig):
     # magnitude terms (weights rescaled to mean 1): about a third of the demo corpus's frames, and
     # the only ones the words predict (1: every frame alike; no effect without gesture labels)
     gesture_weight: float = 1.0
-    # the word PCA is fitted on every word token ("tokens", the paper) or on the mean vector of each
-    # word type ("types"), so that frequent neutral words do not take the leading components
+    # the word PCA is fitted on every word token ("tokens", the paper), on the mean vector of each
+    # word type ("types"), so that frequent neutral words do not take the leading components, or
+    # ("classes", needs gesture labels) the types' PCA behind the 8 directions that best separate the
+    # gesture classes of the words in trigger phrases (speech.pca.WordPCA.fit_with_classes)
     word_pca_fit: str = "tokens"
     # free-running validation: every this many phase-2 epochs, the first free_run_windows
     # validation windows are generated on the model's own outputs (0: never)

@@ -96,3 +96,34 @@ def _saved(windows: TrainingWindows, directory) -> str:
     path = str(directory / "new.npz")
     windows.save(path)
     return path
+
+
+def test_word_basis_fitted_on_the_gesture_classes_of_trigger_phrases(corpus):
+    encoder = HashEncoder()
+    recordings = read_corpus(corpus, "train")
+    classes = {gesture.gesture for recording in recordings for gesture in recording.gestures}
+    assert len(classes) >= 1
+    basis = fit_word_pca(corpus, encoder, fit_on="classes")
+    # one discriminant row per gesture class (the other words are the last class), then the types' PCA
+    types = fit_word_pca(corpus, encoder, fit_on="types")
+    assert basis.dim == types.dim == 32
+    np.testing.assert_allclose(basis.components[len(classes):], types.components[:32 - len(classes)], atol=1e-5)
+    # in the class rows, each word lies nearest the mean of its own class (the stand-in encoder
+    # gives a word the same vector in any context)
+    words, labels = [], []
+    for recording in recordings:
+        for word in recording.read_words():
+            middle = (word.start + word.end) / 2
+            words.append(word.word)
+            labels.append(next((g.gesture for g in recording.gestures
+                                if g.phrase_span[0] <= middle <= g.phrase_span[1]), "none"))
+    labels = np.array(labels)
+    assert (labels != "none").any()
+    projected = basis.transform(encoder.encode_utterance(words))[:, :len(classes)]
+    names = np.unique(labels)
+    means = np.stack([projected[labels == name].mean(axis=0) for name in names])
+    nearest = names[((projected[:, None] - means[None]) ** 2).sum(-1).argmin(axis=1)]
+    assert (nearest == labels).mean() > 0.95
+    with pytest.raises(ValueError, match="one of tokens, types, classes"):
+        fit_word_pca(corpus, encoder, fit_on="phrases")
+

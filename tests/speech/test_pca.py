@@ -72,3 +72,31 @@ def test_shape_errors(tmp_path):
              total_variance=1.0)
     with pytest.raises(ValueError, match="inconsistent"):
         WordPCA.load(bad)
+
+
+def test_class_directions_find_what_separates_the_labelled_words():
+    # three word classes apart along one direction of small variance, which the types' PCA (fitted
+    # on data of large variance elsewhere) does not reach
+    rng = np.random.default_rng(0)
+    types = low_rank(n=300)
+    hidden = np.linalg.qr(rng.standard_normal((384, 1)))[0][:, 0]
+    labels = np.repeat(np.array(["none", "wave", "bow"]), 100)
+    offsets = {"none": 0.0, "wave": 1.0, "bow": -1.0}
+    tokens = low_rank(n=300, seed=1) + np.array([offsets[c] for c in labels])[:, None] * hidden
+    basis = WordPCA.fit_with_classes(tokens, labels, types, dim=6)
+    assert basis.components.shape == (6, 384) and basis.dim == 6
+    np.testing.assert_allclose(np.linalg.norm(basis.components, axis=1), 1.0, atol=1e-5)
+    # three classes: two discriminant rows, then the types' 4 leading components
+    np.testing.assert_allclose(basis.components[2:], WordPCA.fit(types, dim=4).components, atol=1e-6)
+    assert abs(basis.components[0] @ hidden) > 0.9
+    first = basis.transform(tokens)[:, 0]
+    means = {c: first[labels == c].mean() for c in offsets}
+    assert abs(means["wave"] - means["bow"]) > 6 * first[labels == "none"].std()
+    np.testing.assert_allclose(basis.explained_variance[0], first.var(ddof=1), rtol=1e-3)
+    assert abs(WordPCA.fit(types, dim=6).components @ hidden).max() < 0.3
+
+
+def test_class_fit_needs_two_classes():
+    x = low_rank(n=50)
+    with pytest.raises(ValueError, match="word classes"):
+        WordPCA.fit_with_classes(x, np.array(["none"] * 50), x, dim=4)

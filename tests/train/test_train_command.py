@@ -72,8 +72,11 @@ def test_train_from_a_built_corpus(tmp_path):
     run = tmp_path / "run"
     assert main(["train", "--corpus", str(corpus), "--config", "tiny", "--out", str(run), "--epochs-pretrain", "1",
                  "--epochs", "2", "--threads", "1", "--text-encoder", str(TEXT_ENCODER),
-                 "--set", "free_run_every=1", "--set", "free_run_figures=true", "--set", "free_run_samples=2"]) == 0
-    assert (run / "windows" / "train.npz").exists() and (run / "word_pca.npz").exists()
+                 "--set", "free_run_every=1", "--set", "free_run_figures=true", "--set", "free_run_samples=2",
+                 "--set", "word_pca_fit=classes"]) == 0
+    assert (run / "windows" / "train.npz").exists()
+    # --set reaches the word columns too: the run's words were projected by the class-fitted basis
+    assert (run / "word_pca.npz").read_bytes() == (corpus / "word_pca-classes.npz").read_bytes()
     state = load_checkpoint(run / "last.pt")
     assert len(state["joint_names"]) * 6 == state["model_config"]["pose_dim"]
     # each free-running epoch scored whole validation recordings as `bodyformer evaluate` does, was
