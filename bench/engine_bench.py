@@ -7,7 +7,9 @@
    server's and the clients' CPU time per request (they share the cores) and the engine's mean batch.
 2. Live streams at real-time pace (the 5 s clip in 100 ms chunks, words as they end, lookahead
    0.5 s), more at once until one is late: each stream's first frame and the p95 of (frame sent -
-   its own audio sent) against lookahead + 100 ms; the most streams held on time.
+   its own audio sent, i.e. the chunk holding its last sample) against lookahead + 100 ms, and the
+   same measured from the frame's end in real time (stricter, by 50 ms for a chunk's first frame);
+   the most streams held on time.
 3. The engine's arithmetic: demo/4 through it against the unbatched decoder, and a request among
    neighbours against the same request alone (max |difference| of a rotation matrix entry).
 4. Where a request's time goes, in process (`--parts cost`): features with and without words (the
@@ -83,7 +85,7 @@ def client_cpu_seconds() -> float:
 def live_round(server: Server, streams: int) -> dict:
     pcm, rate = sf.read(CLIP, dtype="int16")
     words = [{k: w[k] for k in ("word", "start", "end")} for w in json.loads(WORDS.read_text())]
-    results: list[tuple[float, float, int]] = []
+    results: list[tuple[float, float, float]] = []  # first frame, p95, p95 after the frame's end
     channel = grpc.insecure_channel(f"127.0.0.1:{server.grpc_port}")
     from service.protos import gesture_pb2_grpc
 
@@ -94,9 +96,10 @@ def live_round(server: Server, streams: int) -> dict:
             header, status = read_responses(gesture_pb2_grpc.GestureServiceStub(channel).GenerateLive(
                 live_requests(pcm, rate, words, times, seed=index, lookahead_seconds=LOOKAHEAD), timeout=120), times)
             latencies = times.latencies(header.fps)
-            results.append((float(latencies[0]), float(np.percentile(latencies, 95)), status.frames))
+            strict = times.latencies_after_frame_end(header.fps)
+            results.append((float(latencies[0]), float(np.percentile(latencies, 95)), float(np.percentile(strict, 95))))
         except grpc.RpcError as error:
-            results.append((float("inf"), float("inf"), 0))
+            results.append((float("inf"), float("inf"), float("inf")))
             print(f"  stream {index}: {error.code().name} {error.details()}")
 
     threads = [threading.Thread(target=stream, args=(i,)) for i in range(streams)]
@@ -105,10 +108,12 @@ def live_round(server: Server, streams: int) -> dict:
     for thread in threads:
         thread.join()
     channel.close()
-    first, p95 = np.array([r[0] for r in results]), np.array([r[1] for r in results])
+    first, p95, strict = (np.array([r[k] for r in results]) for k in range(3))
     bound = LOOKAHEAD + CHUNK
     return {"streams": streams, "on_time": int(((first <= bound) & (p95 <= bound)).sum()),
-            "worst_first_ms": 1000 * first.max(), "worst_p95_ms": 1000 * p95.max(), "median_p95_ms": 1000 * np.median(p95)}
+            "worst_first_ms": 1000 * first.max(), "worst_p95_ms": 1000 * p95.max(), "median_p95_ms": 1000 * np.median(p95),
+            "on_time_after_frame_end": int(((first <= bound) & (strict <= bound)).sum()),
+            "worst_p95_after_frame_end_ms": 1000 * strict.max()}
 
 
 def arithmetic() -> dict:
@@ -267,7 +272,8 @@ def rest(args: argparse.Namespace, store: Path, report: dict) -> None:
 def live(args: argparse.Namespace, store: Path, report: dict) -> None:
 
     print(f"live streams, real time, lookahead {LOOKAHEAD:g} s, {CHUNK * 1000:.0f} ms chunks "
-          f"(on time: first frame and p95 within {1000 * (LOOKAHEAD + CHUNK):.0f} ms of the frame's audio)")
+          f"(on time: first frame and p95 within {1000 * (LOOKAHEAD + CHUNK):.0f} ms of the chunk that carried the "
+          "frame's audio; in brackets, of the frame's end in real time, up to 50 ms earlier)")
     server = Server(store, args.out / "serve-live.log", args.clients, 2, ("--max-live-streams", "256"))
     held = 0
     try:
@@ -277,7 +283,8 @@ def live(args: argparse.Namespace, store: Path, report: dict) -> None:
             report["live"].append(figures)
             print(f"  {streams:3d} streams: {figures['on_time']:3d} on time; worst first frame "
                   f"{figures['worst_first_ms']:4.0f} ms, worst p95 {figures['worst_p95_ms']:4.0f} ms, "
-                  f"median p95 {figures['median_p95_ms']:4.0f} ms")
+                  f"median p95 {figures['median_p95_ms']:4.0f} ms  ({figures['on_time_after_frame_end']} on time, "
+                  f"worst p95 {figures['worst_p95_after_frame_end_ms']:4.0f} ms)")
             if figures["on_time"] == streams:
                 held = max(held, streams)
     finally:

@@ -4,7 +4,8 @@
 Sends the WAV in real time in 100 ms chunks of 16-bit PCM, each word once its end has been spoken
 (as a recogniser knows it) or, with --words-ahead, every word before the audio (as a TTS engine
 knows its text and timings: the motion is then closer to a whole clip's, see the README), and
-prints each frame's latency: when it came back, less when its own audio was sent.
+prints each frame's latency: when it came back, less when its own audio was sent (the chunk holding
+its last sample), and the p95 after the frame's end in real time, stricter by up to a chunk less a frame.
 """
 from __future__ import annotations
 
@@ -24,17 +25,33 @@ from service.protos import gesture_pb2, gesture_pb2_grpc  # generated from proto
 
 @dataclass
 class LiveTimes:
-    """When the stream's audio went out (monotonic clock): `started` at its first sample."""
+    """When the stream's audio went out (monotonic clock): `started` at its first sample, and each
+    chunk as (its end, in samples; when it was sent)."""
 
     rate: int
     started: float | None = None
+    chunks: list[tuple[int, float]] = field(default_factory=list)
     frames: dict[int, float] = field(default_factory=dict)  # frame index -> when it came back
 
     def latencies(self, fps: float) -> np.ndarray:
-        """Per frame: when it came back less when its audio's end (frame index + 1) / fps was sent."""
-        indices = np.array(sorted(self.frames))
-        arrived = np.array([self.frames[i] for i in indices])
+        """Per frame: when it came back less when its audio was received, that is when the chunk
+        holding its last sample was sent (the issue's measure)."""
+        indices, arrived = self._arrivals()
+        ends = np.array([end for end, _ in self.chunks])
+        sent = np.array([when for _, when in self.chunks])
+        last_sample = np.ceil((indices + 1) * self.rate / fps)
+        holding = np.minimum(np.searchsorted(ends, last_sample), len(ends) - 1)
+        return arrived - sent[holding]
+
+    def latencies_after_frame_end(self, fps: float) -> np.ndarray:
+        """Per frame: when it came back less the moment its audio ends in real time ((index + 1) /
+        fps after the first sample), stricter by up to a chunk less one frame."""
+        indices, arrived = self._arrivals()
         return arrived - (self.started + (indices + 1) / fps)
+
+    def _arrivals(self) -> tuple[np.ndarray, np.ndarray]:
+        indices = np.array(sorted(self.frames))
+        return indices, np.array([self.frames[i] for i in indices])
 
 
 def live_requests(pcm: np.ndarray, rate: int, words: list[dict] | None, times: LiveTimes,
@@ -55,6 +72,7 @@ def live_requests(pcm: np.ndarray, rate: int, words: list[dict] | None, times: L
             time.sleep(max(0.0, times.started + (first + step) / rate - time.monotonic()))
         if cancel is not None and cancel.is_set():
             return
+        times.chunks.append((min(first + step, len(pcm)), time.monotonic()))
         yield gesture_pb2.LiveRequest(audio=pcm[first:first + step].astype("<i2").tobytes())
         while pending and pending[0]["end"] <= (first + step) / rate:
             yield gesture_pb2.LiveRequest(word=gesture_pb2.Word(**pending.pop(0)))
@@ -97,12 +115,13 @@ def main() -> None:
         header, status = read_responses(stub.GenerateLive(live_requests(
             pcm, rate, words, times, words_ahead=args.words_ahead, model=args.model, seed=7,
             lookahead_seconds=args.lookahead)), times)
-    latencies = times.latencies(header.fps)
+    latencies, strict = times.latencies(header.fps), times.latencies_after_frame_end(header.fps)
     for index, latency in zip(sorted(times.frames), latencies):
-        print(f"frame {index:5d} at {index / header.fps:6.2f} s: {1000 * latency:6.0f} ms after its audio")
-    print(f"{header.model} v{header.version}: {status.frames} frames; latency after the frame's audio "
+        print(f"frame {index:5d} at {index / header.fps:6.2f} s: {1000 * latency:6.0f} ms after its audio was sent")
+    print(f"{header.model} v{header.version}: {status.frames} frames; latency after the frame's audio was sent "
           f"p50 {1000 * np.median(latencies):.0f} ms, p95 {1000 * np.percentile(latencies, 95):.0f} ms, "
-          f"first frame {1000 * latencies[0]:.0f} ms (lookahead {1000 * args.lookahead:.0f} ms)")
+          f"first frame {1000 * latencies[0]:.0f} ms (lookahead {1000 * args.lookahead:.0f} ms); after the "
+          f"frame's end in real time p95 {1000 * np.percentile(strict, 95):.0f} ms")
 
 
 if __name__ == "__main__":

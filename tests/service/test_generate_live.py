@@ -34,10 +34,19 @@ def test_real_time_speech_streams_back_frames_after_their_lookahead(server, spee
     assert status.code == 0 and status.frames == frames
     assert sorted(times.frames) == list(range(frames))
     latencies = times.latencies(header.fps)
+    # measured from the chunk that carried the frame's last sample: never later than from the frame's end
+    assert (times.latencies_after_frame_end(header.fps) >= latencies - 1e-9).all()
     # lookahead + one 100 ms chunk, with room for a machine shared with other jobs (bench/live_bench.py
     # measures the figure itself)
     assert np.percentile(latencies, 95) <= 0.5 + 0.1 + 0.4, np.percentile(latencies, 95)
     assert latencies[0] <= 0.5 + 0.1 + 0.4
+
+
+def test_latency_counts_from_the_chunk_that_carried_the_frames_audio():
+    # 100 ms chunks of 16 kHz audio, 50 ms frames: frame 0's audio arrives with the chunk sent at 0.1 s
+    times = LiveTimes(16000, started=0.0, chunks=[(1600, 0.1), (3200, 0.2)], frames={0: 0.7, 1: 0.7, 2: 0.8, 3: 0.8})
+    np.testing.assert_allclose(times.latencies(FPS), [0.6, 0.6, 0.6, 0.6])
+    np.testing.assert_allclose(times.latencies_after_frame_end(FPS), [0.65, 0.6, 0.65, 0.6])
 
 
 def test_the_same_stream_gives_the_same_frames_at_any_pace(server, speech, pcm):
@@ -179,4 +188,4 @@ def test_example_client_prints_latencies(server, speech, monkeypatch, capsys, tm
                                       f"127.0.0.1:{server.app.state.grpc_port}", "--lookahead", "0.25"])
     live_client.main()
     out = capsys.readouterr().out
-    assert "p95" in out and out.count("after its audio") == -(-int(speech.seconds * speech.rate) * FPS // speech.rate)
+    assert "p95" in out and out.count("after its audio was sent") == -(-int(speech.seconds * speech.rate) * FPS // speech.rate)
