@@ -103,8 +103,9 @@ class WordPCA:
         between = np.zeros_like(within)
         for c in classes:
             members = x[labels == c]
+            spread = members - members.mean(axis=0)
             offset = members.mean(axis=0) - x.mean(axis=0)
-            within += (members - members.mean(axis=0)).T @ (members - members.mean(axis=0))
+            within += spread.T @ spread
             between += len(members) * np.outer(offset, offset)
         within = (1 - shrinkage) * within + shrinkage * np.trace(within) / len(within) * np.eye(len(within))
         # the generalised eigenproblem between v = w within v, as eigh of the whitened between-scatter
