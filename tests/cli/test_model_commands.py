@@ -47,9 +47,10 @@ def test_bench_runs_on_the_default_model(bodyformer):
 
 
 def test_an_unknown_version_names_the_ones_there(bodyformer):
-    line = one_line_error(bodyformer("generate", SPEECH, "--model", "demo@7", "-o", "out"))
     versions = sorted(int(p.name) for p in (ROOT / "model_store" / "demo").iterdir() if p.name.isdigit())
-    assert line == f"bodyformer generate: model 'demo@7' not found: demo has versions {', '.join(map(str, versions))}"
+    missing = f"demo@{versions[-1] + 1}"
+    line = one_line_error(bodyformer("generate", SPEECH, "--model", missing, "-o", "out"))
+    assert line == f"bodyformer generate: model '{missing}' not found: demo has versions {', '.join(map(str, versions))}"
 
 
 def test_evaluate_resolves_the_default_model_before_reading_the_corpus(bodyformer):
