@@ -95,6 +95,10 @@ def normalisation_stats(windows: TrainingWindows, std_floor: float = 1e-2) -> No
     )
 
 
+WORD_PCA_FITS = ("tokens", "types", "classes")  # TrainConfig.word_pca_fit
+NO_GESTURE = "none"  # the class of words outside every trigger phrase
+
+
 def fit_word_pca(corpus: str | Path, encoder: TextEncoder, dim: int = WORD_DIM,
                  pause: float = DEFAULT_PAUSE, fit_on: str = "tokens") -> WordPCA:
     """A WordPCA fitted on the word vectors of the corpus's TRAIN split, each utterance encoded
@@ -123,10 +127,6 @@ def fit_word_pca(corpus: str | Path, encoder: TextEncoder, dim: int = WORD_DIM,
         raise ValueError(f"word_pca_fit 'classes' needs gesture labels on trigger phrases; the train split of "
                          f"{corpus} has none (use 'types')")
     return WordPCA.fit_with_classes(vectors, np.array(labels), type_vectors, dim)
-
-
-WORD_PCA_FITS = ("tokens", "types", "classes")
-NO_GESTURE = "none"
 
 
 def _word_class(recording: Recording, start: float, end: float) -> str:

@@ -98,15 +98,14 @@ class WordPCA:
         if not 1 <= n_discriminant < dim:
             raise ValueError(f"class fit needs 2 to {dim} word classes, got {len(classes)}")
         pca = cls.fit(type_vectors, dim - n_discriminant)
-        centred = x - x.mean(axis=0)
+        mean = x.mean(axis=0)
         within = np.zeros((x.shape[1], x.shape[1]))
         between = np.zeros_like(within)
         for c in classes:
             members = x[labels == c]
-            spread = members - members.mean(axis=0)
-            offset = members.mean(axis=0) - x.mean(axis=0)
-            within += spread.T @ spread
-            between += len(members) * np.outer(offset, offset)
+            class_mean = members.mean(axis=0)
+            within += (members - class_mean).T @ (members - class_mean)
+            between += len(members) * np.outer(class_mean - mean, class_mean - mean)
         within = (1 - shrinkage) * within + shrinkage * np.trace(within) / len(within) * np.eye(len(within))
         # the generalised eigenproblem between v = w within v, as eigh of the whitened between-scatter
         w_vals, w_vecs = np.linalg.eigh(within)
@@ -115,7 +114,7 @@ class WordPCA:
         directions = (whiten @ vecs[:, ::-1][:, :n_discriminant]).T  # [C-1, D]
         directions /= np.linalg.norm(directions, axis=1, keepdims=True)
         directions *= np.sign(directions[np.arange(n_discriminant), np.abs(directions).argmax(axis=1)])[:, None]
-        variance = (centred @ directions.T).var(axis=0, ddof=1)
+        variance = ((x - mean) @ directions.T).var(axis=0, ddof=1)
         return cls(
             mean=pca.mean,
             components=np.concatenate([directions.astype(np.float32), pca.components]),
