@@ -25,10 +25,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--prior-scale", type=float, default=1.0,
                         help="multiply the prior's standard deviation by this (chosen on validation), so that "
                              "temperature 1 samples the spread that served best; recorded in the manifest")
-    parser.add_argument("--prior", choices=("gaussian", "mixture"), default="gaussian",
-                        help="what samples draw eta from: the checkpoint's Gaussian, or the mixture of the training "
-                             "windows' posteriors it was fitted to (checkpoints trained with prior_fit=aggregate "
-                             "since 2026-12-17)")
+    parser.add_argument("--prior", choices=("gaussian", "full", "mixture"), default="gaussian",
+                        help="what samples draw eta from: the checkpoint's (diagonal) Gaussian; or, from the training "
+                             "windows' posteriors it was fitted to, their full-covariance Gaussian or their mixture "
+                             "(checkpoints trained with prior_fit=aggregate since 2026-12-17)")
     parser.add_argument("--training-data", default="", help="what the model was trained on, for the manifest")
     parser.add_argument("--licence", default=None,
                         help="the licence the training data puts on the model (default: the demo corpus's CC BY-NC 4.0)")
@@ -37,19 +37,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from bodyformer.export.version_dir import checkpoint_facts, model_prior, write_version_dir
     from bodyformer.motion.bvh import read_bvh
-    from bodyformer.runtime.prior import mixture_prior
+    from bodyformer.runtime.prior import full_gaussian_prior, mixture_prior
     from bodyformer.train.checkpoint import load_model, run_word_pca
 
     model, state = load_model(args.checkpoint)
     if args.prior_scale <= 0:
         raise CommandError(f"--prior-scale {args.prior_scale}: must be positive")
-    if args.prior == "mixture":
-        if "posterior_mixture" not in state:
-            raise CommandError(f"{args.checkpoint} holds no posterior_mixture (trained before 2026-12-17, or with "
-                               "prior_fit=learned): export it with --prior gaussian")
-        prior = mixture_prior(*(state["posterior_mixture"][k].numpy() for k in ("mu", "logvar")))
-    else:
+    if args.prior == "gaussian":
         prior = model_prior(model)
+    elif "posterior_mixture" not in state:
+        raise CommandError(f"{args.checkpoint} holds no posterior_mixture (trained before 2026-12-17, or with "
+                           "prior_fit=learned): export it with --prior gaussian")
+    else:
+        fit = mixture_prior if args.prior == "mixture" else full_gaussian_prior
+        prior = fit(*(state["posterior_mixture"][k].numpy() for k in ("mu", "logvar")))
     word_pca = args.word_pca or run_word_pca(args.checkpoint, args.corpus)
     skeleton = args.skeleton or (min(args.corpus.glob("train/*.bvh"), default=None) if args.corpus else None)
     if word_pca is None or skeleton is None:

@@ -1,7 +1,11 @@
 """The prior served samples draw their noise eta from: `prior.npz` in a version directory.
 
-Two forms, told apart by the arrays the file holds (plain arrays, loaded without pickle):
-- a diagonal Gaussian: `mu`, `logvar` [d] (every version in the store);
+Three forms, told apart by the arrays the file holds (plain arrays, loaded without pickle):
+- a diagonal Gaussian: `mu`, `logvar` [d] (demo v7 and every version before it);
+- a full-covariance Gaussian: `scale_tril` [d,d] besides `mu`, `logvar` (its diagonal), the
+  covariance's Cholesky factor. The training windows' posterior means lie near a subspace (95% of
+  their variance in 15 of demo v7's 128 dimensions); a diagonal Gaussian spreads the same variance
+  along the axes, so most of a draw lands off it, where the decoder never saw an eta;
 - an equal-weight mixture of the training windows' posteriors q(eta | y): `component_mu`,
   `component_logvar` [K,d] besides `mu`, `logvar` (the mixture's moment-matched Gaussian, kept
   so that a reader of the Gaussian form still finds one). A moment-matched Gaussian puts much of
@@ -29,9 +33,12 @@ class Prior:
     std: np.ndarray  # [d]
     component_mu: np.ndarray | None = None  # [K,d]
     component_std: np.ndarray | None = None  # [K,d]
+    scale_tril: np.ndarray | None = None  # [d,d], lower triangular: the covariance is L L^T
 
     @property
     def kind(self) -> str:
+        if self.scale_tril is not None:
+            return "full"
         return "gaussian" if self.component_mu is None else "mixture"
 
     def sample(self, num_samples: int, seed: int, temperature: float) -> np.ndarray:
@@ -40,7 +47,9 @@ class Prior:
         rows = []
         for i in range(num_samples):
             rng = np.random.default_rng(seed + i)
-            if self.component_mu is None:
+            if self.scale_tril is not None:
+                rows.append(self.mu + t * (self.scale_tril @ rng.standard_normal(len(self.mu))))
+            elif self.component_mu is None:
                 rows.append(self.mu + t * self.std * rng.standard_normal(len(self.mu)))
             else:
                 k = int(rng.integers(len(self.component_mu)))
@@ -50,6 +59,8 @@ class Prior:
 
     def scaled(self, scale: float) -> "Prior":
         """The prior with its spread about mu multiplied by `scale` (what temperature `scale` samples)."""
+        if self.scale_tril is not None:
+            return Prior(self.mu, self.std * scale, scale_tril=self.scale_tril * scale)
         if self.component_mu is None:
             return Prior(self.mu, self.std * scale)
         return Prior(self.mu, self.std * scale, self.mu + scale * (self.component_mu - self.mu),
@@ -57,6 +68,8 @@ class Prior:
 
     def save(self, path: Path) -> None:
         arrays = {"mu": self.mu, "logvar": 2 * np.log(self.std)}
+        if self.scale_tril is not None:
+            arrays["scale_tril"] = self.scale_tril
         if self.component_mu is not None:
             arrays |= {"component_mu": self.component_mu, "component_logvar": 2 * np.log(self.component_std)}
         np.savez(path, **{k: np.asarray(v, np.float32) for k, v in arrays.items()})
@@ -72,6 +85,15 @@ def mixture_prior(component_mu: np.ndarray, component_logvar: np.ndarray) -> Pri
                  np.sqrt(variance).astype(np.float32))
 
 
+def full_gaussian_prior(component_mu: np.ndarray, component_logvar: np.ndarray) -> Prior:
+    """The full-covariance Gaussian moment-matched to the equal-weight mixture of the Gaussians
+    (component_mu, component_logvar) [K,d]: the posterior means' covariance plus their mean variance."""
+    mean_variance = np.exp(component_logvar).mean(0)
+    covariance = np.cov(component_mu, rowvar=False, bias=True) + np.diag(np.maximum(mean_variance, 1e-8))
+    return Prior(component_mu.mean(0).astype(np.float32), np.sqrt(np.diag(covariance)).astype(np.float32),
+                 scale_tril=np.linalg.cholesky(covariance).astype(np.float32))
+
+
 def load_prior(path: Path, latent_dim: int) -> Prior:
     """Read prior.npz, checking every array against the latent size `latent_dim`."""
     try:
@@ -85,6 +107,10 @@ def load_prior(path: Path, latent_dim: int) -> Prior:
     for key in ("mu", "logvar"):
         if arrays[key].shape != (latent_dim,):
             raise PriorFileError(f"{key} has shape {arrays[key].shape}, not the latent size ({latent_dim},)")
+    if "scale_tril" in arrays:
+        if arrays["scale_tril"].shape != (latent_dim, latent_dim):
+            raise PriorFileError(f"scale_tril has shape {arrays['scale_tril'].shape}, not ({latent_dim}, {latent_dim})")
+        return Prior(arrays["mu"], np.exp(0.5 * arrays["logvar"]), scale_tril=np.tril(arrays["scale_tril"]))
     if ("component_mu" in arrays) != ("component_logvar" in arrays):
         raise PriorFileError("a mixture needs both component_mu and component_logvar")
     if "component_mu" not in arrays:

@@ -77,3 +77,13 @@ def test_export_samples_the_posterior_mixture_when_asked(tmp_path, capsys):
     assert ModelManifest.load(tmp_path / "store" / "demo" / "5").evaluation["prior_form"] == "mixture"
     card = (tmp_path / "store" / "demo" / "5" / "MODEL_CARD.md").read_text()
     assert "sampled from a mixture of the training windows' posteriors (spread x 0.5)." in card
+
+    # --prior full: the Gaussian with the posterior means' covariance, its factor in the file
+    out = tmp_path / "store" / "demo" / "6"
+    assert main(["export", "--out", str(out), "--corpus", str(corpus), "--prior", "full",
+                 "--checkpoint", str(tmp_path / "best.pt")]) == 0
+    prior = np.load(out / "prior.npz")
+    covariance = np.cov(components.numpy(), rowvar=False, bias=True) + np.exp(-4.0) * np.eye(d)
+    assert np.allclose(prior["scale_tril"] @ prior["scale_tril"].T, covariance, atol=1e-4)
+    assert ModelManifest.load(out).evaluation["prior_form"] == "full"
+    assert "sampled from a full-covariance Gaussian fitted to the aggregate posterior" in (out / "MODEL_CARD.md").read_text()

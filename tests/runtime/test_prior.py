@@ -1,8 +1,9 @@
-"""prior.npz: the Gaussian every version had, and the mixture of training posteriors (since 2026-12-17)."""
+"""prior.npz: the Gaussian every version had, the mixture of training posteriors (since 2026-12-17) and
+their full-covariance Gaussian (since 2026-12-18)."""
 import numpy as np
 import pytest
 
-from bodyformer.runtime.prior import Prior, PriorFileError, load_prior, mixture_prior
+from bodyformer.runtime.prior import Prior, PriorFileError, full_gaussian_prior, load_prior, mixture_prior
 
 D = 8
 
@@ -31,8 +32,35 @@ def test_mixture_samples_land_on_the_posteriors():
     assert np.allclose(prior.std ** 2, prior.component_mu.var(0) + 1e-8, rtol=1e-4)
 
 
-@pytest.mark.parametrize("prior", [Prior(np.ones(D, np.float32), np.full(D, 2.0, np.float32)), _mixture()],
-                         ids=["gaussian", "mixture"])
+def _on_a_plane(k: int = 200) -> tuple[np.ndarray, np.ndarray]:
+    """Posterior means [k,D] spread along 2 directions of D, each posterior narrow about its mean."""
+    rng = np.random.default_rng(2)
+    plane = np.linalg.qr(rng.standard_normal((D, 2)))[0]  # [D,2] orthonormal
+    means = 1.0 + rng.normal(0, 3, (k, 2)) @ plane.T
+    return means.astype(np.float32), np.full((k, D), 2 * np.log(0.05), np.float32)
+
+
+def test_a_full_covariance_gaussian_samples_where_the_posteriors_lie():
+    """Its draws stay near the plane the posterior means span; the diagonal Gaussian of the same
+    variances puts much of each draw off it."""
+    means, logvar = _on_a_plane()
+    plane = np.linalg.svd(means - means.mean(0), full_matrices=False)[2][:2]  # [2,D]
+
+    def off_plane(eta: np.ndarray) -> float:
+        centred = eta - means.mean(0)
+        return float(np.linalg.norm(centred - centred @ plane.T @ plane, axis=1).mean())
+
+    full, diagonal = full_gaussian_prior(means, logvar), mixture_prior(means, logvar)
+    assert full.kind == "full"
+    assert np.allclose(full.std, diagonal.std, rtol=1e-4)  # the same variance per dimension
+    eta_full, eta_diagonal = full.sample(400, seed=0, temperature=1.0), Prior(diagonal.mu, diagonal.std).sample(
+        400, seed=0, temperature=1.0)
+    assert off_plane(eta_full) < 0.2 < 2.0 < off_plane(eta_diagonal)
+    assert np.allclose(np.cov(eta_full, rowvar=False), np.cov(means, rowvar=False), atol=1.5)
+
+
+@pytest.mark.parametrize("prior", [Prior(np.ones(D, np.float32), np.full(D, 2.0, np.float32)), _mixture(),
+                                   full_gaussian_prior(*_on_a_plane())], ids=["gaussian", "mixture", "full"])
 def test_export_scale_and_temperature_mean_the_same(prior, tmp_path):
     """A prior narrowed to 0.35 by `export --prior-scale` samples what temperature 0.35 did, and
     survives its file."""
@@ -48,6 +76,7 @@ def test_export_scale_and_temperature_mean_the_same(prior, tmp_path):
     ({"mu": np.zeros(D), "logvar": np.zeros(D), "component_mu": np.zeros((3, D))}, "needs both"),
     ({"mu": np.zeros(D), "logvar": np.zeros(D), "component_mu": np.zeros((3, D)), "component_logvar": np.zeros((2, D))},
      "must both be"),
+    ({"mu": np.zeros(D), "logvar": np.zeros(D), "scale_tril": np.eye(D + 1)}, "scale_tril has shape"),
     ({"mu": np.zeros(D), "logvar": np.array([object()] * D)}, "unreadable"),  # pickled arrays are refused
 ])
 def test_a_bad_prior_file_is_refused_with_its_reason(tmp_path, arrays, message):
