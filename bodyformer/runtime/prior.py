@@ -1,18 +1,20 @@
 """The prior served samples draw their noise eta from: `prior.npz` in a version directory.
 
 Three forms, told apart by the arrays the file holds (plain arrays, loaded without pickle):
-- a diagonal Gaussian: `mu`, `logvar` [d] (demo v7 and every version before it);
+- a diagonal Gaussian: `mu`, `logvar` [d] (every version in the store);
 - a full-covariance Gaussian: `scale_tril` [d,d] besides `mu`, `logvar` (its diagonal), the
   covariance's Cholesky factor. The training windows' posterior means lie near a subspace (95% of
   their variance in 15 of demo v7's 128 dimensions); a diagonal Gaussian spreads the same variance
-  along the axes, so most of a draw lands off it, where the decoder never saw an eta;
+  along the axes, so most of a draw lands off it, where the decoder never saw an eta (on demo v7
+  the full form lowered FGD with words, but a third of its draws left real speech without words
+  still: README, "Train on your own corpus");
 - an equal-weight mixture of the training windows' posteriors q(eta | y): `component_mu`,
   `component_logvar` [K,d] besides `mu`, `logvar` (the mixture's moment-matched Gaussian, kept
   so that a reader of the Gaussian form still finds one). A moment-matched Gaussian puts much of
   its mass between the posteriors, where the decoder never saw an eta; the mixture samples only
   where it did.
 
-Temperature t scales the spread about `mu` alike in both: eta = mu + t (x - mu), x a draw from
+Temperature t scales the spread about `mu` alike in all three: eta = mu + t (x - mu), x a draw from
 the prior; 0 gives `mu`, 1 the prior itself. `export --prior-scale` narrows the file the same way.
 """
 from __future__ import annotations
