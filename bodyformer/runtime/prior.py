@@ -90,10 +90,10 @@ def mixture_prior(component_mu: np.ndarray, component_logvar: np.ndarray) -> Pri
 def full_gaussian_prior(component_mu: np.ndarray, component_logvar: np.ndarray) -> Prior:
     """The full-covariance Gaussian moment-matched to the equal-weight mixture of the Gaussians
     (component_mu, component_logvar) [K,d]: the posterior means' covariance plus their mean variance."""
-    mean_variance = np.exp(component_logvar).mean(0)
-    covariance = np.cov(component_mu, rowvar=False, bias=True) + np.diag(np.maximum(mean_variance, 1e-8))
-    return Prior(component_mu.mean(0).astype(np.float32), np.sqrt(np.diag(covariance)).astype(np.float32),
-                 scale_tril=np.linalg.cholesky(covariance).astype(np.float32))
+    moments = mixture_prior(component_mu, component_logvar)  # the mean and the variance per dimension
+    mean_variance = np.maximum(np.exp(component_logvar).mean(0), 1e-8)
+    covariance = np.cov(component_mu, rowvar=False, bias=True) + np.diag(mean_variance)
+    return Prior(moments.mu, moments.std, scale_tril=np.linalg.cholesky(covariance).astype(np.float32))
 
 
 def load_prior(path: Path, latent_dim: int) -> Prior:
