@@ -25,10 +25,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--prior-scale", type=float, default=1.0,
                         help="multiply the prior's standard deviation by this (chosen on validation), so that "
                              "temperature 1 samples the spread that served best; recorded in the manifest")
-    parser.add_argument("--prior", choices=("gaussian", "full", "mixture"), default="gaussian",
+    parser.add_argument("--prior", choices=("gaussian", "full", "mixture", "styles"), default="gaussian",
                         help="what samples draw eta from: the checkpoint's (diagonal) Gaussian; or, from the training "
                              "windows' posteriors it was fitted to, their full-covariance Gaussian or their mixture "
-                             "(checkpoints trained with prior_fit=aggregate since 2026-12-17)")
+                             "(checkpoints trained with prior_fit=aggregate since 2026-12-17); or a mixture with one "
+                             "component per training recording, each its own style (from the run's windows, "
+                             "<checkpoint dir>/windows/train.npz)")
     parser.add_argument("--training-data", default="", help="what the model was trained on, for the manifest")
     parser.add_argument("--licence", default=None,
                         help="the licence the training data puts on the model (default: the demo corpus's CC BY-NC 4.0)")
@@ -45,6 +47,8 @@ def run(args: argparse.Namespace) -> int:
         raise CommandError(f"--prior-scale {args.prior_scale}: must be positive")
     if args.prior == "gaussian":
         prior = model_prior(model)
+    elif args.prior == "styles":
+        prior = _styles_prior(model, state, args.checkpoint.parent / "windows" / "train.npz")
     elif "posterior_mixture" not in state:
         raise CommandError(f"{args.checkpoint} holds no posterior_mixture (trained before 2026-12-17, or with "
                            "prior_fit=learned): export it with --prior gaussian")
@@ -59,9 +63,22 @@ def run(args: argparse.Namespace) -> int:
         state, args.name or args.out.resolve().parent.name, word_pca, read_bvh(skeleton),
         training_data=args.training_data or (f"corpus {args.corpus}" if args.corpus else ""),
         evaluation={"best_val": state.get("best_val"), "prior": state.get("prior_fit", "learned"),
-                    "prior_form": prior.kind, "prior_scale": args.prior_scale}, seed_frames=args.seed_frames,
+                    "prior_form": args.prior, "prior_scale": args.prior_scale}, seed_frames=args.seed_frames,
         **({"licence": args.licence} if args.licence else {}))
     manifest = write_version_dir(model, facts, args.out, prior=prior.scaled(args.prior_scale))
     print(f"wrote {args.out}: {manifest.name} v{manifest.version}, {manifest.num_joints} joints, "
           f"window {manifest.window_frames} frames")
     return 0
+
+
+def _styles_prior(model, state: dict, windows_file: Path):
+    from bodyformer.export.posteriors import run_window_posteriors
+    from bodyformer.runtime.prior import recording_mixture_prior
+
+    if not windows_file.is_file():
+        raise CommandError(f"{windows_file}: missing; --prior styles needs the windows the run trained on, which "
+                           "bodyformer train keeps in <run>/windows/ beside its checkpoints")
+    try:
+        return recording_mixture_prior(*run_window_posteriors(model, state, windows_file))
+    except ValueError as error:
+        raise CommandError(str(error)) from None

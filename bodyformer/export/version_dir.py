@@ -61,6 +61,8 @@ def _prior_phrase(evaluation: dict) -> str:
     """What the samples are drawn from, as `bodyformer export` recorded it in the evaluation figures."""
     if evaluation.get("prior_form") == "mixture":
         form = "a mixture of the training windows' posteriors"
+    elif evaluation.get("prior_form") == "styles":
+        form = "a mixture over the training recordings, one style each"
     elif evaluation.get("prior_form") == "full":
         form = "a full-covariance Gaussian fitted to the aggregate posterior of the training windows"
     elif evaluation.get("prior") == "aggregate":

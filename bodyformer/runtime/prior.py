@@ -8,11 +8,14 @@ Three forms, told apart by the arrays the file holds (plain arrays, loaded witho
   along the axes, so most of a draw lands off it, where the decoder never saw an eta (on demo v7
   the full form lowered FGD with words, but a third of its draws left real speech without words
   still: README, "Train on your own corpus");
-- an equal-weight mixture of the training windows' posteriors q(eta | y): `component_mu`,
-  `component_logvar` [K,d] besides `mu`, `logvar` (the mixture's moment-matched Gaussian, kept
-  so that a reader of the Gaussian form still finds one). A moment-matched Gaussian puts much of
-  its mass between the posteriors, where the decoder never saw an eta; the mixture samples only
-  where it did.
+- an equal-weight mixture of Gaussians: `component_mu`, `component_logvar` [K,d] besides `mu`,
+  `logvar` (the mixture's moment-matched Gaussian, kept so that a reader of the Gaussian form
+  still finds one). A moment-matched Gaussian puts much of its mass between the posteriors, where
+  the decoder never saw an eta; a mixture samples only where it did. Its components are either the
+  training windows' posteriors q(eta | y), or one per training recording (`export --prior
+  styles`): 81% of the variance of demo v7's posterior means lies between recordings, each of
+  which keeps one style and posture, so a draw from a recording's component takes a style the
+  capture has.
 
 Temperature t scales the spread about `mu` alike in all three: eta = mu + t (x - mu), x a draw from
 the prior; 0 gives `mu`, 1 the prior itself. `export --prior-scale` narrows the file the same way.
@@ -94,6 +97,19 @@ def full_gaussian_prior(component_mu: np.ndarray, component_logvar: np.ndarray) 
     mean_variance = np.maximum(np.exp(component_logvar).mean(0), 1e-8)
     covariance = np.cov(component_mu, rowvar=False, bias=True) + np.diag(mean_variance)
     return Prior(moments.mu, moments.std, scale_tril=np.linalg.cholesky(covariance).astype(np.float32))
+
+
+def recording_mixture_prior(component_mu: np.ndarray, component_logvar: np.ndarray,
+                            recordings: np.ndarray) -> Prior:
+    """The equal-weight mixture over training recordings (`export --prior styles`): each component
+    the mean of a recording's window posteriors (what the recording keeps throughout: its style, its
+    posture), every one with the same spread, the windows' variance about their recording's mean plus
+    their mean posterior variance. component_mu, component_logvar [K,d] of K windows, recordings [K]
+    the recording of each."""
+    _, index = np.unique(np.asarray(recordings), return_inverse=True)
+    centroids = np.stack([component_mu[index == k].mean(0) for k in range(index.max() + 1)])  # [R,d]
+    within = ((component_mu - centroids[index]) ** 2).mean(0) + np.exp(component_logvar).mean(0)  # [d]
+    return mixture_prior(centroids, np.tile(np.log(np.maximum(within, 1e-8)), (len(centroids), 1)))
 
 
 def load_prior(path: Path, latent_dim: int) -> Prior:

@@ -42,6 +42,11 @@ class TrainConfig(DictConfig):
     # in the words, and learns to make sense of a latent that does not match them (at 0.5 on demo v6's
     # recipe the motion went still and the gestures vague: README, "Train on your own corpus")
     latent_swap: float = 0.0
+    # the last style_dims of eta come from the posterior of a partner window of the same recording
+    # (train.data.recording_partners: one not overlapping it where the recording allows), the rest
+    # from the window's own: those dimensions can carry only what the recording keeps throughout (its
+    # style, its posture), so a served sample can vary them without contradicting the words
+    style_dims: int = 0
     # scheduled sampling (Mihaylova and Martins 2019): this share of the decoder's pose inputs, ramped
     # up with the dropout annealing, comes from the model's own output of an earlier no-grad pass;
     # each further pass feeds the previous pass's output (a deeper rollout)

@@ -21,22 +21,40 @@ def stats_to_tensors(stats: NormalisationStats) -> dict[str, torch.Tensor]:
 
 class WindowDataset(Dataset):
     """Normalised windows: speech [N,T,59], mode [N,T] int, mode_time [N,T], motion [N,T,6J], and
-    gesture [N,T] bool (inside a labelled gesture clip)."""
+    gesture [N,T] bool (inside a labelled gesture clip). Each item also carries a partner window of
+    the same recording, drawn afresh each time (`partner_motion`, `partner_mode`, `partner_mode_time`):
+    what the recording keeps throughout (its style, its posture) but not what this window does."""
 
     def __init__(self, speech: np.ndarray, mode: np.ndarray, mode_time: np.ndarray, motion: np.ndarray,
-                 gesture: np.ndarray, stats: NormalisationStats):
+                 gesture: np.ndarray, stats: NormalisationStats, partners: list[np.ndarray] | None = None):
         self.speech = torch.as_tensor((speech - stats.speech_mean) / stats.speech_std, dtype=torch.float32)
         self.mode = torch.as_tensor(mode, dtype=torch.long)
         self.mode_time = torch.as_tensor(mode_time, dtype=torch.float32)
         self.motion = torch.as_tensor((motion - stats.motion_mean) / stats.motion_std, dtype=torch.float32)
         self.gesture = torch.as_tensor(gesture, dtype=torch.bool)
+        self.partners = partners if partners is not None else [np.array([i]) for i in range(len(speech))]
 
     def __len__(self) -> int:
         return self.speech.shape[0]
 
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
+        choices = self.partners[i]
+        j = int(choices[torch.randint(len(choices), ()).item()])
         return {"speech": self.speech[i], "mode": self.mode[i], "mode_time": self.mode_time[i],
-                "motion": self.motion[i], "gesture": self.gesture[i]}
+                "motion": self.motion[i], "gesture": self.gesture[i], "partner_motion": self.motion[j],
+                "partner_mode": self.mode[j], "partner_mode_time": self.mode_time[j]}
+
+
+def recording_partners(recording_ids: tuple[str, ...], starts: np.ndarray, length: int) -> list[np.ndarray]:
+    """For each window, the other windows of its recording that do not overlap it; where every other
+    window overlaps it, those; in a recording of one window, the window itself."""
+    ids, starts = np.asarray(recording_ids), np.asarray(starts)
+    partners = []
+    for i in range(len(ids)):
+        others = np.flatnonzero((ids == ids[i]) & (np.arange(len(ids)) != i))
+        clear = others[np.abs(starts[others] - starts[i]) >= length]
+        partners.append(clear if len(clear) else others if len(others) else np.array([i]))
+    return partners
 
 
 def corrupt_frames(x: torch.Tensor, ratio: float, noise_ratio: float) -> tuple[torch.Tensor, torch.Tensor]:
@@ -127,7 +145,9 @@ def _select(windows: TrainingWindows, keep: np.ndarray) -> TrainingWindows:
 
 
 def _dataset(windows: TrainingWindows, stats: NormalisationStats) -> WindowDataset:
-    return WindowDataset(windows.speech, windows.mode, windows.mode_time, windows.motion, windows.gesture, stats)
+    partners = recording_partners(windows.recording_ids, windows.starts, windows.motion.shape[1])
+    return WindowDataset(windows.speech, windows.mode, windows.mode_time, windows.motion, windows.gesture, stats,
+                         partners)
 
 
 def training_data(train: TrainingWindows, val: TrainingWindows | None = None, val_fraction: float = 0.1,

@@ -75,6 +75,9 @@ class CrossModalObjective(nn.Module):
             speech = drop_words(speech, c.word_dropout, self.no_words)
         speech = spec_augment(speech, c.spec_augment_max)
         mu, logvar = m.posterior_params(motion, mode, mode_time)  # [B,d] each
+        if c.style_dims:
+            partner = m.posterior_params(batch["partner_motion"], batch["partner_mode"], batch["partner_mode_time"])
+            mu, logvar = (with_partner_style(own, theirs, c.style_dims) for own, theirs in zip((mu, logvar), partner))
         eta = mu + torch.exp(0.5 * logvar) * torch.randn_like(mu)  # reparameterised draw from q
         if c.latent_swap > 0:
             eta = swap_latents(eta, c.latent_swap)
@@ -106,6 +109,13 @@ class CrossModalObjective(nn.Module):
                             right_context=right_context))
             prev = torch.where(use_own, own, shifted_truth)
         return prev
+
+
+def with_partner_style(own: torch.Tensor, partner: torch.Tensor, style_dims: int) -> torch.Tensor:
+    """own [B,d] with its last `style_dims` columns taken from partner [B,d] (TrainConfig.style_dims)."""
+    if not 0 < style_dims < own.shape[-1]:
+        raise ValueError(f"style_dims {style_dims}: must be between 1 and the latent size less one ({own.shape[-1] - 1})")
+    return torch.cat([own[:, :-style_dims], partner[:, -style_dims:]], dim=-1)
 
 
 def swap_latents(eta: torch.Tensor, share: float) -> torch.Tensor:

@@ -1,9 +1,10 @@
-"""prior.npz: the Gaussian every version had, the mixture of training posteriors (since 2026-12-17) and
-their full-covariance Gaussian (since 2026-12-18)."""
+"""prior.npz: the Gaussian every version had, the mixture of training posteriors (since 2026-12-17),
+their full-covariance Gaussian and the mixture over training recordings (since 2026-12-18)."""
 import numpy as np
 import pytest
 
-from bodyformer.runtime.prior import Prior, PriorFileError, full_gaussian_prior, load_prior, mixture_prior
+from bodyformer.runtime.prior import (Prior, PriorFileError, full_gaussian_prior, load_prior, mixture_prior,
+                                     recording_mixture_prior)
 
 D = 8
 
@@ -57,6 +58,24 @@ def test_a_full_covariance_gaussian_samples_where_the_posteriors_lie():
         400, seed=0, temperature=1.0)
     assert off_plane(eta_full) < 0.2 < 2.0 < off_plane(eta_diagonal)
     assert np.allclose(np.cov(eta_full, rowvar=False), np.cov(means, rowvar=False), atol=1.5)
+
+
+def test_a_recording_mixture_draws_a_recordings_style():
+    """Three recordings, far apart, of four windows each: a component per recording at its windows'
+    mean, with the windows' spread about it (the same for every component) plus their own."""
+    rng = np.random.default_rng(3)
+    styles = rng.normal(0, 10, (3, D))
+    recordings = np.repeat(["a", "b", "c"], 4)
+    means = styles[[0] * 4 + [1] * 4 + [2] * 4] + rng.normal(0, 0.5, (12, D))
+    logvar = np.full((12, D), 2 * np.log(0.1))
+    prior = recording_mixture_prior(means, logvar, recordings)
+    assert prior.kind == "mixture" and prior.component_mu.shape == (3, D)
+    assert np.allclose(prior.component_mu, [means[recordings == r].mean(0) for r in "abc"], atol=1e-5)
+    within = np.mean([(means[recordings == r] - means[recordings == r].mean(0)) ** 2 for r in "abc"], axis=(0, 1))
+    assert np.allclose(prior.component_std ** 2, within + 0.01, rtol=1e-4)
+    eta = prior.sample(30, seed=0, temperature=1.0)
+    nearest = np.linalg.norm(eta[:, None] - styles[None], axis=-1).min(-1)
+    assert nearest.max() < 4.0 < np.linalg.norm(styles[0] - styles[1])  # every draw is one recording's style
 
 
 @pytest.mark.parametrize("prior", [Prior(np.ones(D, np.float32), np.full(D, 2.0, np.float32)), _mixture(),

@@ -1,0 +1,32 @@
+"""The posteriors q(eta | y) of a run's training windows, for a prior fitted after training
+(`export --prior styles`, which needs to know each window's recording)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from bodyformer.data.windows import TrainingWindows
+from bodyformer.nn import BodyFormer
+from bodyformer.train.objectives import window_posteriors
+
+BATCH = 64
+
+
+def run_window_posteriors(model: BodyFormer, state: dict, windows_file: Path
+                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(mu, logvar) [K,d] of the K windows in `windows_file` (TrainingWindows, as `bodyformer train`
+    keeps them in <run>/windows/train.npz), normalised with the checkpoint `state`'s statistics, and
+    the recording id of each [K]."""
+    windows = TrainingWindows.load(windows_file)
+    if windows.motion.shape[-1] != model.config.pose_dim:
+        raise ValueError(f"{windows_file}: windows of {windows.motion.shape[-1]} pose channels, the model has "
+                         f"{model.config.pose_dim}: not the windows this checkpoint was trained on")
+    stats = state["normalisation"]
+    motion = (torch.as_tensor(windows.motion) - stats["motion_mean"]) / stats["motion_std"]
+    mode, mode_time = torch.as_tensor(windows.mode), torch.as_tensor(windows.mode_time)
+    batches = [{"motion": motion[i:i + BATCH].float(), "mode": mode[i:i + BATCH].long(),
+                "mode_time": mode_time[i:i + BATCH].float()} for i in range(0, len(motion), BATCH)]
+    mu, logvar = window_posteriors(model.eval(), batches)
+    return mu.numpy(), logvar.numpy(), np.asarray(windows.recording_ids)
