@@ -1,7 +1,7 @@
 """The prior served samples draw their noise eta from: `prior.npz` in a version directory.
 
 Three forms, told apart by the arrays the file holds (plain arrays, loaded without pickle):
-- a diagonal Gaussian: `mu`, `logvar` [d] (every version in the store);
+- a diagonal Gaussian: `mu`, `logvar` [d] (demo v7 and every version before it);
 - a full-covariance Gaussian: `scale_tril` [d,d] besides `mu`, `logvar` (its diagonal), the
   covariance's Cholesky factor. The training windows' posterior means lie near a subspace (95% of
   their variance in 15 of demo v7's 128 dimensions); a diagonal Gaussian spreads the same variance
@@ -15,7 +15,7 @@ Three forms, told apart by the arrays the file holds (plain arrays, loaded witho
   training windows' posteriors q(eta | y), or one per training recording (`export --prior
   styles`): 81% of the variance of demo v7's posterior means lies between recordings, each of
   which keeps one style and posture, so a draw from a recording's component takes a style the
-  capture has.
+  capture has (demo v8).
 
 Temperature t scales the spread about `mu` alike in all three: eta = mu + t (x - mu), x a draw from
 the prior; 0 gives `mu`, 1 the prior itself. `export --prior-scale` narrows the file the same way.
