@@ -21,9 +21,11 @@ def stats_to_tensors(stats: NormalisationStats) -> dict[str, torch.Tensor]:
 
 class WindowDataset(Dataset):
     """Normalised windows: speech [N,T,59], mode [N,T] int, mode_time [N,T], motion [N,T,6J], and
-    gesture [N,T] bool (inside a labelled gesture clip). Each item also carries a partner window of
-    the same recording, drawn afresh each time (`partner_motion`, `partner_mode`, `partner_mode_time`):
-    what the recording keeps throughout (its style, its posture) but not what this window does."""
+    gesture [N,T] bool (inside a labelled gesture clip). With `draw_partners` set (TrainConfig.style_dims),
+    each item also carries a partner window of the same recording, drawn afresh each time
+    (`partner_motion`, `partner_mode`, `partner_mode_time`): what the recording keeps throughout (its
+    style, its posture) but not what this window does. Off, no draw touches torch's random stream, so
+    a recipe without a style latent trains as it did before partners existed."""
 
     def __init__(self, speech: np.ndarray, mode: np.ndarray, mode_time: np.ndarray, motion: np.ndarray,
                  gesture: np.ndarray, stats: NormalisationStats, partners: list[np.ndarray] | None = None):
@@ -33,16 +35,20 @@ class WindowDataset(Dataset):
         self.motion = torch.as_tensor((motion - stats.motion_mean) / stats.motion_std, dtype=torch.float32)
         self.gesture = torch.as_tensor(gesture, dtype=torch.bool)
         self.partners = partners if partners is not None else [np.array([i]) for i in range(len(speech))]
+        self.draw_partners = False
 
     def __len__(self) -> int:
         return self.speech.shape[0]
 
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
+        item = {"speech": self.speech[i], "mode": self.mode[i], "mode_time": self.mode_time[i],
+                "motion": self.motion[i], "gesture": self.gesture[i]}
+        if not self.draw_partners:
+            return item
         choices = self.partners[i]
         j = int(choices[torch.randint(len(choices), ()).item()])
-        return {"speech": self.speech[i], "mode": self.mode[i], "mode_time": self.mode_time[i],
-                "motion": self.motion[i], "gesture": self.gesture[i], "partner_motion": self.motion[j],
-                "partner_mode": self.mode[j], "partner_mode_time": self.mode_time[j]}
+        return item | {"partner_motion": self.motion[j], "partner_mode": self.mode[j],
+                       "partner_mode_time": self.mode_time[j]}
 
 
 def recording_partners(recording_ids: tuple[str, ...], starts: np.ndarray, length: int) -> list[np.ndarray]:

@@ -95,6 +95,8 @@ class Trainer:
         self.device = ddp.device
         torch.manual_seed(config.seed)  # the same initial weights on every rank
         self.model = BodyFormer(model_config).to(self.device)
+        for dataset in (data.train, data.val):
+            dataset.draw_partners = config.style_dims > 0
         self.log = RunLog(self.run_dir, enabled=ddp.is_main)
         if ddp.is_main:
             self.run_dir.mkdir(parents=True, exist_ok=True)

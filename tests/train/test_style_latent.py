@@ -28,6 +28,8 @@ def test_partners_are_other_windows_of_the_recording_clear_of_it():
 
 def test_dataset_items_carry_a_partner_of_the_same_recording(windows):
     data = training_data(windows, val_fraction=0.34, seed=0)
+    assert "partner_motion" not in data.train[0]  # off unless a style latent asks for partners
+    data.train.draw_partners = True
     torch.manual_seed(0)
     for i in range(len(data.train)):
         item = data.train[i]
@@ -49,6 +51,7 @@ def test_the_style_dimensions_come_from_the_partner_window(windows):
     data = training_data(windows, val_fraction=0.34, seed=0)
     model = BodyFormer(MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16))
     objective = CrossModalObjective(model, TRAIN_CONFIGS["tiny"].with_(style_dims=4), torch.ones(3), torch.zeros(32))
+    data.train.draw_partners = True
     etas = []
     model.decode = lambda prev, mode, mode_time, eta, memory, right_context=None: etas.append(eta) or prev
     batch = {k: torch.stack([data.train[i][k] for i in range(4)]) for k in data.train[0]}
