@@ -5,10 +5,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import torch
 
-from bodyformer.data.windows import TrainingWindows
+from bodyformer.data.windows import NormalisationStats, TrainingWindows
 from bodyformer.nn import BodyFormer
+from bodyformer.train.data import WindowDataset
 from bodyformer.train.objectives import window_posteriors
 
 BATCH = 64
@@ -17,16 +17,15 @@ BATCH = 64
 def run_window_posteriors(model: BodyFormer, state: dict, windows_file: Path
                           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(mu, logvar) [K,d] of the K windows in `windows_file` (TrainingWindows, as `bodyformer train`
-    keeps them in <run>/windows/train.npz), normalised with the checkpoint `state`'s statistics, and
-    the recording id of each [K]."""
+    keeps them in <run>/windows/train.npz), normalised as training does (WindowDataset, with the
+    checkpoint `state`'s statistics), and the recording id of each [K]."""
     windows = TrainingWindows.load(windows_file)
     if windows.motion.shape[-1] != model.config.pose_dim:
         raise ValueError(f"{windows_file}: windows of {windows.motion.shape[-1]} pose channels, the model has "
                          f"{model.config.pose_dim}: not the windows this checkpoint was trained on")
-    stats = state["normalisation"]
-    motion = (torch.as_tensor(windows.motion) - stats["motion_mean"]) / stats["motion_std"]
-    mode, mode_time = torch.as_tensor(windows.mode), torch.as_tensor(windows.mode_time)
-    batches = [{"motion": motion[i:i + BATCH].float(), "mode": mode[i:i + BATCH].long(),
-                "mode_time": mode_time[i:i + BATCH].float()} for i in range(0, len(motion), BATCH)]
+    stats = NormalisationStats(**{name: np.asarray(v) for name, v in state["normalisation"].items()})
+    dataset = WindowDataset(windows.speech, windows.mode, windows.mode_time, windows.motion, windows.gesture, stats)
+    batches = [{"motion": dataset.motion[i:i + BATCH], "mode": dataset.mode[i:i + BATCH],
+                "mode_time": dataset.mode_time[i:i + BATCH]} for i in range(0, len(dataset), BATCH)]
     mu, logvar = window_posteriors(model.eval(), batches)
     return mu.numpy(), logvar.numpy(), np.asarray(windows.recording_ids)

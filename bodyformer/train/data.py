@@ -34,7 +34,7 @@ class WindowDataset(Dataset):
         self.mode_time = torch.as_tensor(mode_time, dtype=torch.float32)
         self.motion = torch.as_tensor((motion - stats.motion_mean) / stats.motion_std, dtype=torch.float32)
         self.gesture = torch.as_tensor(gesture, dtype=torch.bool)
-        self.partners = partners if partners is not None else [np.array([i]) for i in range(len(speech))]
+        self.partners = partners  # [N] arrays of window indices (recording_partners); needed to draw
         self.draw_partners = False
 
     def __len__(self) -> int:
