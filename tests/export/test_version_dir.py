@@ -70,3 +70,16 @@ def test_the_manifests_network_is_the_config_less_what_the_manifest_states_elsew
 
     network, config = {f.name for f in fields(Network)}, {f.name for f in fields(BodyFormerConfig)}
     assert network | set(STATED_ELSEWHERE) == config and not network & set(STATED_ELSEWHERE)
+
+
+def test_shipped_model_cards_state_their_licence_once():
+    # the cards of model_store/ are edited by hand after export (figures, recipes): one Licence section
+    # each, naming the licence the model's manifest carries
+    store = Path(__file__).resolve().parents[2] / "model_store"
+    cards = sorted(store.glob("*/[0-9]*/MODEL_CARD.md"))
+    assert cards, store
+    for card in cards:
+        text = card.read_text()
+        assert text.count("\n## Licence\n") == 1, card
+        licence = ModelManifest.load(card.parent).licence
+        assert licence and licence in text.split("\n## Licence\n", 1)[1].split("\n## ", 1)[0], card
