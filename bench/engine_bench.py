@@ -209,21 +209,23 @@ def request_costs(clients: int) -> dict:
     engine = models[True]._engine
 
     def counters() -> tuple[float, ...]:
-        return engine.batches, engine.rows_served, engine.step_seconds, engine.graph_seconds
+        return engine.batches, engine.rows_served, engine.step_seconds, engine.graph_seconds, engine.let_in_seconds
 
-    runner_seconds = wall_seconds = 0.0
+    runner_seconds = wall_seconds = let_in_seconds = 0.0
     for on in (False, True, False, True):
         before, started = counters(), time.perf_counter()
         c.setdefault(f"in_process_rps_{'on' if on else 'off'}", []).append(concurrent(on))
         if on:
             wall_seconds += time.perf_counter() - started
-            steps, rows, step_seconds, graph_seconds = (after - first for after, first in zip(counters(), before))
+            steps, rows, step_seconds, graph_seconds, let_in = (after - first for after, first in zip(counters(), before))
             runner_seconds += step_seconds
+            let_in_seconds += let_in
             c.setdefault("steps", []).append({"steps": steps, "mean_batch": rows / steps,
                                               "graph_ms_per_step": 1000 * graph_seconds / steps,
                                               "bookkeeping_ms_per_step": 1000 * (step_seconds - graph_seconds) / steps})
     # the runner is one thread: the share of the wall time it spends in steps is how close it is to the ceiling
     c["runner_busy_share"] = runner_seconds / wall_seconds
+    c["runner_let_in_share"] = let_in_seconds / wall_seconds
     f, g1, g8 = c["features_ms"], c["generate_n1_ms"], c["generate_n8_ms"]
     # the same cores busy either way: off, each request does f + g1; on, eight share one N=8 generation
     c["engine_ceiling"] = (f + g1) / (f + g8 / 8)
@@ -236,7 +238,8 @@ def request_costs(clients: int) -> dict:
     s = c["steps"]
     print(f"  engine on: the runner spent {100 * c['runner_busy_share']:.0f}% of the wall time in steps; a step of "
           f"{np.mean([x['mean_batch'] for x in s]):.1f} rows took {np.mean([x['graph_ms_per_step'] for x in s]):.2f} ms "
-          f"in the graph and {np.mean([x['bookkeeping_ms_per_step'] for x in s]):.2f} ms around it")
+          f"in the graph and {np.mean([x['bookkeeping_ms_per_step'] for x in s]):.2f} ms around it; "
+          f"{100 * c['runner_let_in_share']:.0f}% of the wall time it waited between steps while threads wrote their rows")
     return c
 
 

@@ -83,8 +83,9 @@ class StepEngine:
         self.batches = 0  # steps run, and rows they served: the mean batch is their ratio
         self.rows_served = 0
         self.alone_steps = 0  # of those steps, the ones run through decoder_step.onnx
-        # where the runner's time goes: in the steps (graph and bookkeeping), and of that in the graph
-        self.step_seconds = self.graph_seconds = 0.0
+        # where the runner's time goes: in the steps (graph and bookkeeping), and of that in the graph;
+        # and between steps, waiting while threads write their rows
+        self.step_seconds = self.graph_seconds = self.let_in_seconds = 0.0
         self._allocate(_GROWTH, CACHE_BLOCK, CACHE_BLOCK)
 
     @contextmanager
@@ -200,7 +201,9 @@ class StepEngine:
                     done.woken.set()
                 self._active = [d for d in self._active if d.left]
                 if self._waiting:  # let in a thread writing its rows; it notifies on leaving
+                    started = time.perf_counter()
                     self._lock.wait(_LET_IN_SECONDS)
+                    self.let_in_seconds += time.perf_counter() - started
 
     def _run(self, rows: int, active: list[BatchedStepDecoder]) -> None:
         """One step of every run in `active` through one batch over rows [0, rows); under the lock,
