@@ -53,6 +53,28 @@ def test_a_request_makes_the_same_motion_with_or_without_neighbours(model, unbat
     assert model._engine.step_seconds > model._engine.graph_seconds > 0  # the runner's time, as the bench reads it
 
 
+def test_every_generation_among_neighbours_makes_its_own_motion(model, features):
+    # each writes its windows' memory into its rows between the others' steps, which remake the arrays as
+    # memories and caches grow and shrink: a write lost or misplaced would change that generation's motion
+    clips = [features(20 + 37 * i, seed=50 + i) for i in range(8)]
+    alone = [model.generate(clip, 1 + i % 2, seed=i).rotations for i, clip in enumerate(clips)]
+    results = {}
+
+    def run(i: int) -> None:
+        time.sleep(0.001 * (i % 3))
+        for _ in range(2):
+            results[i] = model.generate(clips[i], 1 + i % 2, seed=i).rotations
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(len(clips))]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    for i, expected in enumerate(alone):
+        assert np.abs(results[i] - expected).max() < 1e-5, f"generation {i}"
+    assert not model._engine._holders  # every generation gave its rows back
+
+
 def test_an_abandoned_stream_gives_its_rows_back(model, features):
     stream = model.generate_stream(features(90), 2, seed=1, chunk_frames=5)
     next(stream)
