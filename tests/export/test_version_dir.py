@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from bodyformer.runtime.manifest import REQUIRED_FILES, ModelManifest
+from bodyformer.runtime.store import project_store, scan_store
 from modelkit import export_random_model
 
 
@@ -75,10 +76,9 @@ def test_the_manifests_network_is_the_config_less_what_the_manifest_states_elsew
 def test_shipped_model_cards_state_their_licence_once():
     # the cards of model_store/ are edited by hand after export (figures, recipes): one Licence section
     # each, naming the licence the model's manifest carries
-    store = Path(__file__).resolve().parents[2] / "model_store"
-    cards = sorted(store.glob("*/[0-9]*/MODEL_CARD.md"))
-    assert cards, store
-    for card in cards:
+    versions = [d for found in scan_store(project_store()).values() for d in found.values()]
+    assert versions, project_store()
+    for card in (d / "MODEL_CARD.md" for d in versions):
         text = card.read_text()
         assert text.count("\n## Licence\n") == 1, card
         licence = ModelManifest.load(card.parent).licence
