@@ -25,6 +25,10 @@ class TrainConfig(DictConfig):
     mask_noise_ratio: float = 0.1
     # phase 2 loss: MSE + magnitude_weight * L_m + lambda3 * KL, lambda3 cycling kl_min -> kl_max
     magnitude_weight: float = 0.3
+    # + speed_distribution_weight * each joint's speeds sorted within chunks of speed_distribution_frames
+    # (train.losses.speed_distribution_loss): the amount of motion without its exact timing
+    speed_distribution_weight: float = 0.0
+    speed_distribution_frames: int = 20
     kl_min: float = 0.2
     kl_max: float = 3.0
     kl_cycle_epochs: int = 10
@@ -40,7 +44,7 @@ class TrainConfig(DictConfig):
     # this share of training windows decodes with another window's posterior draw (detached), as served
     # samples draw eta independently of the motion they make: the decoder must then find the gesture
     # in the words, and learns to make sense of a latent that does not match them (at 0.5 on demo v6's
-    # recipe the motion went still and the gestures vague: README, "Train on your own corpus")
+    # recipe the motion went still and the gestures vague: docs/training-trials.md)
     latent_swap: float = 0.0
     # the last style_dims of eta come from the posterior of a partner window of the same recording
     # (train.data.recording_partners: one not overlapping it where the recording allows), the rest

@@ -34,14 +34,38 @@ def magnitude_loss(pred: torch.Tensor, target: torch.Tensor, joint_weights: torc
     """L_m: squared difference of each joint's velocity norm ||z_t - z_{t-1}|| (6D per joint),
     predicted against ground truth, averaged over frames and joints (weighted by joint_weights [J]
     and by the later frame's frame_weights [B,T], each mean 1, when given). pred/target [B,T,6J]."""
-    B, T, P = pred.shape
-    vel_pred = (pred[:, 1:] - pred[:, :-1]).view(B, T - 1, P // 6, 6).norm(dim=-1)  # [B,T-1,J]
-    vel_true = (target[:, 1:] - target[:, :-1]).view(B, T - 1, P // 6, 6).norm(dim=-1)
+    vel_pred, vel_true = joint_speeds(pred), joint_speeds(target)  # [B,T-1,J]
     err = (vel_pred - vel_true) ** 2
     if joint_weights is not None:
         err = err * joint_weights
     if frame_weights is not None:
         err = err * frame_weights[:, 1:].unsqueeze(-1)
+    return err.mean()
+
+
+def joint_speeds(motion: torch.Tensor) -> torch.Tensor:
+    """Each joint's velocity norm ||z_t - z_{t-1}|| over its 6D channels: [B,T,6J] -> [B,T-1,J]."""
+    B, T, P = motion.shape
+    return (motion[:, 1:] - motion[:, :-1]).view(B, T - 1, P // 6, 6).norm(dim=-1)
+
+
+def speed_distribution_loss(pred: torch.Tensor, target: torch.Tensor, chunk: int,
+                            joint_weights: torch.Tensor | None = None) -> torch.Tensor:
+    """Squared difference of each joint's speeds sorted within consecutive chunks of `chunk` frames,
+    predicted against ground truth ([B,T,6J] each; a last partial chunk is left out). Within a chunk
+    it asks how much and how peaked the motion is, not when: a beat made a few frames off its
+    syllable costs nothing here, where the magnitude loss and the MSE pay for it twice, and a speed
+    averaged over the uncertain timings (the still arm) pays in full."""
+    vel_pred, vel_true = joint_speeds(pred), joint_speeds(target)  # [B,T-1,J]
+    B, S, J = vel_pred.shape
+    if chunk < 2 or chunk > S:
+        raise ValueError(f"speed_distribution_frames {chunk}: must be between 2 and the window's {S} speeds")
+    usable = S // chunk * chunk
+    sorted_pred = vel_pred[:, :usable].reshape(B, -1, chunk, J).sort(dim=2).values
+    sorted_true = vel_true[:, :usable].reshape(B, -1, chunk, J).sort(dim=2).values
+    err = (sorted_pred - sorted_true) ** 2  # [B,K,chunk,J]
+    if joint_weights is not None:
+        err = err * joint_weights
     return err.mean()
 
 
