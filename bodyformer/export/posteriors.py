@@ -8,6 +8,7 @@ import numpy as np
 
 from bodyformer.data.windows import NormalisationStats, TrainingWindows
 from bodyformer.nn import BodyFormer
+from bodyformer.train.config import TrainConfig
 from bodyformer.train.data import WindowDataset
 from bodyformer.train.objectives import window_posteriors
 
@@ -27,5 +28,5 @@ def run_window_posteriors(model: BodyFormer, state: dict, windows_file: Path
     dataset = WindowDataset(windows.speech, windows.mode, windows.mode_time, windows.motion, windows.gesture, stats)
     batches = [{"motion": dataset.motion[i:i + BATCH], "mode": dataset.mode[i:i + BATCH],
                 "mode_time": dataset.mode_time[i:i + BATCH]} for i in range(0, len(dataset), BATCH)]
-    mu, logvar = window_posteriors(model.eval(), batches)
+    mu, logvar = window_posteriors(model.eval(), batches, TrainConfig.from_dict(state.get("train_config", {})))
     return mu.numpy(), logvar.numpy(), np.asarray(windows.recording_ids)

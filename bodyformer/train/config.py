@@ -51,6 +51,10 @@ class TrainConfig(DictConfig):
     # from the window's own: those dimensions can carry only what the recording keeps throughout (its
     # style, its posture), so a served sample can vary them without contradicting the words
     style_dims: int = 0
+    # with style_dims, the window's own posterior sees its motion less the window's mean pose, so the
+    # posture a served sample takes can come from the style half alone (drawn from the recordings'
+    # styles), not from the half that must follow the words (train.objectives.own_motion)
+    posture_in_style: bool = False
     # scheduled sampling (Mihaylova and Martins 2019): this share of the decoder's pose inputs, ramped
     # up with the dropout annealing, comes from the model's own output of an earlier no-grad pass;
     # each further pass feeds the previous pass's output (a deeper rollout)

@@ -57,6 +57,8 @@ class CrossModalObjective(nn.Module):
     def __init__(self, model: BodyFormer, config: TrainConfig, joint_weights: torch.Tensor | None = None,
                  no_words: torch.Tensor | None = None, mel_stats: tuple[torch.Tensor, torch.Tensor] | None = None):
         super().__init__()
+        if config.posture_in_style and not config.style_dims:
+            raise ValueError("posture_in_style=true needs a style half to carry the posture: set style_dims too")
         self.model = model
         self.config = config
         self.register_buffer("joint_weights", joint_weights, persistent=False)
@@ -75,7 +77,7 @@ class CrossModalObjective(nn.Module):
         if c.word_dropout > 0:
             speech = drop_words(speech, c.word_dropout, self.no_words)
         speech = spec_augment(speech, c.spec_augment_max)
-        mu, logvar = m.posterior_params(motion, mode, mode_time)  # [B,d] each
+        mu, logvar = m.posterior_params(own_motion(motion, c.posture_in_style), mode, mode_time)  # [B,d] each
         if c.style_dims:
             partner = m.posterior_params(batch["partner_motion"], batch["partner_mode"], batch["partner_mode_time"])
             mu, logvar = (with_partner_style(own, theirs, c.style_dims) for own, theirs in zip((mu, logvar), partner))
@@ -117,6 +119,12 @@ class CrossModalObjective(nn.Module):
         return prev
 
 
+def own_motion(motion: torch.Tensor, posture_in_style: bool) -> torch.Tensor:
+    """What a window's own posterior sees of its motion [B,T,6J]: all of it, or with
+    TrainConfig.posture_in_style its motion about the window's mean pose (its velocity is the same)."""
+    return motion - motion.mean(dim=1, keepdim=True) if posture_in_style else motion
+
+
 def with_partner_style(own: torch.Tensor, partner: torch.Tensor, style_dims: int) -> torch.Tensor:
     """own [B,d] with its last `style_dims` columns taken from partner [B,d] (TrainConfig.style_dims)."""
     if not 0 < style_dims < own.shape[-1]:
@@ -142,12 +150,18 @@ def live_right_context(batch: int, share: float, hops: int, device: torch.device
 
 
 @torch.no_grad()
-def window_posteriors(model: BodyFormer, batches: list[Batch]) -> tuple[torch.Tensor, torch.Tensor]:
-    """(mu, logvar) [K,d]: the posterior q(eta | y) of each of the K windows in `batches`. Their
-    equal-weight mixture is the aggregate posterior, the distribution served samples should follow."""
+def window_posteriors(model: BodyFormer, batches: list[Batch], config: TrainConfig
+                      ) -> tuple[torch.Tensor, torch.Tensor]:
+    """(mu, logvar) [K,d]: the posterior q(eta | y) of each of the K windows in `batches`, the
+    window its own style partner. Their equal-weight mixture is the aggregate posterior, the
+    distribution served samples should follow."""
     mus, logvars = [], []
     for batch in batches:
-        mu, logvar = model.posterior_params(batch["motion"], batch["mode"], batch["mode_time"])
+        motion, mode, mode_time = batch["motion"], batch["mode"], batch["mode_time"]
+        mu, logvar = model.posterior_params(own_motion(motion, config.posture_in_style), mode, mode_time)
+        if config.posture_in_style:
+            whole = model.posterior_params(motion, mode, mode_time)
+            mu, logvar = (with_partner_style(own, style, config.style_dims) for own, style in zip((mu, logvar), whole))
         mus.append(mu)
         logvars.append(logvar)
     return torch.cat(mus), torch.cat(logvars)

@@ -231,7 +231,7 @@ class Trainer:
         windows = [self.data.train[int(i)] for i in chosen]
         batches = [{k: torch.stack([w[k] for w in windows[i:i + 64]]).to(self.device) for k in windows[0]}
                    for i in range(0, len(windows), 64)]
-        mu, logvar = window_posteriors(self.model, batches)
+        mu, logvar = window_posteriors(self.model, batches, self.config)
         return mixture_prior(mu.cpu().numpy(), logvar.cpu().numpy())
 
     def _sampling_prior(self, aggregate: Prior | None = None) -> tuple[torch.Tensor, torch.Tensor]:

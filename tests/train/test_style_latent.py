@@ -9,7 +9,7 @@ import torch
 from bodyformer.nn import MODEL_CONFIGS, BodyFormer
 from bodyformer.train.config import TRAIN_CONFIGS
 from bodyformer.train.data import recording_partners, training_data
-from bodyformer.train.objectives import CrossModalObjective, with_partner_style
+from bodyformer.train.objectives import CrossModalObjective, window_posteriors, with_partner_style
 from bodyformer.train.trainer import Trainer
 
 torch.set_num_threads(1)
@@ -63,8 +63,29 @@ def test_the_style_dimensions_come_from_the_partner_window(windows):
     assert not torch.allclose(etas[0][:, :-4], etas[1][:, :-4])
 
 
-def test_a_run_with_a_style_latent_trains(windows, tmp_path):
+@pytest.mark.parametrize("posture_in_style", [False, True])
+def test_a_run_with_a_style_latent_trains(windows, tmp_path, posture_in_style):
     data = training_data(windows, val_fraction=0.34, seed=0)
-    config = TRAIN_CONFIGS["tiny"].with_(style_dims=4, kl_units="elements", prior_fit="aggregate")
+    config = TRAIN_CONFIGS["tiny"].with_(style_dims=4, kl_units="elements", prior_fit="aggregate",
+                                         posture_in_style=posture_in_style)
     summary = Trainer(MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16), config, data, tmp_path).fit()
     assert np.isfinite(summary["val"]["kl_window"]) and (tmp_path / "best.pt").is_file()
+
+
+def test_with_posture_in_style_the_own_half_cannot_see_the_posture(windows):
+    """posture_in_style: a window moved to another posture (every pose channel shifted alike) keeps
+    its own half of eta, and only the style half, from the whole motion, changes."""
+    data = training_data(windows, val_fraction=0.34, seed=0)
+    model = BodyFormer(MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16)).eval()
+    config = TRAIN_CONFIGS["tiny"].with_(style_dims=4, posture_in_style=True)
+    batch = {k: torch.stack([data.train[i][k] for i in range(4)]) for k in ("motion", "mode", "mode_time")}
+    moved = batch | {"motion": batch["motion"] + 1.0}
+    with torch.no_grad():
+        (mu, _), (mu_moved, _) = (window_posteriors(model, [b], config) for b in (batch, moved))
+    assert torch.allclose(mu[:, :-4], mu_moved[:, :-4], atol=1e-5)
+    assert not torch.allclose(mu[:, -4:], mu_moved[:, -4:], atol=1e-3)
+    with torch.no_grad():  # without the switch the own half sees the posture too
+        whole, whole_moved = (window_posteriors(model, [b], config.with_(posture_in_style=False))[0] for b in (batch, moved))
+    assert not torch.allclose(whole[:, :-4], whole_moved[:, :-4], atol=1e-3)
+    with pytest.raises(ValueError, match="set style_dims"):
+        CrossModalObjective(model, TRAIN_CONFIGS["tiny"].with_(posture_in_style=True))

@@ -123,7 +123,7 @@ def test_aggregate_posterior_moment_matches_the_posteriors(windows):
     data = training_data(windows, val_fraction=0.34, seed=0)
     model = BodyFormer(MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16)).eval()
     batch = {k: torch.stack([data.train[i][k] for i in range(len(data.train))]) for k in data.train[0]}
-    q_mu, q_logvar = window_posteriors(model, [batch])
+    q_mu, q_logvar = window_posteriors(model, [batch], TRAIN_CONFIGS["tiny"])
     assert torch.equal(q_mu, model.posterior_params(batch["motion"], batch["mode"], batch["mode_time"])[0])
     aggregate = mixture_prior(q_mu.numpy(), q_logvar.numpy())  # what the trainer fits and export serves
     mu, logvar = torch.as_tensor(aggregate.mu), torch.as_tensor(2 * np.log(aggregate.std))
