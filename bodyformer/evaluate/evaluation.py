@@ -15,7 +15,7 @@ from bodyformer.evaluate.ground_truth import EvaluationRecording
 from bodyformer.evaluate.holds import Holds, gesture_free_frames, handedness, longest_holds
 from bodyformer.evaluate.maje import maje
 from bodyformer.evaluate.semantic import NONE, GestureClassifier, Segment
-from bodyformer.evaluate.velocity import ModeVelocity, summed_velocity_norm, velocity_per_mode
+from bodyformer.evaluate.velocity import ModeVelocity, mean_difference_norm, summed_velocity_norm, velocity_per_mode
 
 GROUND_TRUTH = "Ground truth"
 # where a stroke may start, from its phrase's start: a little before (anticipation) or after (delay)
@@ -43,6 +43,8 @@ class SystemResult:
     maje_mm: float
     fgd: float
     velocity: ModeVelocity
+    acceleration: float  # summed over joints, mean over frames (cm/frame^2), every mode
+    jerk: float  # the same for the third difference (cm/frame^3)
     diversity_mm: float  # nan for the ground truth (one sample)
     semantic: SemanticScore | None  # None: the corpus has no gesture labels
     holds: Holds  # the longest of any sample of any recording
@@ -147,6 +149,8 @@ def score(name: str, samples: dict[str, np.ndarray], test: list[EvaluationRecord
         maje_mm=float(np.mean([maje(samples[r.id], truth[r.id]) for r in test])),
         fgd=fgd.distance(list(truth.values()), [s for r in test for s in samples[r.id]]),
         velocity=velocity_per_mode([summed_velocity_norm(samples[r.id]) for r in test], [r.mode for r in test]),
+        acceleration=mean_difference_norm(list(samples.values()), 2),
+        jerk=mean_difference_norm(list(samples.values()), 3),
         diversity_mm=float(np.mean([diversity(samples[r.id]) for r in test])) if many else float("nan"),
         semantic=None if classifier is None else semantic_score(classifier, test, samples),
         holds=_longest_holds(samples, test),

@@ -61,8 +61,9 @@ def write_report(out_dir: Path, systems: list[SystemResult], truth: SystemResult
     for s in [truth, *systems]:
         cells = [f"{_number(m)} ± {_number(d)}" for m, d in zip(s.velocity.mean, s.velocity.std)]
         lines.append(f"| {s.name} | " + " | ".join(cells) + " |")
-    lines += ["", f"![velocity per mode]({VELOCITY_PLOT})", "",
-              "## Semantic gesture accuracy (not measured in the paper)", ""]
+    lines += ["", f"![velocity per mode]({VELOCITY_PLOT})", ""]
+    lines += _smoothness_section(truth, [truth, *systems])
+    lines += ["", "## Semantic gesture accuracy (not measured in the paper)", ""]
     lines += _semantic_section([truth, *systems])
     lines += ["", "## Holds and handedness (not measured in the paper)", ""]
     lines += _holds_section([truth, *systems])
@@ -114,6 +115,18 @@ def _semantic_section(everyone: list[SystemResult]) -> list[str]:
     return lines
 
 
+def _smoothness_section(truth: SystemResult, everyone: list[SystemResult]) -> list[str]:
+    lines = ["## Acceleration and jerk (not measured in the paper)", "",
+             "The same sum over joints for the second and third differences of positions over frames, "
+             "averaged over every frame: motion that reaches the ground truth's velocity by jitter shows here "
+             "as a multiple of the ground truth's jerk.", "",
+             "| system | acceleration (cm/frame²) | jerk (cm/frame³) | jerk, x ground truth |",
+             "| --- | --- | --- | --- |"]
+    for s in everyone:
+        lines.append(f"| {s.name} | {_number(s.acceleration)} | {_number(s.jerk)} | {_number(s.jerk / truth.jerk)} |")
+    return lines
+
+
 def _holds_section(everyone: list[SystemResult]) -> list[str]:
     lines = [f"The longest hold is the longest run, in any sample, of both hands slower than {STILL_CM_PER_S:g} "
              "cm/s (still) or of a hand above its shoulder (raised), outside every labelled gesture's "
@@ -143,7 +156,8 @@ def _system_figures(s: SystemResult) -> dict:
                 else {key: _finite(value) for key, value in asdict(s.semantic).items()})
     hands = None if s.handedness is None else {key: _finite(value) for key, value in s.handedness.items()}
     return {"name": s.name, "maje_mm": _finite(s.maje_mm), "fgd": _finite(s.fgd),
-            "diversity_mm": _finite(s.diversity_mm), "velocity": velocity, "semantic": semantic,
+            "diversity_mm": _finite(s.diversity_mm), "velocity": velocity,
+            "acceleration": _finite(s.acceleration), "jerk": _finite(s.jerk), "semantic": semantic,
             "longest_hold_s": {"still": _finite(s.holds.still_s), "raised": _finite(s.holds.raised_s)},
             "handedness": hands}
 

@@ -34,6 +34,7 @@ class SeedSpread:
 def _figures(s: SystemResult) -> dict[str, float]:
     figures = {"FGD": s.fgd, "diversity (mm)": s.diversity_mm, "MAJE (mm)": s.maje_mm}
     figures |= {f"velocity {mode} (cm/frame)": v for mode, v in zip(MODE_NAMES, s.velocity.mean)}
+    figures |= {"acceleration (cm/frame²)": s.acceleration, "jerk (cm/frame³)": s.jerk}
     if s.semantic is not None:
         figures |= {"semantic accuracy, trained phrasings (%)": 100 * s.semantic.accuracy_trained,
                     "semantic accuracy, held-out phrasings (%)": 100 * s.semantic.accuracy_held_out,

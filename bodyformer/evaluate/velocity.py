@@ -1,4 +1,6 @@
-"""Summed joint velocity norm per speaking mode (the paper's table 3)."""
+"""Summed joint velocity norm per speaking mode (the paper's table 3), and the same sum for the
+second and third differences (acceleration and jerk): a generator can reach the ground truth's
+velocity by jitter, which only those show."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -23,8 +25,22 @@ def summed_velocity_norm(positions: np.ndarray) -> np.ndarray:
     positions [..., T, J, 3] -> [..., T-1]; frame t's value is |p(t+1) - p(t)| summed over
     joints, in the skeleton's unit per frame (cm per frame at 20 fps for the demo corpus).
     """
-    step = np.diff(np.asarray(positions, dtype=np.float64), axis=-3)  # [..., T-1, J, 3]
-    return np.linalg.norm(step, axis=-1).sum(axis=-1)
+    return summed_difference_norm(positions, 1)
+
+
+def summed_difference_norm(positions: np.ndarray, order: int) -> np.ndarray:
+    """Sum over joints of the norm of each joint's `order`-th difference over frames: positions
+    [..., T, J, 3] -> [..., T-order], in the skeleton's unit per frame^order (1: velocity,
+    2: acceleration, 3: jerk)."""
+    difference = np.diff(np.asarray(positions, dtype=np.float64), n=order, axis=-3)  # [..., T-order, J, 3]
+    return np.linalg.norm(difference, axis=-1).sum(axis=-1)
+
+
+def mean_difference_norm(samples: list[np.ndarray], order: int) -> float:
+    """`summed_difference_norm` averaged over every frame of every sample of every sequence
+    (samples[i]: positions [..., T_i, J, 3])."""
+    values = np.concatenate([summed_difference_norm(s, order).ravel() for s in samples])
+    return float(values.mean()) if values.size else float("nan")
 
 
 def velocity_per_mode(velocities: list[np.ndarray], modes: list[np.ndarray]) -> ModeVelocity:

@@ -4,7 +4,7 @@ import pytest
 from bodyformer.constants import MODE_LS, MODE_NS, MODE_SS
 from bodyformer.evaluate.diversity import diversity
 from bodyformer.evaluate.maje import maje
-from bodyformer.evaluate.velocity import summed_velocity_norm, velocity_per_mode
+from bodyformer.evaluate.velocity import mean_difference_norm, summed_difference_norm, summed_velocity_norm, velocity_per_mode
 
 
 def test_maje_of_identical_motion_is_zero(rng, swing):
@@ -33,6 +33,21 @@ def test_velocity_per_mode_on_a_known_timeline():
     assert result.mean == pytest.approx((1.0, 2.0, 0.0))
     assert result.std == pytest.approx((0.0, 0.0, 0.0))
     assert result.frames == (4, 3, 3)
+
+
+def test_difference_norms_of_a_parabola_and_of_jitter(rng, swing):
+    # x = t^2: velocity 2t + 1, acceleration 2, jerk 0
+    positions = np.zeros((10, 1, 3))
+    positions[:, 0, 0] = np.arange(10.0) ** 2
+    np.testing.assert_allclose(summed_difference_norm(positions, 2), np.full(8, 2.0))
+    np.testing.assert_allclose(summed_difference_norm(positions, 3), np.zeros(7))
+    # 1 mm of frame-to-frame noise barely changes the velocity of a swing but multiplies its jerk
+    motion = swing(rng, 200)
+    jittered = motion + rng.normal(scale=0.1, size=motion.shape)
+    velocity, jittered_velocity = (mean_difference_norm([m], 1) for m in (motion, jittered))
+    jerk, jittered_jerk = (mean_difference_norm([m], 3) for m in (motion, jittered))
+    assert jittered_velocity < 1.5 * velocity
+    assert jittered_jerk > 3 * jerk
 
 
 def test_velocity_per_mode_pools_samples_and_leaves_missing_modes_nan():
