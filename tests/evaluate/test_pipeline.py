@@ -55,7 +55,7 @@ def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
     report = run_evaluation(config, ("Fake", noisy_truth), log=lambda *_: None, seeds={"Fake, seed 1": another_seed})
     text = report.read_text()
     for heading in ("Over 2 training seeds of one recipe", "| Fake | Fake, seed 1 |",
-                    "MAJE", "Summed velocity norm", "Semantic gesture accuracy", "Holds and handedness",
+                    "MAJE", "Summed velocity norm", "Acceleration and jerk", "Semantic gesture accuracy", "Holds and handedness",
                     "| Unmatch |", "| Unmatch, train motion |", "| Mean pose |"):
         assert heading in text
     assert (tmp_path / "report" / VELOCITY_PLOT).stat().st_size > 0
@@ -68,6 +68,8 @@ def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
     assert "classifier accuracy on the test split's true stroke spans" in results["sanity"]
     assert set(truth["longest_hold_s"]) == {"still", "raised"}  # values: tests/evaluate/test_holds.py
     assert set(truth["handedness"]) == {"left", "right", "both", "none", "varied", "gestures"}
+    jerk = {s["name"]: s["jerk"] for s in results["systems"]}
+    assert jerk["Ground truth"] > 0 and jerk["Mean pose"] == 0  # values: tests/evaluate/test_metrics.py
     fgds = [s["fgd"] for s in results["systems"][1:3]]
     assert fgds[0] != fgds[1]  # two seeds, two figures
     spread = results["over_seeds"]["figures"]["FGD"]
