@@ -37,6 +37,7 @@ class ValidationRecordings:
     classifier: GestureClassifier | None  # None: the corpus has no gesture labels
     unmatched_fgd: float  # "Unmatch, train motion" on these recordings: the FGD ratio's denominator
     truth_velocity: ModeVelocity  # the ground truth's speed per mode, the reference of the speed ratios
+    truth_jerk: float  # the ground truth's summed jerk (evaluate.velocity), the jerk ratio's reference
 
     @classmethod
     def load(cls, corpus: Path, split: str = "val", limit: int | None = None, num_samples: int = 4,
@@ -48,8 +49,9 @@ class ValidationRecordings:
         classifier = train_classifier(train, seed) if labelled else None
         unmatched = evaluate_system("Unmatch, train motion", unmatched_generator(recordings, train), recordings,
                                     fgd, None, num_samples, seed)
-        return cls(recordings, train[0].source.read_motion(FPS), fgd, classifier, unmatched.fgd,
-                   ground_truth_result(recordings, fgd, None).velocity)
+        truth = ground_truth_result(recordings, fgd, None)
+        return cls(recordings, train[0].source.read_motion(FPS), fgd, classifier, unmatched.fgd, truth.velocity,
+                   truth.jerk)
 
 
 def checkpoint_figures(state: dict, validation: ValidationRecordings, word_pca: Path, prior_scale: float,
@@ -80,7 +82,9 @@ def figures(result: SystemResult, validation: ValidationRecordings) -> dict[str,
     out = {"val_fgd": result.fgd, "val_fgd_ratio": result.fgd / validation.unmatched_fgd,
            "val_diversity_mm": result.diversity_mm, "val_raised_hand_s": result.holds.raised_s,
            **{f"val_speed_ratio_{mode}": ratio for mode, ratio in speeds.items()},
-           "val_speed_error": sum(abs(math.log(max(r, 1e-6))) for r in speeds.values()) / len(speeds)}
+           "val_speed_error": sum(abs(math.log(max(r, 1e-6))) for r in speeds.values()) / len(speeds),
+           # logged, not scored: a speed reached by jitter shows as a jerk well above the capture's
+           "val_jerk_ratio": result.jerk / validation.truth_jerk}
     if result.semantic is not None:
         s = result.semantic
         out |= {"val_semantic_trained": s.accuracy_trained, "val_semantic_held_out": s.accuracy_held_out,

@@ -19,7 +19,8 @@ SHOWN = (("choice_score", "choice score", 1.0), ("val_fgd", "FGD", 1.0), ("val_f
          ("val_stroke_found", "stroke found %", 100.0), ("val_onset_ms", "onset (ms)", 1.0),
          ("val_onset_lag_ms", "onset lag (ms)", 1.0),
          ("val_speed_ratio_NS", "speed NS / GT", 1.0), ("val_speed_ratio_SS", "speed SS / GT", 1.0),
-         ("val_speed_ratio_LS", "speed LS / GT", 1.0), ("val_diversity_mm", "diversity (mm)", 1.0),
+         ("val_speed_ratio_LS", "speed LS / GT", 1.0), ("val_jerk_ratio", "jerk / GT", 1.0),
+         ("val_diversity_mm", "diversity (mm)", 1.0),
          ("val_raised_hand_s", "raised hand (s)", 1.0))
 
 

@@ -12,7 +12,7 @@ EPOCH_COLUMNS = ("phase", "epoch", "split", "step", "lr", "loss", "msm", "mmm", 
                  # evaluate.checkpoint_figures: whole validation recordings, where free_run_figures asks
                  "val_fgd", "val_fgd_ratio", "val_semantic_trained", "val_semantic_held_out", "val_stroke_found",
                  "val_onset_ms", "val_onset_lag_ms", "val_speed_ratio_NS", "val_speed_ratio_SS", "val_speed_ratio_LS",
-                 "val_speed_error", "val_diversity_mm", "val_raised_hand_s", "choice_score",
+                 "val_speed_error", "val_jerk_ratio", "val_diversity_mm", "val_raised_hand_s", "choice_score",
                  "frames_per_second", "seconds")
 
 

@@ -86,6 +86,7 @@ def test_train_from_a_built_corpus(tmp_path):
     assert len(scores) == 2 and all(score > 0 for score in scores)
     for row in rows:
         assert 0 <= float(row["val_stroke_found"]) <= 1 and float(row["val_fgd"]) > 0
+        assert float(row["val_jerk_ratio"]) > 0  # logged beside the speed ratios, not scored
     # the FGD ratio is to one reference, real train motion on these recordings, scored once
     references = [float(r["val_fgd"]) / float(r["val_fgd_ratio"]) for r in rows]
     assert references[0] > 0 and references[1] == pytest.approx(references[0])
