@@ -64,7 +64,10 @@ def log_mel(audio: np.ndarray, rate: int, fps: int = FPS, n_mels: int = N_MELS) 
     framed = split_frames(audio, rate, fps)  # [T, hop]
     hop = framed.shape[1]
     power = np.abs(scipy.fft.rfft(framed * _window(hop), axis=1)) ** 2  # [T, hop // 2 + 1]
-    mel = power.astype(np.float32) @ _mel_basis(rate, hop, n_mels).T  # [T, n_mels]
+    # in float64, rounded once to float32: a float32 product rounds a row differently with the number
+    # of rows beside it (OpenBLAS picks its kernels by tile), and a live stream computes its frames a
+    # few at a time, where a whole clip computes them at once (runtime.live: the same frames either way)
+    mel = (power.astype(np.float64) @ _mel_basis(rate, hop, n_mels).T).astype(np.float32)  # [T, n_mels]
     return np.log(np.maximum(mel, MEL_POWER_FLOOR))
 
 
@@ -76,5 +79,5 @@ def _window(length: int) -> np.ndarray:
 
 @lru_cache(maxsize=8)
 def _mel_basis(rate: int, n_fft: int, n_mels: int) -> np.ndarray:
-    """librosa's Slaney-normalised mel filter bank [n_mels, n_fft // 2 + 1]."""
-    return librosa.filters.mel(sr=rate, n_fft=n_fft, n_mels=n_mels).astype(np.float32)
+    """librosa's Slaney-normalised mel filter bank [n_mels, n_fft // 2 + 1], float64."""
+    return librosa.filters.mel(sr=rate, n_fft=n_fft, n_mels=n_mels).astype(np.float64)

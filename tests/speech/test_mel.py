@@ -22,6 +22,15 @@ def test_log_mel_shape_matches_num_frames(speech_16k):
     assert np.isfinite(mel).all()
 
 
+def test_frames_are_the_same_bytes_however_many_are_computed_together(speech_16k):
+    # a live stream computes its frames a few at a time, a whole clip all at once (runtime.live)
+    hop = RATE // 20
+    whole = log_mel(speech_16k, RATE)
+    for size in (1, 2, 7):
+        pieces = [log_mel(speech_16k[i * hop:(i + size) * hop], RATE) for i in range(0, len(whole), size)]
+        assert np.concatenate(pieces).tobytes() == whole.tobytes()
+
+
 def test_a_tone_burst_lights_exactly_its_frames():
     time = np.arange(3 * RATE) / RATE
     burst = np.where((time >= 1.0) & (time < 1.5), np.sin(2 * np.pi * 440 * time), 0.0).astype(np.float32)
