@@ -67,6 +67,8 @@ def test_blas_pools_run_on_the_calling_thread_once_capped():
     try:
         pools = [pool for pool in threadpool_info() if pool["user_api"] == "blas"]
         assert len(pools) >= 2 and all(pool["num_threads"] == 1 for pool in pools)
-        np.testing.assert_allclose(a @ b, before, rtol=1e-12)
+        # the same up to the order of summation (threads split the sums): an absolute floor for the entries
+        # that cancel to near 0, where a relative bound alone fails (numpy 2.4: 4e-15 off at 1e-4)
+        np.testing.assert_allclose(a @ b, before, rtol=1e-12, atol=1e-12)
     finally:
         limiter.restore_original_limits()
