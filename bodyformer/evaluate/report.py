@@ -62,7 +62,7 @@ def write_report(out_dir: Path, systems: list[SystemResult], truth: SystemResult
         cells = [f"{_number(m)} ± {_number(d)}" for m, d in zip(s.velocity.mean, s.velocity.std)]
         lines.append(f"| {s.name} | " + " | ".join(cells) + " |")
     lines += ["", f"![velocity per mode]({VELOCITY_PLOT})", ""]
-    lines += _smoothness_section(truth, [truth, *systems])
+    lines += _smoothness_section([truth, *systems])
     lines += ["", "## Semantic gesture accuracy (not measured in the paper)", ""]
     lines += _semantic_section([truth, *systems])
     lines += ["", "## Holds and handedness (not measured in the paper)", ""]
@@ -115,7 +115,9 @@ def _semantic_section(everyone: list[SystemResult]) -> list[str]:
     return lines
 
 
-def _smoothness_section(truth: SystemResult, everyone: list[SystemResult]) -> list[str]:
+def _smoothness_section(everyone: list[SystemResult]) -> list[str]:
+    """everyone[0] is the ground truth, the jerk ratio's reference."""
+    truth = everyone[0]
     lines = ["## Acceleration and jerk (not measured in the paper)", "",
              "The same sum over joints for the second and third differences of positions over frames, "
              "averaged over every frame: motion that reaches the ground truth's velocity by jitter shows here "

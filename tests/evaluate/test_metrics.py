@@ -4,7 +4,8 @@ import pytest
 from bodyformer.constants import MODE_LS, MODE_NS, MODE_SS
 from bodyformer.evaluate.diversity import diversity
 from bodyformer.evaluate.maje import maje
-from bodyformer.evaluate.velocity import mean_difference_norm, summed_difference_norm, summed_velocity_norm, velocity_per_mode
+from bodyformer.evaluate.velocity import (mean_difference_norm, summed_difference_norm, summed_velocity_norm,
+                                          velocity_per_mode)
 
 
 def test_maje_of_identical_motion_is_zero(rng, swing):

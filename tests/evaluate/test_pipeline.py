@@ -55,7 +55,8 @@ def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
     report = run_evaluation(config, ("Fake", noisy_truth), log=lambda *_: None, seeds={"Fake, seed 1": another_seed})
     text = report.read_text()
     for heading in ("Over 2 training seeds of one recipe", "| Fake | Fake, seed 1 |",
-                    "MAJE", "Summed velocity norm", "Acceleration and jerk", "Semantic gesture accuracy", "Holds and handedness",
+                    "MAJE", "Summed velocity norm", "Acceleration and jerk", "Semantic gesture accuracy",
+                    "Holds and handedness",
                     "| Unmatch |", "| Unmatch, train motion |", "| Mean pose |"):
         assert heading in text
     assert (tmp_path / "report" / VELOCITY_PLOT).stat().st_size > 0
