@@ -25,6 +25,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="any TrainConfig field (train/config.py), e.g. --set scheduled_sampling=1.0; repeatable")
     parser.add_argument("--resume", action="store_true", help="continue from RUN_DIR/last.pt, with its configs")
+    parser.add_argument("--init-from", type=Path, metavar="CHECKPOINT",
+                        help="fine-tune: start from a trained run's weights (its last.pt, best.pt or epoch-NNN.pt) "
+                             "and its network, and run the cross-modal phase only, under this command's schedule")
     parser.add_argument("--seed", type=int)
     parser.add_argument("--device", choices=("cpu", "cuda"), help="default: cuda when available")
     parser.add_argument("--threads", type=int, default=2, help="torch CPU threads per process")
@@ -47,6 +50,21 @@ def _resumed_state(args: argparse.Namespace) -> dict | None:
 
     last = args.out / "last.pt"
     return load_checkpoint(last) if args.resume and last.exists() else None
+
+
+def _initial_state(args: argparse.Namespace) -> dict | None:
+    """The checkpoint a fine-tuning run (--init-from) starts from, or None."""
+    from bodyformer.train.checkpoint import load_checkpoint
+
+    if args.init_from is None:
+        return None
+    if args.resume:
+        raise CommandError("--resume continues RUN_DIR/last.pt, which already holds the fine-tuned weights: "
+                           "drop --init-from")
+    try:
+        return load_checkpoint(args.init_from)
+    except (FileNotFoundError, ValueError) as error:
+        raise CommandError(f"--init-from {args.init_from}: {error}") from None
 
 
 def _train_config(args: argparse.Namespace, resumed: dict | None):
@@ -90,6 +108,7 @@ def run(args: argparse.Namespace) -> int:
     import torch
     import torch.distributed as dist
 
+    from bodyformer.train.checkpoint import trained_weights
     from bodyformer.train.corpus import prepare_run_data
     from bodyformer.train.trainer import Trainer, setup_distributed, teardown_distributed
 
@@ -100,23 +119,28 @@ def run(args: argparse.Namespace) -> int:
     try:
         if ddp.world_size > 1 and not ddp.is_main:
             dist.barrier()  # rank 0 computes the features and windows first; the others read its files
-        resumed = _resumed_state(args)
+        resumed, initial = _resumed_state(args), _initial_state(args)
         train_config = _train_config(args, resumed)
+        if initial is not None:  # the weights are trained: no intra-modal phase
+            train_config = train_config.with_(pretrain=False)
         data = prepare_run_data(args.out, MODEL_CONFIGS[args.config].window, args.corpus, args.windows,
                                 text_encoder, args.word_pca, train_config.val_fraction,
                                 seed=0, progress=ddp.is_main, word_pca_fit=train_config.word_pca_fit)
         if ddp.world_size > 1 and ddp.is_main:
             dist.barrier()
         window = data.train.speech.shape[1]
-        model_config = _model_config(args, resumed, data.train.motion.shape[-1], window)
+        model_config = _model_config(args, resumed or initial, data.train.motion.shape[-1], window)
         validation = _validation_recordings(args, train_config) if ddp.is_main else None
         trainer = Trainer(model_config, train_config, data, args.out, ddp, validation)
+        if initial is not None:
+            trainer.model.load_state_dict(trained_weights(initial))
         if ddp.is_main:
             print(f"bodyformer train: {trainer.model.num_parameters() / 1e6:.2f}M parameters, "
                   f"{len(data.train)} training / {len(data.val)} validation windows of {window} frames, "
                   f"{ddp.world_size} x {device}")
+            started_from = {"init_from": str(args.init_from)} if initial is not None else {}
             (args.out / "config.json").write_text(json.dumps(
-                {"model": model_config.to_dict(), "train": train_config.to_dict()}, indent=2))
+                {"model": model_config.to_dict(), "train": train_config.to_dict()} | started_from, indent=2))
         summary = trainer.fit(resume=args.resume)
         if ddp.is_main:
             print(json.dumps(summary, indent=2))

@@ -34,6 +34,15 @@ def run_word_pca(checkpoint: Path, corpus: Path | None = None) -> Path | None:
     return next((path for path in candidates if path.is_file()), None)
 
 
+def trained_weights(state: dict) -> dict[str, torch.Tensor]:
+    """A checkpoint's weights as training left them: a servable checkpoint (prior_fit "aggregate")
+    carries the aggregate posterior in place of the learned prior, which goes back in."""
+    weights = dict(state["model"])
+    if "learned_prior" in state:
+        weights["prior.mu"], weights["prior.logvar"] = state["learned_prior"]["mu"], state["learned_prior"]["logvar"]
+    return weights
+
+
 def load_model(path: Path, map_location: str | torch.device = "cpu") -> tuple[BodyFormer, dict]:
     """The model of a checkpoint, in eval mode, and the checkpoint itself (stats, joints, fps...)."""
     state = load_checkpoint(path, map_location)

@@ -60,6 +60,11 @@ class TrainConfig(DictConfig):
     # each further pass feeds the previous pass's output (a deeper rollout)
     scheduled_sampling: float = 0.0
     scheduled_sampling_passes: int = 1
+    # this many windows of each batch take those inputs from a free-running rollout instead (no
+    # gradient, the decoder one frame at a time on its own outputs, as served): what the decoder meets
+    # after seconds on its own (a hand it failed to lower), which the passes, each frame one or two
+    # steps from the truth, never show it. Costs about 0.7 s a step on one thread for 2 windows
+    rollout_windows: int = 0
     # this share of training windows loses its word vectors (as a request without word timings
     # arrives), so the voice alone must move the body
     word_dropout: float = 0.0

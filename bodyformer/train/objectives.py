@@ -59,6 +59,9 @@ class CrossModalObjective(nn.Module):
         super().__init__()
         if config.posture_in_style and not config.style_dims:
             raise ValueError("posture_in_style=true needs a style half to carry the posture: set style_dims too")
+        if config.rollout_windows and config.right_context_cut:
+            raise ValueError("rollout_windows: a free-running rollout hears the whole window, so it cannot "
+                             "train with right_context_cut; set one of them to 0")
         self.model = model
         self.config = config
         self.register_buffer("joint_weights", joint_weights, persistent=False)
@@ -107,16 +110,31 @@ class CrossModalObjective(nn.Module):
 
     @torch.no_grad()
     def _own_inputs(self, speech, mode, mode_time, shifted_truth, eta, motion_dropout, share, right_context):
-        """Shifted pose inputs [B,T,6J] with `share` of the frames replaced by the model's output
-        after `scheduled_sampling_passes` no-grad passes, each fed the previous pass's mix."""
+        """Shifted pose inputs [B,T,6J] with `share` of the frames replaced by the model's own output:
+        for the first `rollout_windows` windows a free-running rollout's, for the rest the output after
+        `scheduled_sampling_passes` no-grad passes, each fed the previous pass's mix."""
         m = self.model
         use_own = torch.rand(shifted_truth.shape[:2] + (1,), device=shifted_truth.device) < share  # [B,T,1]
-        prev = shifted_truth
-        for _ in range(self.config.scheduled_sampling_passes):
-            own = m.shift(m(speech, mode, mode_time, frame_dropout(prev, motion_dropout), eta,
-                            right_context=right_context))
-            prev = torch.where(use_own, own, shifted_truth)
-        return prev
+        k = min(self.config.rollout_windows, shifted_truth.shape[0])
+        own = [m.shift(self._rollout(speech[:k], mode[:k], mode_time[:k], eta[:k]))] if k else []
+        if k < shifted_truth.shape[0]:
+            prev = shifted_truth[k:]
+            cut = None if right_context is None else right_context[k:]
+            for _ in range(self.config.scheduled_sampling_passes):
+                passed = m.shift(m(speech[k:], mode[k:], mode_time[k:], frame_dropout(prev, motion_dropout), eta[k:],
+                                   right_context=cut))
+                prev = torch.where(use_own[k:], passed, shifted_truth[k:])
+            own.append(prev)
+        return torch.where(use_own, torch.cat(own), shifted_truth)
+
+    def _rollout(self, speech, mode, mode_time, eta) -> torch.Tensor:
+        """Poses [K,T,6J] the decoder makes on its own outputs, in eval mode, as a served sample does."""
+        m = self.model
+        m.eval()
+        try:
+            return m.decode_free_running(m.encode(speech, mode, mode_time), mode, mode_time, eta)
+        finally:
+            m.train()
 
 
 def own_motion(motion: torch.Tensor, posture_in_style: bool) -> torch.Tensor:

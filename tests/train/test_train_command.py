@@ -61,6 +61,39 @@ def test_set_changes_any_train_config_field_and_refuses_what_it_cannot_read(wind
     assert _train(windows_dir, run, "--resume", "--set", "scheduled_sampling=1.0") == 2
 
 
+def test_init_from_fine_tunes_a_trained_run_without_pre_training(windows_dir, tmp_path, capsys):
+    import torch
+
+    first = tmp_path / "first"
+    assert _train(windows_dir, first, "--no-mpe") == 0
+    tuned = tmp_path / "tuned"
+    # at lr 0 the fine-tuned weights stay the ones it started from, and the network is the first run's
+    assert _train(windows_dir, tuned, "--init-from", str(first / "last.pt"), "--set", "lr=0") == 0
+    config = json.loads((tuned / "config.json").read_text())
+    assert config["init_from"] == str(first / "last.pt")
+    assert not config["train"]["pretrain"] and not config["model"]["use_mpe"]
+    assert "pretrain" not in (tuned / "log.jsonl").read_text()
+    started, ended = load_checkpoint(first / "last.pt")["model"], load_checkpoint(tuned / "last.pt")["model"]
+    assert all(torch.equal(started[k], ended[k]) for k in started)
+    assert _train(windows_dir, tuned, "--resume", "--init-from", str(first / "last.pt")) == 2
+    assert "drop --init-from" in capsys.readouterr().err
+    assert _train(windows_dir, tmp_path / "other", "--init-from", str(tmp_path / "missing.pt")) == 2
+    assert "missing.pt" in capsys.readouterr().err
+
+
+def test_trained_weights_put_the_learned_prior_back_where_a_servable_checkpoint_replaced_it():
+    import torch
+
+    from bodyformer.train.checkpoint import trained_weights
+
+    servable = {"model": {"prior.mu": torch.zeros(2), "prior.logvar": torch.zeros(2), "head.weight": torch.ones(2)},
+                "learned_prior": {"mu": torch.full((2,), 0.5), "logvar": torch.full((2,), -1.0)}}
+    weights = trained_weights(servable)
+    assert weights["prior.mu"].tolist() == [0.5, 0.5] and weights["prior.logvar"].tolist() == [-1.0, -1.0]
+    assert torch.equal(weights["head.weight"], torch.ones(2))
+    assert servable["model"]["prior.mu"].tolist() == [0.0, 0.0]  # the checkpoint itself is left as it was
+
+
 @pytest.mark.slow
 def test_train_from_a_built_corpus(tmp_path):
     from bodyformer.data.corpus_builder import CorpusConfig, build_corpus

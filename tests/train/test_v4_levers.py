@@ -19,7 +19,7 @@ from bodyformer.train.data import drop_words, training_data, vary_recording
 from bodyformer.train.losses import (gesture_frame_weights, joint_variance_weights, kl_term, magnitude_loss,
                                      scheduled_sampling_share, weighted_mse)
 from bodyformer.runtime.prior import mixture_prior
-from bodyformer.train.objectives import free_running, live_right_context, swap_latents, window_posteriors
+from bodyformer.train.objectives import CrossModalObjective, free_running, live_right_context, swap_latents, window_posteriors
 from bodyformer.train.trainer import Trainer
 
 torch.set_num_threads(1)
@@ -142,6 +142,28 @@ def test_free_running_is_the_served_sampling(windows):
     eta = model.prior.sample(1, generator=torch.Generator().manual_seed(3))
     batch = {k: v.unsqueeze(0) for k, v in window.items()}
     assert torch.allclose(free_running(model, batch, eta), served, atol=1e-5)
+
+
+def test_rollout_windows_take_their_inputs_from_the_free_running_output(windows):
+    """With rollout_windows 2 of 3, the first two windows' pose inputs are the shifted output of the
+    served free-running decoder, the third's the scheduled-sampling pass; training mode is kept."""
+    torch.manual_seed(0)
+    model = BodyFormer(MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16)).train()
+    data = training_data(windows, val_fraction=0.34, seed=0)
+    batch = {k: torch.stack([data.train[i][k] for i in range(3)]) for k in data.train[0]}
+    objective = CrossModalObjective(model, TRAIN_CONFIGS["tiny"].with_(rollout_windows=2))
+    speech, mode, mode_time, motion = batch["speech"], batch["mode"], batch["mode_time"], batch["motion"]
+    eta = torch.randn(3, model.config.d_model)
+    inputs = objective._own_inputs(speech, mode, mode_time, model.shift(motion), eta, 0.0, 1.0, None)
+    assert model.training
+    model.eval()
+    rolled = model.shift(free_running(model, {k: v[:2] for k, v in batch.items()}, eta[:2]))
+    assert torch.allclose(inputs[:2], rolled, atol=1e-6)
+    assert not torch.allclose(inputs[:2], model.shift(motion[:2]), atol=1e-2)
+    passed = model.shift(model(speech[2:], mode[2:], mode_time[2:], model.shift(motion[2:]), eta[2:]))
+    assert torch.allclose(inputs[2:], passed, atol=1e-6)
+    with pytest.raises(ValueError, match="right_context_cut"):
+        CrossModalObjective(model, TRAIN_CONFIGS["tiny"].with_(rollout_windows=2, right_context_cut=0.5))
 
 
 def test_v4_levers_train_and_export_the_aggregate_prior(windows, tmp_path):
