@@ -104,8 +104,8 @@ class TrainConfig(DictConfig):
     ema_decay: float = 0.0
     spec_augment_max: float = 0.2  # zero up to this fraction of consecutive frames, audio and words apart
     # frame-level dropout of the decoder's pose inputs, annealed over this fraction of phase 2's steps
-    # (the paper: over its warmup) and held at motion_dropout_end after it. The default model (demo v9)
-    # ends at 0: a served sample feeds every frame of its own output, and at 0.6 the decoder never
+    # (the paper: over its warmup) and held at motion_dropout_end after it. demo v9 (and v10, fine-tuned
+    # from it) ends at 0: a served sample feeds every frame of its own output, and at 0.6 the decoder never
     # trained on such inputs (it moved faster on test with 0: docs/training-trials.md)
     motion_dropout_start: float = 1.0
     motion_dropout_end: float = 0.6

@@ -116,7 +116,8 @@ class CrossModalObjective(nn.Module):
         m = self.model
         use_own = torch.rand(shifted_truth.shape[:2] + (1,), device=shifted_truth.device) < share  # [B,T,1]
         k = min(self.config.rollout_windows, shifted_truth.shape[0])
-        own = [m.shift(self._rollout(speech[:k], mode[:k], mode_time[:k], eta[:k]))] if k else []
+        rolled = {"speech": speech[:k], "mode": mode[:k], "mode_time": mode_time[:k]}
+        own = [m.shift(self._rollout(rolled, eta[:k]))] if k else []
         if k < shifted_truth.shape[0]:
             prev = shifted_truth[k:]
             cut = None if right_context is None else right_context[k:]
@@ -127,14 +128,13 @@ class CrossModalObjective(nn.Module):
             own.append(prev)
         return torch.where(use_own, torch.cat(own), shifted_truth)
 
-    def _rollout(self, speech, mode, mode_time, eta) -> torch.Tensor:
-        """Poses [K,T,6J] the decoder makes on its own outputs, in eval mode, as a served sample does."""
-        m = self.model
-        m.eval()
+    def _rollout(self, batch: Batch, eta: torch.Tensor) -> torch.Tensor:
+        """`free_running` poses [K,T,6J] in eval mode, as a served sample is made."""
+        self.model.eval()
         try:
-            return m.decode_free_running(m.encode(speech, mode, mode_time), mode, mode_time, eta)
+            return free_running(self.model, batch, eta)
         finally:
-            m.train()
+            self.model.train()
 
 
 def own_motion(motion: torch.Tensor, posture_in_style: bool) -> torch.Tensor:
