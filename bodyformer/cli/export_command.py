@@ -10,6 +10,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+import numpy as np
+
 from bodyformer.cli.errors import CommandError
 
 
@@ -25,6 +27,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--prior-scale", type=float, default=1.0,
                         help="multiply the prior's standard deviation by this (chosen on validation), so that "
                              "temperature 1 samples the spread that served best; recorded in the manifest")
+    parser.add_argument("--style-prior-scale", type=float,
+                        help="the same for the latent's style half (its last style_dims dimensions, in runs trained "
+                             "with --set style_dims), the rest keeping --prior-scale (default: --prior-scale)")
     parser.add_argument("--prior", choices=("gaussian", "full", "mixture", "styles"), default="gaussian",
                         help="what samples draw eta from: the checkpoint's (diagonal) Gaussian; or, from the training "
                              "windows' posteriors it was fitted to, their full-covariance Gaussian or their mixture "
@@ -43,8 +48,8 @@ def run(args: argparse.Namespace) -> int:
     from bodyformer.train.checkpoint import load_model, run_word_pca
 
     model, state = load_model(args.checkpoint)
-    if args.prior_scale <= 0:
-        raise CommandError(f"--prior-scale {args.prior_scale}: must be positive")
+    spread = _prior_spread(args.prior_scale, args.style_prior_scale, model.config.d_model,
+                           state.get("train_config", {}).get("style_dims", 0))
     if args.prior == "gaussian":
         prior = model_prior(model)
     elif args.prior == "styles":
@@ -63,12 +68,28 @@ def run(args: argparse.Namespace) -> int:
         state, args.name or args.out.resolve().parent.name, word_pca, read_bvh(skeleton),
         training_data=args.training_data or (f"corpus {args.corpus}" if args.corpus else ""),
         evaluation={"best_val": state.get("best_val"), "prior": state.get("prior_fit", "learned"),
-                    "prior_form": args.prior, "prior_scale": args.prior_scale}, seed_frames=args.seed_frames,
+                    "prior_form": args.prior, "prior_scale": args.prior_scale,
+                    **({"style_prior_scale": args.style_prior_scale} if args.style_prior_scale is not None else {})},
+        seed_frames=args.seed_frames,
         **({"licence": args.licence} if args.licence else {}))
-    manifest = write_version_dir(model, facts, args.out, prior=prior.scaled(args.prior_scale))
+    manifest = write_version_dir(model, facts, args.out, prior=prior.scaled(spread))
     print(f"wrote {args.out}: {manifest.name} v{manifest.version}, {manifest.num_joints} joints, "
           f"window {manifest.window_frames} frames")
     return 0
+
+
+def _prior_spread(scale: float, style_scale: float | None, latent_dim: int, style_dims: int) -> np.ndarray:
+    """[d] what each latent dimension's spread is multiplied by: `scale`, the style half's `style_scale`."""
+    for flag, value in (("--prior-scale", scale), ("--style-prior-scale", style_scale)):
+        if value is not None and value <= 0:
+            raise CommandError(f"{flag} {value}: must be positive")
+    spread = np.full(latent_dim, scale, np.float32)
+    if style_scale is not None:
+        if not style_dims:
+            raise CommandError("--style-prior-scale: this run has no style half (it was trained without "
+                               "--set style_dims); use --prior-scale alone")
+        spread[latent_dim - style_dims:] = style_scale
+    return spread
 
 
 def _styles_prior(model, state: dict, windows_file: Path):

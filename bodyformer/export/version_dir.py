@@ -69,7 +69,9 @@ def _prior_phrase(evaluation: dict) -> str:
         form = "a Gaussian fitted to the aggregate posterior of the training windows"
     else:
         form = "a learned prior"
-    scale = evaluation.get("prior_scale")
+    scale, style_scale = evaluation.get("prior_scale"), evaluation.get("style_prior_scale")
+    if style_scale is not None:
+        return f"{form} (spread x {scale:g}, its style half x {style_scale:g})"
     return form if scale in (None, 1.0) else f"{form} (spread x {scale:g})"
 
 

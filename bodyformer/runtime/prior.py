@@ -18,7 +18,8 @@ Three forms, told apart by the arrays the file holds (plain arrays, loaded witho
   capture has (demo v8).
 
 Temperature t scales the spread about `mu` alike in all three: eta = mu + t (x - mu), x a draw from
-the prior; 0 gives `mu`, 1 the prior itself. `export --prior-scale` narrows the file the same way.
+the prior; 0 gives `mu`, 1 the prior itself. `export --prior-scale` narrows the file the same way (`--style-prior-scale`, the style
+half of a run trained with `style_dims`, by its own factor).
 """
 from __future__ import annotations
 
@@ -62,10 +63,12 @@ class Prior:
                 rows.append(self.mu + t * (draw - self.mu))
         return np.stack(rows).astype(np.float32)
 
-    def scaled(self, scale: float) -> "Prior":
-        """The prior with its spread about mu multiplied by `scale` (what temperature `scale` samples)."""
+    def scaled(self, scale: float | np.ndarray) -> "Prior":
+        """The prior with its spread about mu multiplied by `scale` (what temperature `scale` samples):
+        one factor, or one per dimension [d] (`export --style-prior-scale` spreads the style half apart)."""
+        scale = np.asarray(scale, np.float32)
         if self.scale_tril is not None:
-            return Prior(self.mu, self.std * scale, scale_tril=self.scale_tril * scale)
+            return Prior(self.mu, self.std * scale, scale_tril=self.scale_tril * scale.reshape(-1, 1))
         if self.component_mu is None:
             return Prior(self.mu, self.std * scale)
         return Prior(self.mu, self.std * scale, self.mu + scale * (self.component_mu - self.mu),

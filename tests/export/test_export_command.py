@@ -130,3 +130,15 @@ def test_export_samples_the_training_recordings_styles(tmp_path, capsys):
     assert ModelManifest.load(out).evaluation["prior_form"] == "styles"
     assert "sampled from a mixture over the training recordings, one style each (spread x 0.5)." in \
         (out / "MODEL_CARD.md").read_text()
+
+    # --style-prior-scale spreads the style half (the last style_dims dimensions) by its own factor
+    d = model.config.d_model
+    assert main(args + ["--style-prior-scale", "1.0"]) != 0
+    assert "no style half" in capsys.readouterr().err  # this run was trained without style_dims
+    save_checkpoint(tmp_path / "run" / "best.pt", _checkpoint_state(model) | {"train_config": {"style_dims": d // 2}})
+    assert main(args + ["--style-prior-scale", "1.0"]) == 0
+    prior, centre = np.load(out / "prior.npz"), styles.mean(0)
+    spread = np.r_[np.full(d - d // 2, 0.5), np.ones(d // 2)]
+    assert np.allclose(prior["component_mu"], centre + spread * (styles - centre), atol=1e-4)
+    assert ModelManifest.load(out).evaluation["style_prior_scale"] == 1.0
+    assert "one style each (spread x 0.5, its style half x 1)." in (out / "MODEL_CARD.md").read_text()
