@@ -18,8 +18,8 @@ Three forms, told apart by the arrays the file holds (plain arrays, loaded witho
   capture has (demo v8).
 
 Temperature t scales the spread about `mu` alike in all three: eta = mu + t (x - mu), x a draw from
-the prior; 0 gives `mu`, 1 the prior itself. `export --prior-scale` narrows the file the same way (`--style-prior-scale`, the style
-half of a run trained with `style_dims`, by its own factor).
+the prior; 0 gives `mu`, 1 the prior itself. `export --prior-scale` narrows the file the same way
+(`--style-prior-scale` the style half of a run trained with `style_dims`, by its own factor).
 """
 from __future__ import annotations
 
