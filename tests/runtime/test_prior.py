@@ -89,6 +89,17 @@ def test_export_scale_and_temperature_mean_the_same(prior, tmp_path):
     assert np.allclose(loaded.sample(6, seed=3, temperature=1.0), prior.sample(6, seed=3, temperature=0.35), atol=1e-5)
 
 
+@pytest.mark.parametrize("prior", [Prior(np.ones(D, np.float32), np.full(D, 2.0, np.float32)), _mixture(),
+                                   full_gaussian_prior(*_on_a_plane())], ids=["gaussian", "mixture", "full"])
+def test_a_spread_per_dimension_scales_each_dimension_of_every_draw(prior):
+    """`export --style-prior-scale`: the first half narrowed to 0.3, the second (a style half) kept
+    whole; each draw's offset from the mean is the unscaled draw's, dimension by dimension."""
+    spread = np.r_[np.full(D // 2, 0.3), np.ones(D // 2)].astype(np.float32)
+    scaled, whole = prior.scaled(spread).sample(6, seed=3, temperature=1.0), prior.sample(6, seed=3, temperature=1.0)
+    assert np.allclose(scaled - prior.mu, spread * (whole - prior.mu), atol=1e-5)
+    assert not np.allclose(scaled[:, :D // 2], whole[:, :D // 2], atol=1e-3)  # the first half did narrow
+
+
 @pytest.mark.parametrize("arrays, message", [
     ({"mu": np.zeros(D)}, "lacks logvar"),
     ({"mu": np.zeros(D + 1), "logvar": np.zeros(D + 1)}, "not the latent size"),
