@@ -54,7 +54,7 @@ class TrainConfig(DictConfig):
     # with style_dims, the window's own posterior sees its motion less the window's mean pose, so the
     # posture a served sample takes can come from the style half alone (drawn from the recordings'
     # styles), not from the half that must follow the words (train.objectives.own_motion); on demo v9's
-    # recipe the samples differed more but half the one-handed triggers got no gesture (docs/training-trials.md)
+    # recipe the samples differed more but half or more of the one-handed triggers got no gesture (docs/training-trials.md)
     posture_in_style: bool = False
     # scheduled sampling (Mihaylova and Martins 2019): this share of the decoder's pose inputs, ramped
     # up with the dropout annealing, comes from the model's own output of an earlier no-grad pass;
