@@ -61,6 +61,7 @@ TINY = BodyFormerConfig(d_model=32, n_heads=2, n_encoder_layers=1, n_decoder_lay
                         d_ff=64, posterior_ff=64, dropout=0.0, window=32, alignment_bias=True)
 
 # "small-v4" and "small-v5" are the small network under demo v4's and v5's training schedules
-# (train.config.TRAIN_CONFIGS); "small-v6" is small-v4's schedule with a posterior blind to time
-MODEL_CONFIGS = {"paper": PAPER, "medium": MEDIUM, "small": SMALL, "small-v4": SMALL, "small-v5": SMALL,
-                 "small-v6": SMALL.with_(posterior_positions=False), "tiny": TINY}
+# (train.config.TRAIN_CONFIGS); "small-v6" is small-v4's schedule with a posterior blind to time;
+# "medium-v4" the medium network under small-v4's schedule (scripts/train_gpu.py)
+MODEL_CONFIGS = {"paper": PAPER, "medium": MEDIUM, "medium-v4": MEDIUM, "small": SMALL, "small-v4": SMALL,
+                 "small-v5": SMALL, "small-v6": SMALL.with_(posterior_positions=False), "tiny": TINY}

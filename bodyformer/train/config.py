@@ -146,3 +146,5 @@ TRAIN_CONFIGS = {
 TRAIN_CONFIGS["small-v5"] = TRAIN_CONFIGS["small-v4"].with_(vary_recording=0.5)
 # the v6 trial: small-v4's schedule; its network (nn.config.MODEL_CONFIGS) has a posterior that sees frames without their times
 TRAIN_CONFIGS["small-v6"] = TRAIN_CONFIGS["small-v4"]
+# the medium network on a GPU (scripts/train_gpu.py): small-v4's schedule, its epochs fitted to a time budget
+TRAIN_CONFIGS["medium-v4"] = TRAIN_CONFIGS["small-v4"]
