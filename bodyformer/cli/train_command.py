@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import platform
 from pathlib import Path
 
 from bodyformer.cli.errors import CommandError
@@ -105,6 +106,7 @@ def _model_config(args: argparse.Namespace, resumed: dict | None, pose_dim: int,
 
 
 def run(args: argparse.Namespace) -> int:
+    import numpy as np
     import torch
     import torch.distributed as dist
 
@@ -139,8 +141,13 @@ def run(args: argparse.Namespace) -> int:
                   f"{len(data.train)} training / {len(data.val)} validation windows of {window} frames, "
                   f"{ddp.world_size} x {device}")
             started_from = {"init_from": str(args.init_from)} if initial is not None else {}
+            # a rerun of the same command on other library versions drifts apart after a few epochs
+            # (docs/training-trials.md, demo v9's base run again): the versions say which to compare
+            software = {"python": platform.python_version(), "torch": torch.__version__, "numpy": np.__version__,
+                        "device": device, "threads": args.threads}
             (args.out / "config.json").write_text(json.dumps(
-                {"model": model_config.to_dict(), "train": train_config.to_dict()} | started_from, indent=2))
+                {"model": model_config.to_dict(), "train": train_config.to_dict()} | started_from
+                | {"software": software}, indent=2))
         summary = trainer.fit(resume=args.resume)
         if ddp.is_main:
             print(json.dumps(summary, indent=2))

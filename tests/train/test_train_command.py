@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 import pytest
+import torch
 
 
 from bodyformer.cli import main  # noqa: E402
@@ -29,7 +30,10 @@ def windows_dir(tmp_path, windows_factory):
 def test_both_phases_then_resume(windows_dir, tmp_path):
     run = tmp_path / "run"
     assert _train(windows_dir, run) == 0
-    assert json.loads((run / "config.json").read_text())["model"]["window"] == 16
+    config = json.loads((run / "config.json").read_text())
+    assert config["model"]["window"] == 16
+    # the libraries that trained it, so a rerun elsewhere knows what it compares against
+    assert config["software"]["torch"] == torch.__version__ and config["software"]["device"] == "cpu"
     assert load_checkpoint(run / "last.pt")["epoch"] == 1
     assert _train(windows_dir, run, "--resume", "--epochs", "2") == 0
     state = load_checkpoint(run / "last.pt")
