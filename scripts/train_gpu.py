@@ -75,6 +75,7 @@ def main() -> int:
     parser.add_argument("--runs", type=Path, default=Path("runs/gpu"), help="where the two runs go")
     parser.add_argument("--out", type=Path, default=Path("model_store/demo-medium/1"), help="version directory")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--licence", help="the licence your corpus puts on the model (default: the demo corpus's)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="more TrainConfig settings, after the recipe's (e.g. style_dims=16 for tiny)")
     args = parser.parse_args()
@@ -85,7 +86,7 @@ def main() -> int:
             raise SystemExit("no CUDA device: this script is for a GPU (--device cpu only checks the plumbing)")
         print(f"GPU: {torch.cuda.get_device_name(0)}")
     if not (args.corpus / "train").is_dir():
-        raise SystemExit(f"{args.corpus} has no train/ split: build the corpus first (README, 'The demo corpus')")
+        raise SystemExit(f"{args.corpus} has no train/ split: build or point to a corpus first (README, 'Train on your own corpus')")
     common = ["--corpus", str(args.corpus), "--config", args.config, "--device", args.device,
               "--seed", str(args.seed), "--threads", str(os.cpu_count() or 1), *RECIPE,
               *(arg for setting in args.set for arg in ("--set", setting))]
@@ -112,7 +113,7 @@ def main() -> int:
 
     exported = bodyformer("export", "--checkpoint", str(run / "best.pt"), "--corpus", str(args.corpus),
                           "--out", str(args.out), "--prior", "styles", "--prior-scale", "0.3",
-                          "--style-prior-scale", "1.0")
+                          "--style-prior-scale", "1.0", *(["--licence", args.licence] if args.licence else []))
     report = args.runs / "val-report"
     scored = bodyformer("evaluate", "--model", str(args.out), "--corpus", str(args.corpus), "--split", "val",
                         "--out", str(report), "--threads", str(os.cpu_count() or 1))
