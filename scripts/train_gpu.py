@@ -86,7 +86,8 @@ def main() -> int:
             raise SystemExit("no CUDA device: this script is for a GPU (--device cpu only checks the plumbing)")
         print(f"GPU: {torch.cuda.get_device_name(0)}")
     if not (args.corpus / "train").is_dir():
-        raise SystemExit(f"{args.corpus} has no train/ split: build or point to a corpus first (README, 'Train on your own corpus')")
+        raise SystemExit(f"{args.corpus} has no train/ split: build or point to a corpus first "
+                         "(README, 'Train on your own corpus')")
     common = ["--corpus", str(args.corpus), "--config", args.config, "--device", args.device,
               "--seed", str(args.seed), "--threads", str(os.cpu_count() or 1), *RECIPE,
               *(arg for setting in args.set for arg in ("--set", setting))]
