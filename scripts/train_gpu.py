@@ -25,7 +25,7 @@ import sys
 import time
 from pathlib import Path
 
-# demo v9's whole-run switches (README, "Training the default model"); the epochs are planned here
+# demo v9's whole-run switches (README, "Train on your own corpus"); the epochs are planned here
 RECIPE = ["--set", "free_run_figures=true", "--set", "gesture_weight=2", "--set", "word_pca_fit=classes",
           "--set", "style_dims=64", "--set", "motion_dropout_end=0"]
 PRETRAIN_SHARE = 3 / 23  # demo v9: 3 pre-training epochs of 23
@@ -34,20 +34,25 @@ FIGURE_ROUNDS = 4  # free-running figures (and a kept checkpoint) this many time
 
 def plan_epochs(seconds_left: float, pretrain_epoch: float, crossmodal_epoch: float,
                 fixed: float) -> tuple[int, int, int]:
-    """(pre-training epochs, cross-modal epochs, free_run_every) that fit `seconds_left`.
+    """(pre-training epochs, cross-modal epochs, free_run_every): the most cross-modal epochs whose run
+    fits `seconds_left`, with pre-training epochs in demo v9's share (at least one).
 
     `fixed` is what the calibration spent outside its two training epochs (start-up, validation, one
     round of free-running figures); each of the FIGURE_ROUNDS rounds is charged that much, which
     overestimates (start-up is paid once), so the plan errs short."""
     available = seconds_left - FIGURE_ROUNDS * fixed
-    per_crossmodal = crossmodal_epoch + PRETRAIN_SHARE / (1 - PRETRAIN_SHARE) * pretrain_epoch
-    crossmodal = math.floor(available / per_crossmodal) if available > 0 else 0
+
+    def pretrain_for(crossmodal: int) -> int:
+        return max(1, round(crossmodal * PRETRAIN_SHARE / (1 - PRETRAIN_SHARE)))
+
+    crossmodal = math.floor(available / crossmodal_epoch) if available > 0 else 0
+    while crossmodal >= 1 and pretrain_for(crossmodal) * pretrain_epoch + crossmodal * crossmodal_epoch > available:
+        crossmodal -= 1
     if crossmodal < 1:
         raise SystemExit(f"the budget leaves {seconds_left:.0f} s after calibration; one cross-modal epoch "
-                         f"takes {crossmodal_epoch:.0f} s and the figures {FIGURE_ROUNDS} x {fixed:.0f} s: "
-                         "give more --minutes")
-    pretrain = max(1, round(crossmodal * PRETRAIN_SHARE / (1 - PRETRAIN_SHARE)))
-    return pretrain, crossmodal, max(1, math.ceil(crossmodal / FIGURE_ROUNDS))
+                         f"takes {crossmodal_epoch:.0f} s, a pre-training one {pretrain_epoch:.0f} s and the "
+                         f"figures {FIGURE_ROUNDS} x {fixed:.0f} s: give more --minutes")
+    return pretrain_for(crossmodal), crossmodal, max(1, math.ceil(crossmodal / FIGURE_ROUNDS))
 
 
 def epoch_seconds(run: Path) -> dict[str, float]:

@@ -23,6 +23,7 @@ def planned_seconds(pretrain: int, crossmodal: int, every: int, pretrain_epoch: 
     (540.0, 4.0, 12.0, 20.0),  # a GPU about 20x this machine's 2 cores
     (540.0, 30.0, 90.0, 60.0),  # a slow one: a few epochs
     (3600.0, 1.0, 2.0, 5.0),  # an hour on a fast one: many epochs
+    (300.0, 50.0, 60.0, 10.0),  # pre-training epochs nearly as long as cross-modal ones: one of each still fits
 ])
 def test_the_plan_fits_the_budget_in_demo_v9s_proportions(left, pretrain_epoch, crossmodal_epoch, fixed):
     pretrain, crossmodal, every = train_gpu.plan_epochs(left, pretrain_epoch, crossmodal_epoch, fixed)
@@ -37,5 +38,6 @@ def test_the_plan_fits_the_budget_in_demo_v9s_proportions(left, pretrain_epoch, 
 
 
 def test_a_budget_too_small_for_one_epoch_says_what_it_needs():
-    with pytest.raises(SystemExit, match="one cross-modal epoch takes 90 s.*give more --minutes"):
+    expected = "one cross-modal epoch takes 90 s, a pre-training one 30 s.*give more --minutes"
+    with pytest.raises(SystemExit, match=expected):
         train_gpu.plan_epochs(100.0, 30.0, 90.0, 60.0)
