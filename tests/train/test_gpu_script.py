@@ -33,7 +33,8 @@ def test_the_plan_fits_the_budget_in_demo_v9s_proportions(left, pretrain_epoch, 
     # demo v9 trained 3 + 20: the pre-training share stays near 3 / 23
     if crossmodal >= 20:
         assert pretrain / (pretrain + crossmodal) == pytest.approx(3 / 23, abs=0.02)
-    # and the budget is used: one more cross-modal epoch would not have fitted
+    # and the budget is used: two more cross-modal epochs would not have fitted (one may, where the
+    # pre-training count rounds down)
     assert planned_seconds(pretrain, crossmodal + 2, every, pretrain_epoch, crossmodal_epoch, fixed) > left - fixed
 
 
