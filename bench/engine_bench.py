@@ -13,10 +13,11 @@
 3. The engine's arithmetic: demo/4 through it against the unbatched decoder, and a request among
    neighbours against the same request alone (max |difference| of a rotation matrix entry).
 4. Where a request's time goes, in process (`--parts cost`): features with and without words (the
-   difference is the text encoder), generation at N=1 and N=8, and `--clients` threads each running
-   whole requests with the engine off and on. From them, the most the engine can give: batching
-   shares the decoder steps, never the features; and where the one thread running the batches
-   spends its time (in steps, and of that in decoder_batch.onnx).
+   difference is the text encoder), generation at N=1 (and of it the decoder steps) and N=8, and
+   `--clients` threads each running whole requests with the engine off and on. From them, the most
+   the engine can give: batching shares the decoder steps, never the features, the speech encoder
+   or the rest of a request; and where the one thread running the batches spends its time (in
+   steps, and of that in decoder_batch.onnx).
 
 Ratios in one run are what to compare; absolute figures depend on what else the machine runs.
 """
@@ -188,11 +189,16 @@ def request_costs(clients: int) -> dict:
     audio, _ = sf.read(CLIP, dtype="float32")
     words = [Word(w["word"], w["start"], w["end"]) for w in json.loads(WORDS.read_text())]
     model = models[True]
+    engine = model._engine
     features = model.features(audio, words)
     c = {"features_ms": median_ms(lambda: model.features(audio, words)),
          "features_audio_only_ms": median_ms(lambda: model.features(audio)),
          "generate_n1_ms": median_ms(lambda: model.generate(features, 1, seed=1)),
          "generate_n8_ms": median_ms(lambda: model.generate(features, 8, seed=1))}
+    before = engine.step_seconds
+    for _ in range(15):
+        model.generate(features, 1, seed=1)
+    c["steps_alone_ms"] = 1000 * (engine.step_seconds - before) / 15  # a request's decoder steps, alone
 
     def concurrent(engine: bool) -> float:  # requests per second, `clients` threads, 3 requests each
         def client() -> None:
@@ -206,13 +212,12 @@ def request_costs(clients: int) -> dict:
             thread.join()
         return 3 * clients / (time.perf_counter() - started)
 
-    engine = models[True]._engine
-
     def counters() -> tuple[float, ...]:
         return engine.batches, engine.rows_served, engine.step_seconds, engine.graph_seconds, engine.let_in_seconds
 
     runner_seconds = wall_seconds = let_in_seconds = 0.0
-    for on in (False, True, False, True):
+    rounds = (False, True, False, True)
+    for on in rounds:
         before, started = counters(), time.perf_counter()
         c.setdefault(f"in_process_rps_{'on' if on else 'off'}", []).append(concurrent(on))
         if on:
@@ -227,14 +232,25 @@ def request_costs(clients: int) -> dict:
     c["runner_busy_share"] = runner_seconds / wall_seconds
     c["runner_let_in_share"] = let_in_seconds / wall_seconds
     f, g1, g8 = c["features_ms"], c["generate_n1_ms"], c["generate_n8_ms"]
-    # the same cores busy either way: off, each request does f + g1; on, eight share one N=8 generation
-    c["engine_ceiling"] = (f + g1) / (f + g8 / 8)
+    # Batching shares a request's decoder steps, nothing else: its features, speech encoder, latent and
+    # answer cost what they cost alone. With both cores busy either way, a request costs f + g1 off and
+    # f + (g1 - alone) + shared on, where `shared` is its part of the batched steps at the batch reached.
+    alone = c["steps_alone_ms"]
+    c["outside_steps_ms"] = outside = f + g1 - alone
+    c["steps_shared_ms"] = shared = 1000 * runner_seconds / (3 * clients * rounds.count(True))
+    c["engine_ceiling"] = (f + g1) / (outside + shared)
     on, off = np.mean(c["in_process_rps_on"]), np.mean(c["in_process_rps_off"])
     print(f"one request in process (5 s clip, N=1, 1 thread each): features {f:.1f} ms "
-          f"({f - c['features_audio_only_ms']:.1f} of them the text encoder), generation {g1:.1f} ms; "
-          f"N=8 in one generation {g8:.1f} ms ({g8 / g1:.2f}x N=1)")
+          f"({f - c['features_audio_only_ms']:.1f} of them the text encoder), generation {g1:.1f} ms "
+          f"({alone:.1f} of them decoder steps); N=8 in one generation {g8:.1f} ms ({g8 / g1:.2f}x N=1)")
+    # 2x needs outside + shared <= (outside + alone) / 2, i.e. outside <= alone - 2 * shared
+    needs = (f"2x needs the work outside the steps under {alone - 2 * shared:.1f} ms" if alone > 2 * shared else
+             f"2x is out of reach even with nothing outside the steps: it needs the batched part under half "
+             f"the steps alone, {alone / 2:.1f} ms")
     print(f"  {clients} threads of whole requests: engine off {off:.1f}, on {on:.1f} req/s ({on / off:.2f}x); "
-          f"the most batching can give when the cores are busy either way: {c['engine_ceiling']:.2f}x")
+          f"a request's part of the batched steps {shared:.1f} ms, against {alone:.1f} alone, and "
+          f"{outside:.1f} ms outside the steps, which do not batch: with the cores busy either way the engine "
+          f"can give at most {c['engine_ceiling']:.2f}x; {needs}")
     s = c["steps"]
     print(f"  engine on: the runner spent {100 * c['runner_busy_share']:.0f}% of the wall time in steps; a step of "
           f"{np.mean([x['mean_batch'] for x in s]):.1f} rows took {np.mean([x['graph_ms_per_step'] for x in s]):.2f} ms "
