@@ -7,15 +7,38 @@ as context (paper sec. 3.1: BERT per word). The encoder directory is written by
 
 from __future__ import annotations
 
+import itertools
 import json
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 import onnxruntime as ort
 from tokenizers import Tokenizer
 
 _BATCH_SIZE = 16  # chunks per onnxruntime call in encode_utterances
+
+
+class WordTokenizer(Protocol):
+    """What TextEncoder needs of a tokenizer: tokenizers' Tokenizer before 1.0, CompiledTokenizer from 1.0 on."""
+
+    def encode_batch(self, inputs: list[str], *, add_special_tokens: bool = ...) -> list: ...
+
+    def token_to_id(self, token: str) -> int | None: ...
+
+
+def _without_truncation_or_padding(tokenizer: Tokenizer) -> WordTokenizer:
+    """What encodes, with neither truncation nor padding (the shipped tokenizer.json truncates and pads
+    to 128; chunking and batching are ours): the tokenizer itself before tokenizers 1.0, its compiled
+    form from 1.0 on."""
+    if hasattr(tokenizer, "compile"):  # tokenizers >= 1.0
+        tokenizer.truncation = None
+        tokenizer.padding = None
+        return tokenizer.compile()
+    tokenizer.no_truncation()
+    tokenizer.no_padding()
+    return tokenizer
 
 
 @dataclass(frozen=True)
@@ -35,7 +58,7 @@ class TextEncoder:
     of whole words, each encoded with its own context.
     """
 
-    def __init__(self, session: ort.InferenceSession, tokenizer: Tokenizer, manifest: dict) -> None:
+    def __init__(self, session: ort.InferenceSession, tokenizer: WordTokenizer, manifest: dict) -> None:
         self.session = session
         self.tokenizer = tokenizer
         self.manifest = manifest
@@ -65,11 +88,7 @@ class TextEncoder:
         session = ort.InferenceSession(
             str(model_path), sess_options=options, providers=["CPUExecutionProvider"]
         )
-        tokenizer = Tokenizer.from_file(str(tokenizer_path))
-        # the shipped tokenizer.json truncates and pads to 128; chunking and batching are ours
-        tokenizer.no_truncation()
-        tokenizer.no_padding()
-        return cls(session, tokenizer, manifest)
+        return cls(session, _without_truncation_or_padding(Tokenizer.from_file(str(tokenizer_path))), manifest)
 
     def _special_id(self, token: str) -> int:
         token_id = self.tokenizer.token_to_id(token)
@@ -106,9 +125,11 @@ class TextEncoder:
 
     def _chunks(self, utterance: int, words: list[str]) -> list[_Chunk]:
         """Tokenise the words as given and cut the tokens into chunks at word boundaries."""
-        encoding = self.tokenizer.encode(words, is_pretokenized=True, add_special_tokens=False)
-        ids = np.asarray(encoding.ids, np.int64)
-        word_ids = np.asarray(encoding.word_ids, np.int64)  # no specials, so never None
+        # each word on its own, as a pre-tokenised input is tokenised: a word's tokens never depend
+        # on its neighbours (tokenizers 1.0 dropped is_pretokenized and word_ids)
+        per_word = [encoding.ids for encoding in self.tokenizer.encode_batch(words, add_special_tokens=False)]
+        ids = np.fromiter(itertools.chain.from_iterable(per_word), np.int64)
+        word_ids = np.repeat(np.arange(len(words)), [len(tokens) for tokens in per_word])
         if len(ids) == 0:
             return []
         budget = self.max_tokens - 2  # room for [CLS] and [SEP]
