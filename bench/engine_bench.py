@@ -4,7 +4,8 @@
 
 1. REST throughput and latency with `--clients` clients sending the 5 s clip (N=1) back to back,
    the step engine off and on, alternated over two rounds so both see the same machine; with the
-   server's and the clients' CPU time per request (they share the cores) and the engine's mean batch.
+   server's and the clients' CPU time per request (they share the cores), the engine's mean batch
+   and the share of the round the one thread running the batches spent in steps.
 2. Live streams at real-time pace (the 5 s clip in 100 ms chunks, words as they end, lookahead
    0.5 s), more at once until one is late: each stream's first frame and the p95 of (frame sent -
    its own audio sent, i.e. the chunk holding its last sample) against lookahead + 100 ms, and the
@@ -67,15 +68,16 @@ def rest_round(server: Server, clients: int, seconds: float) -> dict:
             "p95_ms": 1000 * np.percentile(latencies, 95), "errors": len(errors)}
 
 
-def engine_counts(server: Server) -> tuple[float, float]:
-    """The default model's step-engine counters from /metrics: (steps, rows served); zeros when off."""
+def engine_counts(server: Server) -> tuple[float, float, float]:
+    """The default model's step-engine counters from /metrics: (steps, rows served, seconds the thread
+    running the batches spent in steps); zeros when off."""
     text = server.get("/metrics")[1].decode()
 
     def total(name: str) -> float:
         found = re.search(rf"^bodyformer_engine_{name}_total{{[^}}]*}} (\S+)$", text, re.MULTILINE)
         return float(found[1]) if found else 0.0
 
-    return total("steps"), total("rows")
+    return total("steps"), total("rows"), total("busy_seconds")
 
 
 def client_cpu_seconds() -> float:
@@ -267,18 +269,22 @@ def rest(args: argparse.Namespace, store: Path, report: dict) -> None:
             try:
                 server.wait_ready()
                 rest_round(server, args.clients, 2.0)  # warm-up
-                steps, rows, server_cpu, client_cpu = *engine_counts(server), server.cpu_seconds(), client_cpu_seconds()
+                counts, server_cpu, client_cpu = engine_counts(server), server.cpu_seconds(), client_cpu_seconds()
+                started = time.monotonic()
                 figures = rest_round(server, args.clients, args.seconds)
-                requests = figures["requests_per_second"] * args.seconds
-                steps, rows = (after - before for after, before in zip(engine_counts(server), (steps, rows)))
+                wall, requests = time.monotonic() - started, figures["requests_per_second"] * args.seconds
+                steps, rows, busy = (after - before for after, before in zip(engine_counts(server), counts))
                 figures["mean_batch"] = rows / steps if steps else None
+                # one thread runs the batches: near 1, it bounds the throughput
+                figures["runner_busy_share"] = busy / wall if steps else None
                 # the 2 cores are shared by the server and this process's clients
                 figures["server_cpu_ms_per_request"] = 1000 * (server.cpu_seconds() - server_cpu) / requests
                 figures["client_cpu_ms_per_request"] = 1000 * (client_cpu_seconds() - client_cpu) / requests
             finally:
                 server.stop()
             report["rest"][engine].append(figures)
-            batch = f", mean batch {figures['mean_batch']:.1f}" if figures["mean_batch"] else ""
+            batch = (f", mean batch {figures['mean_batch']:.1f}, the batches' thread in steps "
+                     f"{100 * figures['runner_busy_share']:.0f}% of the round" if figures["mean_batch"] else "")
             print(f"  round {round_ + 1}, engine {engine:3s}: {figures['requests_per_second']:5.1f} req/s, "
                   f"p50 {figures['p50_ms']:4.0f} ms, p95 {figures['p95_ms']:4.0f} ms, {figures['errors']} errors; "
                   f"CPU per request: server {figures['server_cpu_ms_per_request']:.0f} ms, "
