@@ -180,8 +180,10 @@ def request_costs(clients: int) -> dict:
     from bodyformer.runtime.store import resolve_model
     from bodyformer.speech.words import Word
 
+    repeats = 15
+
     def median_ms(work) -> float:
-        return 1000 * median_time(work, 15)
+        return 1000 * median_time(work, repeats)
 
     directory = resolve_model("default")
     models = {engine: GestureModel(directory, step_engine=engine) for engine in (False, True)}
@@ -194,13 +196,11 @@ def request_costs(clients: int) -> dict:
     engine = model._engine
     features = model.features(audio, words)
     c = {"features_ms": median_ms(lambda: model.features(audio, words)),
-         "features_audio_only_ms": median_ms(lambda: model.features(audio)),
-         "generate_n1_ms": median_ms(lambda: model.generate(features, 1, seed=1)),
-         "generate_n8_ms": median_ms(lambda: model.generate(features, 8, seed=1))}
+         "features_audio_only_ms": median_ms(lambda: model.features(audio))}
     before = engine.step_seconds
-    for _ in range(15):
-        model.generate(features, 1, seed=1)
-    c["steps_alone_ms"] = 1000 * (engine.step_seconds - before) / 15  # a request's decoder steps, alone
+    c["generate_n1_ms"] = median_ms(lambda: model.generate(features, 1, seed=1))
+    c["steps_alone_ms"] = 1000 * (engine.step_seconds - before) / repeats  # a request's decoder steps, alone (mean)
+    c["generate_n8_ms"] = median_ms(lambda: model.generate(features, 8, seed=1))
 
     def concurrent(engine: bool) -> float:  # requests per second, `clients` threads, 3 requests each
         def client() -> None:
