@@ -45,7 +45,7 @@ JSON_DECIMALS = 6  # quaternion components: float32 holds ~7 significant digits 
                                          "headers": _WORD_TIMING_HEADERS}},
              summary="Generate gesture sequences for speech audio")
 async def generate(model: str, request: Request, dataplane: DataPlaneDep, ctx: ContextDep) -> Response:
-    """`model` is a name, `name@version` (e.g. `demo@4`) or `default`."""
+    """`model` is a name, `name@version` (e.g. `demo@11`) or `default`."""
     params, audio, words = await _read_body(request)
     generate_request = GenerateRequest(
         model=model, audio=audio, words=words, num_samples=params.num_samples, seed=params.seed,
