@@ -6,7 +6,7 @@ the pauses?
 The speech is the 30 s two-speaker telephone conversation that pyannote.audio (MIT) ships as its
 tutorial sample, with its speaker turns (RTTM): real voices, real pauses, no word timings. It is
 not redistributed here: the script fetches the pyannote.audio wheel from PyPI once (`pip
-download`, into ~/.cache/bodyformer/) and reads the two files from it; `--audio` and `--turns`
+download`, into the checkout's build/pyannote-sample/) and reads the two files from it; `--audio` and `--turns`
 take any other recording and its RTTM instead.
 
 For each model, N samples of the audio alone: the mean speed of both hands (cm/s) over the
@@ -35,7 +35,8 @@ from bodyformer.runtime.model import GestureModel
 from bodyformer.runtime.store import resolve_model
 from bodyformer.speech.audio import decode_audio
 
-CACHE = Path.home() / ".cache" / "bodyformer" / "pyannote-sample"
+# Under the checkout's ignored build/, as the other benches write: no default path leaves the repository.
+CACHE = Path(__file__).resolve().parents[1] / "build" / "pyannote-sample"
 SAMPLE_FILES = ("pyannote/audio/sample/sample.wav", "pyannote/audio/sample/sample.rttm")
 TARGET_RATIO = 0.4
 # every generation starts from the model's start pose and moves away from it in its first seconds,

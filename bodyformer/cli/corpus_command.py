@@ -5,16 +5,15 @@ import argparse
 from dataclasses import replace
 from pathlib import Path
 
-DEFAULT_SOURCE = Path(__file__).resolve().parents[3] / "shared" / "data" / "bandai-namco"
-
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     actions = parser.add_subparsers(dest="action", required=True, metavar="ACTION")
     build = actions.add_parser("build", help="Synthesise speech and place captured gestures on its words")
-    build.add_argument("--source", type=Path, default=DEFAULT_SOURCE,
+    # No default: the clips live wherever the user cloned them, never at a path outside this checkout.
+    build.add_argument("--source", type=Path, required=True,
                        help="folder of Bandai Namco gesture BVH clips, or a clone of "
                             "github.com/BandaiNamcoResearchInc/Bandai-Namco-Research-Motiondataset, searched "
-                            "recursively (default: %(default)s)")
+                            "recursively")
     build.add_argument("--out", type=Path, required=True, help="corpus root to write")
     build.add_argument("--hours", type=float, default=2.0, help="total recording time (default: %(default)s)")
     build.add_argument("--seed", type=int, default=0)

@@ -10,6 +10,7 @@ from clikit import one_line_error
 @pytest.mark.parametrize("args", [
     ("generate", "--no-such-flag"),
     ("generate", "speech.wav"),  # -o is required
+    ("corpus", "build", "--out", "c"),  # --source is required: no default outside the checkout
     ("train", "--corpus", "c", "--out", "o", "--config", "huge"),
     ("nonsense",),
 ])
