@@ -1,12 +1,13 @@
 // npm run build: bundle src/ into ../service/static/ (app.js, app.css, index.html), minified,
 // three tree-shaken; no CDN, so the page works offline. Deterministic for the same lockfile.
+// `node build.mjs DIR` writes into DIR instead (the freshness test compares it with service/static/).
 import { build } from "esbuild";
 import { copyFileSync, mkdirSync, readdirSync, rmSync, statSync } from "node:fs";
-import { dirname, join } from "node:path";
+import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 
 const here = dirname(fileURLToPath(import.meta.url));
-const out = join(here, "..", "service", "static");
+const out = process.argv[2] ? resolve(process.argv[2]) : join(here, "..", "service", "static");
 rmSync(out, { recursive: true, force: true });
 mkdirSync(out, { recursive: true });
 
