@@ -142,7 +142,7 @@ def run(args: argparse.Namespace) -> int:
                   f"{ddp.world_size} x {device}")
             started_from = {"init_from": str(args.init_from)} if initial is not None else {}
             # a rerun of the same command on other library versions drifts apart after a few epochs
-            # (docs/training-trials.md, demo v9's base run again): the versions say which to compare
+            # (docs/lab/training-trials.md, demo v9's base run again): the versions say which to compare
             software = {"python": platform.python_version(), "torch": torch.__version__, "numpy": np.__version__,
                         "device": device, "threads": args.threads}
             (args.out / "config.json").write_text(json.dumps(

@@ -72,7 +72,7 @@ def export_graphs(model: BodyFormer, directory: Path) -> dict[str, GraphSpec]:
 
 def export_batch_graph(model: BodyFormer, directory: Path) -> GraphSpec:
     """Write decoder_batch.onnx (graphs.BatchDecoderStepGraph) into `directory`; also for a version
-    directory exported before it existed, from the same checkpoint (docs/engine-measurements.md)."""
+    directory exported before it existed, from the same checkpoint (docs/lab/engine-measurements.md)."""
     c = model.config
     L, H, dh, W, P = c.n_decoder_layers, c.n_heads, c.d_model // c.n_heads, c.window, c.pose_dim
     rows, frames, cache = torch.export.Dim("rows"), torch.export.Dim("frames", max=W), torch.export.Dim("cache", max=W)

@@ -10,7 +10,7 @@ The same environment writes the same bytes: fixed example inputs, eval mode, pin
 Measured choices: the dynamo exporter reproduces the token states (cosine 0.9999998 per token)
 where the TorchScript exporter with transformers 5 did not (0.46); int8 quantisation dropped
 the cosine to 0.91 (per tensor), and per channel it is 5x faster but moves the word vectors by 9%
-(docs/engine-measurements.md), so the graph stays float32.
+(docs/lab/engine-measurements.md), so the graph stays float32.
 """
 
 from __future__ import annotations

@@ -7,7 +7,7 @@ Three forms, told apart by the arrays the file holds (plain arrays, loaded witho
   their variance in 15 of demo v7's 128 dimensions); a diagonal Gaussian spreads the same variance
   along the axes, so most of a draw lands off it, where the decoder never saw an eta (on demo v7
   the full form lowered FGD with words, but a third of its draws left real speech without words
-  still: docs/training-trials.md);
+  still: docs/lab/training-trials.md);
 - an equal-weight mixture of Gaussians: `component_mu`, `component_logvar` [K,d] besides `mu`,
   `logvar` (the mixture's moment-matched Gaussian, kept so that a reader of the Gaussian form
   still finds one). A moment-matched Gaussian puts much of its mass between the posteriors, where

@@ -44,7 +44,7 @@ class TrainConfig(DictConfig):
     # this share of training windows decodes with another window's posterior draw (detached), as served
     # samples draw eta independently of the motion they make: the decoder must then find the gesture
     # in the words, and learns to make sense of a latent that does not match them (at 0.5 on demo v6's
-    # recipe the motion went still and the gestures vague: docs/training-trials.md)
+    # recipe the motion went still and the gestures vague: docs/lab/training-trials.md)
     latent_swap: float = 0.0
     # the last style_dims of eta come from the posterior of a partner window of the same recording
     # (train.data.recording_partners: one not overlapping it where the recording allows), the rest
@@ -54,7 +54,7 @@ class TrainConfig(DictConfig):
     # with style_dims, the window's own posterior sees its motion less the window's mean pose, so the
     # posture a served sample takes can come from the style half alone (drawn from the recordings'
     # styles), not from the half that must follow the words (train.objectives.own_motion); on demo v9's
-    # recipe the samples differed more but half or more of the one-handed triggers got no gesture (docs/training-trials.md)
+    # recipe the samples differed more but half or more of the one-handed triggers got no gesture (docs/lab/training-trials.md)
     posture_in_style: bool = False
     # scheduled sampling (Mihaylova and Martins 2019): this share of the decoder's pose inputs, ramped
     # up with the dropout annealing, comes from the model's own output of an earlier no-grad pass;
@@ -107,7 +107,7 @@ class TrainConfig(DictConfig):
     # frame-level dropout of the decoder's pose inputs, annealed over this fraction of phase 2's steps
     # (the paper: over its warmup) and held at motion_dropout_end after it. demo v9 (and v10, fine-tuned
     # from it) ends at 0: a served sample feeds every frame of its own output, and at 0.6 the decoder never
-    # trained on such inputs (it moved faster on test with 0: docs/training-trials.md)
+    # trained on such inputs (it moved faster on test with 0: docs/lab/training-trials.md)
     motion_dropout_start: float = 1.0
     motion_dropout_end: float = 0.6
     motion_dropout_fraction: float = 0.25
