@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 # pytest's arguments, e.g. `make test PYTEST_ARGS="tests/motion -x"`
 PYTEST_ARGS ?=
 
-.PHONY: serve test venv venv-train venv-blender web-deps system-deps deploy-tools render load-test clean
+.PHONY: serve test venv venv-train venv-blender web-deps system-deps deploy-tools render screenshot load-test clean
 
 # Serving dependencies only: the service never needs torch. Installing generates the gRPC stubs
 # (setup.py), so a changed proto reinstalls.
@@ -57,6 +57,11 @@ deploy-tools: venv-train
 # The full load test: REST (locust) and gRPC (ghz) against the real server; prints the table.
 load-test: venv-train system-deps deploy-tools
 	$(BIN)/python bench/load/run_load_test.py
+
+# The README's image, docs/images/web-ui.png: the page on the default model, from the browser test that
+# otherwise writes it to a temporary file (tests never write tracked files).
+screenshot: venv-train system-deps
+	BODYFORMER_SCREENSHOT=$(CURDIR)/docs/images/web-ui.png $(BIN)/pytest -q tests/web/test_web_ui.py -k readme_screenshot
 
 # deploy/manifests/ from the Helm chart, for users without Helm
 render:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -18,7 +19,9 @@ ROOT = Path(__file__).resolve().parents[2]
 
 N = 3
 SEED = 11
-SCREENSHOT = ROOT / "docs" / "images" / "web-ui.png"
+# Tests never write tracked files: the screenshot goes to a temporary file unless `make screenshot`
+# names the README's image (docs/images/web-ui.png) here.
+SCREENSHOT_ENV = "BODYFORMER_SCREENSHOT"
 SCREENSHOT_SECONDS = 6.2  # examples/speech.wav: after "come here" (5.3 s), while the samples gesture
 
 
@@ -168,10 +171,10 @@ def test_word_labels_never_overlap_on_long_speech(page, web_server):
         assert all(a["right"] <= b["left"] for a, b in zip(ordered, ordered[1:])), ordered
 
 
-def test_the_default_model_on_the_page_for_the_readme_screenshot(default_model_page):
+def test_the_default_model_on_the_page_for_the_readme_screenshot(default_model_page, tmp_path):
     """The README's screenshot: the repository's default model (its highest demo version) on the
     example speech, three samples (skeletons and their mannequins), at a moment inside the gesture that
-    "come here" calls for."""
+    "come here" calls for. `make screenshot` writes it over docs/images/web-ui.png."""
     page = default_model_page
     generate(page, audio=ROOT / "examples" / "speech.wav", words=ROOT / "examples" / "speech_words.json", seed=1)
     assert page.evaluate("document.body.dataset.state") == "ready", page.inner_text("#error")
@@ -180,5 +183,8 @@ def test_the_default_model_on_the_page_for_the_readme_screenshot(default_model_p
     assert answer["version"] == newest
     assert page.evaluate("window.bodyformer.view.avatars.length") == N  # each sample's mannequin, from the VRMA answer
     seek(page, SCREENSHOT_SECONDS)
-    SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
-    page.screenshot(path=str(SCREENSHOT), full_page=True)
+    screenshot = Path(os.environ.get(SCREENSHOT_ENV) or tmp_path / "web-ui.png")
+    screenshot.parent.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(screenshot), full_page=True)
+    width, height = Image.open(screenshot).size
+    assert width >= 800 and height >= 600, (width, height)
