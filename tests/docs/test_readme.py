@@ -19,11 +19,13 @@ from deploykit import VENV_BIN, free_port, stop, tool, wait_http  # noqa: E402
 
 
 def shell_blocks(section: str) -> list[str]:
-    """The ```sh blocks under the README heading `section` (down to the next heading of its level)."""
+    """The ```sh blocks under the README heading `section` (## or ###), down to the next heading of
+    its level or above."""
     text = README.read_text()
-    start = text.index(f"\n## {section}\n")
-    end = text.find("\n## ", start + 1)
-    return re.findall(r"```sh\n(.*?)```", text[start:end if end > 0 else None], re.S)
+    found = re.search(rf"^(#{{2,3}}) {re.escape(section)}\n", text, re.M)
+    assert found, f"the README has no heading {section!r}"
+    end = re.compile(rf"^#{{2,{len(found.group(1))}}} ", re.M).search(text, found.end())
+    return re.findall(r"```sh\n(.*?)```", text[found.end():end.start() if end else None], re.S)
 
 
 @pytest.fixture(scope="module")
@@ -50,7 +52,7 @@ def run_block(block: str, http: int, grpc: int, env: dict, cwd: Path) -> str:
 
 def test_quick_start_curl_gives_a_bvh_and_json(server, tmp_path):
     http, grpc, env = server
-    curl_block, grpcurl_block, python_block = shell_blocks("Quick start")
+    (curl_block,) = shell_blocks("REST")
     out = run_block(curl_block, http, grpc, env, tmp_path)
     bvh = read_bvh(tmp_path / "gesture.bvh")
     assert bvh.fps == 20 and bvh.num_frames == pytest.approx(7.38 * 20, abs=2)  # examples/speech.wav is 7.38 s
@@ -63,7 +65,7 @@ def test_quick_start_curl_gives_a_bvh_and_json(server, tmp_path):
 def test_quick_start_grpcurl_and_python_client(server, tmp_path):
     http, grpc, env = server
     tool("grpcurl")  # installed by deploy/install-tools.sh
-    _, grpcurl_block, python_block = shell_blocks("Quick start")
+    grpcurl_block, python_block = shell_blocks("gRPC")
     listing = run_block(grpcurl_block, http, grpc, env, tmp_path)
     assert "bodyformer.v1.GestureService" in listing and '"joints"' in listing
     streamed = run_block(python_block, http, grpc, env, tmp_path)
@@ -75,9 +77,19 @@ def test_avatar_curls_give_a_glb_with_three_animations_and_a_vrma(server, tmp_pa
     import pygltflib
 
     http, grpc, env = server
-    (block,) = shell_blocks("Play it on an avatar: GLB and VRM Animation")
+    (block,) = shell_blocks("Avatars: GLB and VRM Animation")
     run_block(block, http, grpc, env, tmp_path)
     glb = pygltflib.GLTF2.load(str(tmp_path / "gesture.glb"))
     assert [a.name.rsplit("-", 1)[1] for a in glb.animations] == ["seed7", "seed8", "seed9"]
     vrma = pygltflib.GLTF2.load_binary(str(tmp_path / "gesture.vrma"))
     assert "leftHand" in vrma.extensions["VRMC_vrm_animation"]["humanoid"]["humanBones"]
+
+
+def test_live_client_streams_the_example_in_real_time(server, tmp_path):
+    http, grpc, env = server
+    (block,) = shell_blocks("Live")
+    lines = run_block(block, http, grpc, env, tmp_path).splitlines()
+    frames = [line for line in lines if line.startswith("frame ")]
+    assert len(frames) == pytest.approx(7.38 * 20, abs=2)  # every frame of examples/speech.wav came back
+    # the summary; its latency is bounded by tests/service's live tests, not on a machine shared with them
+    assert re.match(r"demo v\d+: \d+ frames; latency after the frame's audio was sent p50 \d+ ms", lines[-1]), lines[-1]
