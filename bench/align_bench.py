@@ -8,7 +8,7 @@ start| over every word the aligner placed, how many it could not place, and the 
 15 s of speech (the first 15 s of each recording, cut between words; median over recordings and
 repeats, after one warm-up call), wall-clock and CPU (the aligner uses one core). Targets: median <= 50 ms, p90 <= 120 ms, < 0.5 s per 15 s.
 
-The demo corpus is built by `bodyformer corpus build` (README, "Train your own"); without one
+The demo corpus is built by `bodyformer corpus build` (docs/guides/training.md); without one
 the script says so and stops.
 """
 from __future__ import annotations
@@ -49,8 +49,8 @@ def main() -> int:
     recordings = [recording for recording in recordings if recording.words_path is not None]
     if not recordings:
         print(f"no recordings with word timings in {args.corpus}/{args.split}: build the demo corpus first, "
-              "e.g. `.venv/bin/bodyformer corpus build --source ../bandai-namco --out corpus/demo` (README, "
-              "'Train your own')", file=sys.stderr)
+              "e.g. `.venv/bin/bodyformer corpus build --source ../bandai-namco --out corpus/demo` (docs/guides/"
+              "training.md)", file=sys.stderr)
         return 2
     aligner = TranscriptAligner()
     errors, unplaced, total_words, wall, cpu = [], 0, 0, [], []

@@ -116,7 +116,7 @@ def main() -> None:
     parser.add_argument("--samples", type=int, default=4)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--corpus", type=Path, default=Path("corpus/demo"),
-                        help="the demo corpus, for the capture's speed (built as the README says)")
+                        help="the demo corpus, for the capture's speed (built as docs/guides/training.md says)")
     parser.add_argument("--audio", type=Path, help="another recording instead of pyannote's sample")
     parser.add_argument("--turns", type=Path, help="its speaker turns (RTTM)")
     args = parser.parse_args()

@@ -3,7 +3,7 @@
 
 Sends the WAV in real time in 100 ms chunks of 16-bit PCM, each word once its end has been spoken
 (as a recogniser knows it) or, with --words-ahead, every word before the audio (as a TTS engine
-knows its text and timings: the motion is then closer to a whole clip's, see the README), and
+knows its text and timings: the motion is then closer to a whole clip's, see docs/guides/live.md), and
 prints each frame's latency: when it came back, less when its own audio was sent (the chunk holding
 its last sample), and the p95 after the frame's end in real time, stricter by up to a chunk less a frame.
 """

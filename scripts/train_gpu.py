@@ -25,7 +25,7 @@ import sys
 import time
 from pathlib import Path
 
-# demo v9's whole-run switches (README, "Train on your own corpus"); the epochs are planned here
+# demo v9's whole-run switches (docs/guides/training.md); the epochs are planned here
 RECIPE = ["--set", "free_run_figures=true", "--set", "gesture_weight=2", "--set", "word_pca_fit=classes",
           "--set", "style_dims=64", "--set", "motion_dropout_end=0"]
 PRETRAIN_SHARE = 3 / 23  # demo v9: 3 pre-training epochs of 23
@@ -92,7 +92,7 @@ def main() -> int:
         print(f"GPU: {torch.cuda.get_device_name(0)}")
     if not (args.corpus / "train").is_dir():
         raise SystemExit(f"{args.corpus} has no train/ split: build or point to a corpus first "
-                         "(README, 'Train on your own corpus')")
+                         "(docs/guides/training.md)")
     common = ["--corpus", str(args.corpus), "--config", args.config, "--device", args.device,
               "--seed", str(args.seed), "--threads", str(os.cpu_count() or 1), *RECIPE,
               *(arg for setting in args.set for arg in ("--set", setting))]
