@@ -6,6 +6,7 @@ docs_dir: docs
 site_dir: build/site
 theme:
   name: readthedocs
+  highlightjs: false  # it loads from a CDN; the site reads offline, as the try-it page does
 markdown_extensions:
   - tables
   - toc:
