@@ -6,10 +6,14 @@ import argparse
 import json
 import platform
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from bodyformer.cli.errors import CommandError
 from bodyformer.nn.config import MODEL_CONFIGS
 from bodyformer.runtime.store import DEFAULT_TEXT_ENCODER, STORE_ENV, store_path
+
+if TYPE_CHECKING:
+    from bodyformer.train.trainer import CheckpointScoring
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -132,8 +136,8 @@ def run(args: argparse.Namespace) -> int:
             dist.barrier()
         window = data.train.speech.shape[1]
         model_config = _model_config(args, resumed or initial, data.train.motion.shape[-1], window)
-        validation = _validation_recordings(args, train_config) if ddp.is_main else None
-        trainer = Trainer(model_config, train_config, data, args.out, ddp, validation)
+        scoring = _checkpoint_scoring(args, train_config) if ddp.is_main else None
+        trainer = Trainer(model_config, train_config, data, args.out, ddp, scoring)
         if initial is not None:
             trainer.model.load_state_dict(trained_weights(initial))
         if ddp.is_main:
@@ -156,9 +160,11 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _validation_recordings(args: argparse.Namespace, train_config):
-    """The whole validation recordings free-running epochs are scored on, where the config asks."""
-    from bodyformer.evaluate.checkpoint_figures import ValidationRecordings
+def _checkpoint_scoring(args: argparse.Namespace, train_config) -> CheckpointScoring | None:
+    """How free-running epochs are scored where the config asks (free_run_figures): their checkpoints
+    exported and sampled over whole validation recordings, as `bodyformer evaluate` does. The trainer
+    gets it from here, so training never imports evaluation."""
+    from bodyformer.evaluate.checkpoint_figures import ValidationRecordings, checkpoint_figures
 
     if not train_config.free_run_figures:
         return None
@@ -167,6 +173,13 @@ def _validation_recordings(args: argparse.Namespace, train_config):
     if not train_config.free_run_every:
         raise CommandError("free_run_figures scores the free-running epochs: set free_run_every too (e.g. 3)")
     try:
-        return ValidationRecordings.load(args.corpus, num_samples=train_config.free_run_samples)
+        validation = ValidationRecordings.load(args.corpus, num_samples=train_config.free_run_samples)
     except FileNotFoundError as error:
         raise CommandError(f"free_run_figures: {error}") from None
+
+    def score(state: dict) -> dict[str, float]:
+        # seeds as `bodyformer evaluate` draws them by default, so its figures agree
+        return checkpoint_figures(state, validation, args.out / "word_pca.npz", train_config.free_run_prior_scale,
+                                  train_config.free_run_samples)
+
+    return score

@@ -8,6 +8,7 @@ import time
 from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 import torch
@@ -18,7 +19,6 @@ from torch.utils.data import DataLoader, DistributedSampler
 from tqdm import tqdm
 
 from bodyformer.constants import N_MELS
-from bodyformer.evaluate.checkpoint_figures import ValidationRecordings, checkpoint_figures
 from bodyformer.nn import BodyFormer, BodyFormerConfig
 from bodyformer.train.checkpoint import load_checkpoint, save_checkpoint
 from bodyformer.train.config import TrainConfig
@@ -40,6 +40,15 @@ def _copy(weights: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
 
 def _tensor(array: np.ndarray) -> torch.Tensor:
     return torch.as_tensor(np.asarray(array, np.float32))
+
+
+class CheckpointScoring(Protocol):
+    """Scores a free-running epoch's servable checkpoint state (with its sampling prior, as best.pt holds
+    it); returns figures for the epoch's log, among them `choice_score` (lower is better), on which the
+    run then chooses best.pt. `bodyformer train` hands in evaluate.checkpoint_figures over whole
+    validation recordings (TrainConfig.free_run_figures): training itself imports no evaluation."""
+
+    def __call__(self, state: dict) -> dict[str, float]: ...
 
 
 @dataclass(frozen=True)
@@ -83,14 +92,15 @@ def build_optimizer(module: nn.Module, lr: float, config: TrainConfig) -> torch.
 
 class Trainer:
     def __init__(self, model_config: BodyFormerConfig, config: TrainConfig, data: TrainingData, run_dir: Path,
-                 ddp: Distributed = Distributed(), validation: ValidationRecordings | None = None):
-        """`validation`: whole recordings to score free-running epochs on (config.free_run_figures)."""
+                 ddp: Distributed = Distributed(), scoring: CheckpointScoring | None = None):
+        """`scoring`: scores each free-running epoch's checkpoint (config.free_run_figures); None: the run
+        chooses on the free-running metric (config.free_run_every) or the teacher-forced one."""
         self.model_config = model_config
         self.config = config
         self.data = data
         self.run_dir = Path(run_dir)
         self.ddp = ddp
-        self.validation = validation
+        self.scoring = scoring
         self.ema: dict[str, torch.Tensor] | None = None  # phase 2's averaged weights (config.ema_decay)
         self.device = ddp.device
         torch.manual_seed(config.seed)  # the same initial weights on every rank
@@ -181,15 +191,13 @@ class Trainer:
                 # teacher-forced fit plus how far the free-running speed is from the capture's: the
                 # teacher-forced metric alone could not rank two seeds whose FGD differed by 60
                 val["free_metric"] = val["metric"] + val["free_speed_error"]
-                if self.validation is not None:
-                    # seeds as `bodyformer evaluate` draws them by default, so its figures agree
-                    val |= checkpoint_figures(servable, self.validation, self.run_dir / "word_pca.npz",
-                                              c.free_run_prior_scale, c.free_run_samples)
+                if self.scoring is not None:
+                    val |= self.scoring(servable)
             self.log.epoch(phase=phase, epoch=epoch + 1, split="train", step=step, lr=scheduler.get_last_lr()[0],
                            frames_per_second=frames * self.ddp.world_size / seconds, seconds=seconds, **train)
             if val:
                 self.log.epoch(phase=phase, epoch=epoch + 1, split="val", step=step, **val)
-            key = "choice_score" if self.validation is not None else "free_metric" if c.free_run_every else "metric"
+            key = "choice_score" if self.scoring is not None else "free_metric" if c.free_run_every else "metric"
             score = val.get(key, math.inf if c.free_run_every else train["loss"])
             improved = phase == CROSSMODAL and score < self.best_val
             if improved:

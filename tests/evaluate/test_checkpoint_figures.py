@@ -1,17 +1,10 @@
-"""The choice score, and the module's place between training and evaluation."""
+"""The choice score training chooses its checkpoint on (`bodyformer train` hands the trainer these
+figures: tests/test_layers.py holds train below evaluate)."""
 import math
-import subprocess
-import sys
 
 import pytest
 
 from bodyformer.evaluate.checkpoint_figures import choice_score
-
-
-def test_the_modules_that_need_each_other_import_in_either_order():
-    # trainer -> checkpoint_figures -> train.checkpoint: the evaluate command imports this one first
-    for first in ("bodyformer.evaluate.checkpoint_figures", "bodyformer.train.trainer"):
-        subprocess.run([sys.executable, "-c", f"import {first}"], check=True)
 
 
 def test_the_choice_score_adds_what_each_figure_misses():
