@@ -5,8 +5,8 @@ answer back (service/messages.py); everything else happens here, in this order, 
 transports give the same motion for the same input and seed, and fail the same way:
 
   check parameters -> lease the model version -> admit (concurrency limit) -> on an inference
-  thread: decode audio -> features (word timings checked against the audio) -> sample -> encode
-  the answer.
+  thread: the request core (service/request_core.py: decode audio -> features, with the word
+  timings fitted to the audio -> header -> sample) -> encode the answer.
 
 Admission, the inference threads and deadlines are service/admission.py's; the model does the
 preprocessing, sampling and postprocessing (the registry's ServedModel).
@@ -14,25 +14,19 @@ preprocessing, sampling and postprocessing (the registry's ServedModel).
 from __future__ import annotations
 
 import asyncio
-import secrets
 import threading
 import time
 from collections.abc import AsyncIterator, Callable, Iterator
 from typing import TypeVar
 
-import numpy as np
-
-from bodyformer.speech.align import AlignmentError, TranscriptAligner, words_for_audio
-from bodyformer.speech.audio import AudioError, decode_audio, decode_pcm
-from bodyformer.speech.features import SpeechFeatures
-from bodyformer.speech.words import WordTimingError
 from service.admission import Deadline, InferencePool, check_parameters
-from service.errors import InvalidInput, ShuttingDown
+from service.errors import ShuttingDown
+from service.live_streams import LiveStreams
 from service.logs import RequestContext
-from service.live import LiveStreams
-from service.messages import (MAX_SEED, FrameChunk, GenerateRequest, Limits, LiveEvent, LiveStart, ModelInfo, Motion,
-                              MotionHeader, StreamEnd, StreamEvent, VersionInfo, words_invalid)
+from service.messages import (FrameChunk, GenerateRequest, Limits, LiveEvent, LiveStart, ModelInfo, Motion, StreamEnd,
+                              StreamEvent, VersionInfo)
 from service.metrics import Metrics
+from service.request_core import RequestCore
 from service.registry import Lease, ModelEntry, ModelVersion, Registry, ServedModel, State
 from service.settings import Settings
 
@@ -45,7 +39,7 @@ class DataPlane:
         self.registry = registry
         self.metrics = metrics
         self._pool = InferencePool(settings, metrics)
-        self._aligner = TranscriptAligner()  # for requests with a transcript instead of word timings
+        self._core = RequestCore(settings.max_audio_seconds)
         self.live_streams = LiveStreams(settings, registry, metrics)
         self._draining = False
         self._closed = False
@@ -72,7 +66,8 @@ class DataPlane:
                 if counts is not None:
                     yield entry.name, str(version.version), *counts
 
-    def live(self) -> bool:
+    def is_alive(self) -> bool:
+        """Liveness (the Open Inference Protocol's): false only once the server has closed."""
         return not self._closed
 
     def ready(self) -> tuple[bool, str]:
@@ -166,10 +161,9 @@ class DataPlane:
 
     def _generate(self, model: ServedModel, request: GenerateRequest, ctx: RequestContext,
                   encode: Callable[[Motion], T]) -> T:
-        features, header = self._prepare(model, request, ctx)
-        generation = model.generate(features, request.num_samples, header.seeds[0], request.temperature)
-        ctx.frames = int(generation.rotations.shape[1])
-        return encode(Motion(header, generation.rotations, model))
+        motion = self._core.generate(model, ctx.model, request)
+        ctx.audio_seconds, ctx.frames = round(motion.header.audio_seconds, 3), motion.header.total_frames
+        return encode(motion)
 
     async def generate_stream(self, request: GenerateRequest, ctx: RequestContext) -> AsyncIterator[StreamEvent]:
         """A MotionHeader, then FrameChunks as the decoder produces them, then a StreamEnd.
@@ -207,7 +201,7 @@ class DataPlane:
 
     def generate_live(self, start: LiveStart, events: AsyncIterator[LiveEvent],
                       ctx: RequestContext) -> AsyncIterator[StreamEvent]:
-        """A live stream (service/live.py): a MotionHeader, FrameChunks as the audio allows, a StreamEnd."""
+        """A live stream (service/live_streams.py): a MotionHeader, FrameChunks as the audio allows, a StreamEnd."""
         if self._closed:
             raise ShuttingDown()
         return self.live_streams.run(start, events, ctx)
@@ -215,7 +209,8 @@ class DataPlane:
     def _stream(self, model: ServedModel, request: GenerateRequest, ctx: RequestContext,
                 stop: threading.Event) -> Iterator[StreamEvent]:
         started = time.perf_counter()
-        features, header = self._prepare(model, request, ctx)
+        features, header = self._core.prepare(model, ctx.model, request)
+        ctx.audio_seconds = round(header.audio_seconds, 3)
         yield header
         chunk_frames = request.chunk_frames or self.settings.stream_chunk_frames
         frames = 0
@@ -227,43 +222,6 @@ class DataPlane:
             yield FrameChunk(chunk.start_frame, model.quaternions(chunk.rotations))
         ctx.frames = frames
         yield StreamEnd(frames, time.perf_counter() - started)
-
-    def _prepare(self, model: ServedModel, request: GenerateRequest,
-                 ctx: RequestContext) -> tuple[SpeechFeatures, MotionHeader]:
-        """Decode, fit the word timings to the audio (or align the transcript to it), compute the
-        features: (features, header)."""
-        manifest = model.manifest
-        audio = self._decode(request, manifest.audio_rate)
-        seconds = len(audio) / manifest.audio_rate
-        ctx.audio_seconds = round(seconds, 3)
-        try:
-            fitted = words_for_audio(audio, manifest.audio_rate, request.words, request.transcript, self._aligner)
-            features = model.features(audio, fitted.words if fitted else None)
-        except AlignmentError as error:
-            raise InvalidInput(str(error), "transcript") from None
-        except WordTimingError as error:
-            raise words_invalid(error) from None
-        if len(features.features) == 0:
-            raise InvalidInput(f"audio is {seconds:.3f} s long: shorter than one motion frame", "audio")
-        seed = request.seed if request.seed is not None else secrets.randbelow(MAX_SEED - request.num_samples)
-        header = MotionHeader(
-            model=ctx.model, version=manifest.version, fps=float(manifest.fps),  # the store's name for it
-            joints=list(manifest.joint_names), parents=list(manifest.parents),
-            humanoid_bones=list(manifest.humanoid_bones),
-            has_words=bool(features.has_words), seeds=[seed + i for i in range(request.num_samples)],
-            total_frames=int(len(features.features)), audio_seconds=seconds,
-            modes=features.mode_names(), words=features.word_dicts(),
-            warnings=fitted.warnings if fitted else [], words_format=fitted.format if fitted else "")
-        return features, header
-
-    def _decode(self, request: GenerateRequest, rate: int) -> np.ndarray:
-        limit = self.settings.max_audio_seconds
-        try:
-            if request.encoding == "container":
-                return decode_audio(request.audio, rate, limit)
-            return decode_pcm(request.audio, request.encoding, request.sample_rate, rate, limit)
-        except AudioError as error:
-            raise InvalidInput(str(error), "audio") from None
 
     def _start(self, request: GenerateRequest, ctx: RequestContext) -> tuple[Lease, Deadline]:
         """Check, then lease: (lease, deadline). Nothing is held if this raises."""

@@ -19,9 +19,10 @@ from grpc_reflection.v1alpha import reflection
 from bodyformer.speech.words import EngineWord, Word, WordTimings
 from service.dataplane import DataPlane
 from service.errors import InvalidInput, ServiceError, as_service_error, grpc_code
+from service.header import END, MotionHeader, header_fields
 from service.logs import RequestContext, request_id
 from service.messages import (FrameChunk, GenerateRequest, LiveAudio, LiveEnd, LiveEvent, LiveStart, LiveWord, ModelInfo,
-                              Motion, MotionHeader, StreamEnd, StreamEvent, answer_format, parse_words_field)
+                              Motion, StreamEnd, StreamEvent, answer_format, parse_words_field)
 from service.protos import gesture_pb2 as pb
 from service.protos import gesture_pb2_grpc as pb_grpc
 from service.settings import Settings
@@ -72,16 +73,18 @@ def frames(quaternions: np.ndarray, start_frame: int, fps: float) -> list:
             for i, frame in enumerate(quaternions.tolist())]
 
 
-def _header_fields(header: MotionHeader) -> dict:
-    return dict(model=header.model, version=header.version, fps=header.fps, joints=header.joints,
-                parents=header.parents, humanoid_bones=header.humanoid_bones, has_words=header.has_words,
-                warnings=header.warnings,
-                words_format=header.words_format)
+def header_values(header: MotionHeader, names: tuple[str, ...]) -> dict:
+    """The named header fields (service/header.py) as the keyword arguments of a gRPC message: every
+    message that carries a header field has it under the same name."""
+    values = {name: getattr(header, name) for name in names}
+    if "words" in values:
+        values["words"] = [pb.Word(**word) for word in values["words"]]
+    return values
 
 
 def generate_response(motion: Motion):
     header = motion.header
-    return pb.GenerateResponse(**_header_fields(header), samples=[
+    return pb.GenerateResponse(**header_values(header, header_fields()), samples=[
         pb.Sample(seed=seed, frames=frames(motion.quaternions[i], 0, header.fps))
         for i, seed in enumerate(header.seeds)])
 
@@ -89,7 +92,8 @@ def generate_response(motion: Motion):
 def file_response(motion: Motion, answer_format: str):
     """format bvh, glb or vrma: the answer as a file, as REST sends it; no frames."""
     answer = motion.file(answer_format)
-    return pb.GenerateResponse(**_header_fields(motion.header), file=answer.content, file_name=answer.name)
+    return pb.GenerateResponse(**header_values(motion.header, header_fields()), file=answer.content,
+                               file_name=answer.name)
 
 
 class GestureServicer(pb_grpc.GestureServiceServicer):
@@ -151,22 +155,23 @@ async def live_events(requests) -> AsyncIterator[LiveEvent]:
 
 
 async def stream_responses(events: AsyncIterator[StreamEvent]):
-    """A stream's header, chunks and end as GenerateStreamResponses (GenerateStream and GenerateLive)."""
+    """A stream's header, chunks and end as GenerateStreamResponses (GenerateStream and GenerateLive). A live
+    header's fields that are not known yet are empty, which on the wire is the same as absent; its chunks
+    and end carry them (service/header.py)."""
     fps = 0.0
     async for event in events:
         if isinstance(event, MotionHeader):
             fps = event.fps
-            yield pb.GenerateStreamResponse(header=pb.StreamHeader(
-                **_header_fields(event), seeds=event.seeds, total_frames=event.total_frames,
-                audio_seconds=event.audio_seconds))
+            yield pb.GenerateStreamResponse(header=pb.StreamHeader(**header_values(event, header_fields(stream=True))))
         elif isinstance(event, FrameChunk):
             for sample, quaternions in enumerate(event.quaternions):
                 yield pb.GenerateStreamResponse(chunk=pb.MotionChunk(
-                    sample=sample, frames=frames(quaternions, event.start_frame, fps)))
+                    sample=sample, frames=frames(quaternions, event.start_frame, fps), modes=event.modes or ()))
         elif isinstance(event, StreamEnd):
+            later = header_values(event.header, header_fields(END)) if event.header is not None else {}
             yield pb.GenerateStreamResponse(status=pb.StreamStatus(
                 code=grpc.StatusCode.OK.value[0], message="OK", frames=event.frames,
-                compute_seconds=event.compute_seconds))
+                compute_seconds=event.compute_seconds, **later))
 
 
 class ServiceInterceptor(grpc.aio.ServerInterceptor):

@@ -1,8 +1,9 @@
 """Live streams (GenerateLive and the /live WebSocket): speech in as it is spoken, frames out as soon as
-their lookahead has arrived (bodyformer.runtime.live).
+their lookahead has arrived (bodyformer.runtime.live_generation).
 
 A stream is a LiveStart, then audio chunks and words in any order, then a LiveEnd; it answers
-with a MotionHeader (total_frames 0: not known yet), FrameChunks, and a StreamEnd. Each stream
+with a MotionHeader of what its start knows, FrameChunks with their frames' speaking modes, and a
+StreamEnd with the header complete (the fields service/header.py gives the end: the words used). Each stream
 holds one of `max_live_streams` slots (TooManyStreams beyond it) and a lease on its model version
 from its start to its end. A stream that sends nothing for `live_idle_timeout_seconds` ends with
 DeadlineExceeded; a client that goes away frees its slot at once (the lease follows once the
@@ -15,6 +16,7 @@ order, one decoding call per event, so audio sent faster than real time queues i
 from __future__ import annotations
 
 import asyncio
+import dataclasses
 import secrets
 import threading
 import time
@@ -28,15 +30,16 @@ from bodyformer.speech.audio import AudioError, decode_pcm, pcm_sample_bytes
 from bodyformer.speech.words import WordTimingError
 from service.admission import check_live_start, waiting_threads
 from service.errors import DeadlineExceeded, InvalidInput, PayloadTooLarge, ShuttingDown, TooManyStreams
+from service.header import MotionHeader, motion_header
 from service.logs import RequestContext
-from service.messages import (MAX_SEED, FrameChunk, LiveAudio, LiveEnd, LiveEvent, LiveStart, LiveWord, MotionHeader,
-                              StreamEnd, StreamEvent)
+from service.messages import MAX_SEED, FrameChunk, LiveAudio, LiveEnd, LiveEvent, LiveStart, LiveWord, StreamEnd, StreamEvent
 from service.metrics import Metrics
 from service.registry import Registry, ServedModel
 from service.settings import Settings
 
 T = TypeVar("T")
 _CLOSING = object()  # what waiting for the next event returns once the server is shutting down
+LIVE_WORDS = "live-words"  # the words_format of a live stream's word events
 
 
 class LiveStreams:
@@ -126,11 +129,17 @@ class _LiveStream:
         self._work: Future | None = None
 
     def header(self) -> MotionHeader:
-        m = self._model.manifest
-        return MotionHeader(model=self._ctx.model, version=m.version, fps=float(m.fps), joints=list(m.joint_names),
-                            parents=list(m.parents), humanoid_bones=list(m.humanoid_bones), has_words=False,
-                            seeds=[self._seed + i for i in range(self._start.num_samples)], total_frames=0,
-                            audio_seconds=0.0, modes=[], words=[])
+        """What the start knows; the rest comes with the frames and the end."""
+        return motion_header(self._ctx.model, self._model.manifest,
+                             [self._seed + i for i in range(self._start.num_samples)])
+
+    def _complete_header(self) -> MotionHeader:
+        """The header at the end: the words the stream used (as sent: a live stream's words are checked,
+        never repaired) and its audio's length."""
+        words = self._generation.words
+        return dataclasses.replace(self.header(), has_words=bool(words), words_format=LIVE_WORDS if words else "",
+                                   words=[{"word": w.word, "start": w.start, "end": w.end} for w in words],
+                                   audio_seconds=self._received / self._start.sample_rate)
 
     async def answer(self, events: AsyncIterator[LiveEvent], closing: asyncio.Event) -> AsyncIterator[StreamEvent]:
         idle = self._streams.settings.live_idle_timeout_seconds
@@ -148,7 +157,7 @@ class _LiveStream:
                 self._ctx.frames = frames
                 self._ctx.audio_seconds = round(self._received / self._start.sample_rate, 3)
                 self._ctx.compute_seconds = round(self._compute, 4)
-                yield StreamEnd(frames, self._compute)
+                yield StreamEnd(frames, self._compute, self._complete_header())
                 return
 
     async def _step(self, event: LiveEvent) -> list[FrameChunk]:
@@ -171,7 +180,8 @@ class _LiveStream:
                 raise InvalidInput(f"the audio ends inside a sample: {len(self._partial)} bytes of a "
                                    f"{self._sample_bytes}-byte sample", "audio")
             generation.end()
-        chunks = [FrameChunk(c.start_frame, self._model.quaternions(c.rotations)) for c in generation.advance()]
+        chunks = [FrameChunk(c.start_frame, self._model.quaternions(c.rotations), c.mode_names())
+                  for c in generation.advance()]
         self._compute += time.perf_counter() - started
         return chunks
 

@@ -3,16 +3,19 @@ their wire formats to and from these, and the data plane sees nothing else."""
 from __future__ import annotations
 
 import io
+import json
 import zipfile
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Literal, get_args
 
 import numpy as np
+import orjson
 
 from bodyformer.speech.word_formats import UnknownWordFormat, read_word_timings
 from bodyformer.speech.words import Word, WordTimingError, WordTimings
 from service.errors import InvalidInput
+from service.header import FILE_HEADERS, GLTF_EXTRAS, MotionHeader, header_fields, header_json
 from service.registry import ServedModel
 
 Encoding = Literal["container", "pcm_s16le", "pcm_f32le"]  # container: WAV, FLAC, OGG or MP3
@@ -21,6 +24,7 @@ MAX_SEED = 2**31 - 1  # sample i uses seed + i; kept small enough for every clie
 AnswerFormat = Literal["json", "bvh", "glb", "vrma"]
 FORMATS: tuple[str, ...] = get_args(AnswerFormat)
 _MEDIA_TYPES = {"bvh": "text/plain; charset=utf-8", "glb": "model/gltf-binary", "vrma": "model/gltf-binary"}
+JSON_DECIMALS = 6  # quaternion components: float32 holds ~7 significant digits (REST's and the WebSocket's JSON)
 
 
 @dataclass(frozen=True)
@@ -106,26 +110,6 @@ class ModelInfo:
 
 
 @dataclass(frozen=True)
-class MotionHeader:
-    """What a client needs before the first frame (a stream's header)."""
-
-    model: str
-    version: int
-    fps: float
-    joints: list[str]
-    parents: list[int]
-    has_words: bool
-    seeds: list[int]
-    total_frames: int
-    audio_seconds: float
-    modes: list[str]  # per frame: NS, SS or LS
-    words: list[dict]  # the word timings the features used: {word, start, end}
-    warnings: list[str] = field(default_factory=list)  # what was repaired in the word timings, one line each
-    words_format: str = ""  # the format they were read from ("transcript": aligned); empty without words
-    humanoid_bones: list[str] = field(default_factory=list)  # per joint its VRM 1.0 bone name, "" for none
-
-
-@dataclass(frozen=True)
 class Motion:
     """Every sample of one generation, and the model version that made it, which turns the
     rotations into what an answer carries; a transport only picks which of them to send."""
@@ -139,34 +123,48 @@ class Motion:
         """[N, T, J, 4] (w, x, y, z), w >= 0: the rotations both transports send."""
         return self.model.quaternions(self.rotations)
 
+    def json(self) -> bytes:
+        """Every sample as REST's JSON answer (and the CLI's --format json): the header's answer fields,
+        then `samples`, each with its seed and quaternion frames."""
+        quaternions = rounded_quaternions(self.quaternions)
+        body = {**header_json(self.header, header_fields()),
+                "samples": [{"seed": seed, "frames": quaternions[i]} for i, seed in enumerate(self.header.seeds)]}
+        return orjson.dumps(body, option=orjson.OPT_SERIALIZE_NUMPY)
+
     def bvh(self, sample: int) -> str:
         """One sample as BVH text on the model's reference skeleton."""
         return self.model.bvh(self.rotations[sample])
 
     def extras(self) -> dict:
         """What a glTF answer carries besides the motion (its scene's extras): the speech's words and modes."""
+        return header_json(self.header, GLTF_EXTRAS)
+
+    def name(self, suffix: str, seed: int | None = None) -> str:
+        """A file's name, the service's for its answers: one sample's (`seed`), else the whole answer's."""
         h = self.header
-        return {"model": h.model, "version": h.version, "fps": h.fps, "has_words": h.has_words, "words": h.words,
-                "modes": h.modes}
+        if seed is None and len(h.seeds) == 1:
+            seed = h.seeds[0]
+        samples = f"{len(h.seeds)}-samples" if seed is None else f"seed{seed}"
+        return f"{h.model}-v{h.version}-{samples}.{suffix}"
+
+    def files(self, answer_format: str) -> list[tuple[str, bytes]]:
+        """The answer's files with their names: one GLB holding an animation per sample, or a BVH or
+        VRMA per sample (the names a zip of several holds)."""
+        if answer_format == "glb":
+            return [(self.name("glb"), self.model.glb(self.rotations, self.header.seeds, self.extras()))]
+        return [(self.name(answer_format, seed), self._sample_file(answer_format, i))
+                for i, seed in enumerate(self.header.seeds)]
 
     def file(self, answer_format: str) -> AnswerFile:
-        """The answer as a file: a BVH or VRMA per sample (with several, a zip of them), or one GLB
-        holding an animation per sample."""
-        h = self.header
-        stem = f"{h.model}-v{h.version}"
-        samples = f"seed{h.seeds[0]}" if len(h.seeds) == 1 else f"{len(h.seeds)}-samples"
-        if answer_format == "glb":
-            return AnswerFile(self.model.glb(self.rotations, h.seeds, self.extras()), _MEDIA_TYPES["glb"],
-                              f"{stem}-{samples}.glb")
-        files = [(f"{stem}-seed{seed}.{answer_format}", self._sample_file(answer_format, i))
-                 for i, seed in enumerate(h.seeds)]
+        """The answer as one file: the GLB, one sample's BVH or VRMA, or a zip of several samples' files."""
+        files = self.files(answer_format)
         if len(files) == 1:
             return AnswerFile(files[0][1], _MEDIA_TYPES[answer_format], files[0][0])
         buffer = io.BytesIO()
         with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED) as archive:
             for name, content in files:
                 archive.writestr(name, content)
-        return AnswerFile(buffer.getvalue(), "application/zip", f"{stem}-{samples}.zip")
+        return AnswerFile(buffer.getvalue(), "application/zip", self.name("zip"))
 
     def _sample_file(self, answer_format: str, sample: int) -> bytes:
         if answer_format == "bvh":
@@ -184,6 +182,22 @@ class AnswerFile:
     name: str
 
 
+def file_headers(header: MotionHeader) -> dict[str, str]:
+    """What a file answer (BVH, GLB, VRMA, zip) cannot say itself, as HTTP headers: the word timings'
+    format and repairs, whenever the request had word timings or a transcript. The warnings are a
+    JSON list with non-ASCII escaped, as a header value must be."""
+    if not header.words_format:
+        return {}
+    values = {"words_format": header.words_format, "warnings": json.dumps(header.warnings)}
+    return {FILE_HEADERS[name]: values[name] for name in FILE_HEADERS}
+
+
+def rounded_quaternions(quaternions: np.ndarray) -> np.ndarray:
+    """Quaternions as the JSON answers write them: float64 rounded to JSON_DECIMALS (rounded in float32,
+    each number would print as its float32's 17-digit double, 0.7229200005531311 for 0.72292)."""
+    return quaternions.astype(np.float64).round(JSON_DECIMALS)
+
+
 def answer_format(name: str) -> str:
     """A requested answer format ("" is json), or InvalidInput naming the formats."""
     if name in FORMATS or name == "":
@@ -193,16 +207,19 @@ def answer_format(name: str) -> str:
 
 @dataclass(frozen=True)
 class FrameChunk:
-    """Frames [start_frame, start_frame + t) of every sample, as quaternions [N, t, J, 4]."""
+    """Frames [start_frame, start_frame + t) of every sample, as quaternions [N, t, J, 4]; a live stream's
+    also with the speaking mode each of its frames was decoded with (a whole clip's are in its header)."""
 
     start_frame: int
     quaternions: np.ndarray
+    modes: list[str] | None = None
 
 
 @dataclass(frozen=True)
 class StreamEnd:
     frames: int
     compute_seconds: float
+    header: MotionHeader | None = None  # a live stream's, complete: what its header could not know yet
 
 
 StreamEvent = MotionHeader | FrameChunk | StreamEnd

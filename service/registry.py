@@ -25,7 +25,7 @@ from service.errors import InvalidInput, ModelNotFound, ModelNotReady
 if TYPE_CHECKING:  # names for the annotations only (runtime.model would load onnxruntime here)
     import numpy as np
 
-    from bodyformer.runtime.live import LiveGeneration
+    from bodyformer.runtime.live_generation import LiveGeneration
     from bodyformer.runtime.model import Generation, MotionChunk
     from bodyformer.speech.features import SpeechFeatures
     from bodyformer.speech.words import Word

@@ -33,6 +33,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from bodyformer.runtime.bench import profile_summary, run_bench
     from bodyformer.runtime.model import GestureModel
+    from bodyformer.runtime.store import text_encoder_dir
 
     with tempfile.TemporaryDirectory() as scratch:
         torch_model = None
@@ -46,7 +47,7 @@ def run(args: argparse.Namespace) -> int:
             torch_model = load_model(args.checkpoint)[0]
         model = GestureModel(directory, args.threads)
         model.load()
-        text_encoder = directory.parent.parent / model.manifest.text_encoder
+        text_encoder = text_encoder_dir(directory, model.manifest)
         with_words = not args.no_words and text_encoder.is_dir()
         if not with_words and not args.no_words:
             print(f"(no text encoder at {text_encoder}: features without words)")

@@ -1,5 +1,8 @@
 """`bodyformer features AUDIO [--words FILE] -o OUT.npz`: the model's speech inputs for one file.
 
+Word timings are read as `generate` and the service read them: any format, repaired to fit the
+audio, each repair a line on stderr.
+
 Writes `features` [T, 59] float32, `mode` [T] int8, `mode_time` [T] float32, `fps` and
 `has_words` as a pickle-free .npz. Word vectors need the text encoder and a word PCA: the default
 model's (or `--model`'s), or given one by one (`--pca`, `--text-encoder`). Without words no model
@@ -12,12 +15,13 @@ from pathlib import Path
 
 from bodyformer.cli.errors import CommandError
 from bodyformer.cli.model_option import add_store_argument, model_directory
+from bodyformer.cli.word_options import add_word_arguments, print_repairs
 from bodyformer.runtime.store import DEFAULT_TEXT_ENCODER
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("audio", type=Path, help="WAV, FLAC, OGG or MP3 file")
-    parser.add_argument("--words", type=Path, help="word timings: JSON (Whisper or Google), TextGrid or TSV")
+    add_word_arguments(parser)
     parser.add_argument("-o", "--out", type=Path, required=True, help="output .npz")
     parser.add_argument("--model", "--model-dir", dest="model", default=None,
                         help="the model whose PCA, text encoder, audio rate and pause to use: a name in the "
@@ -35,26 +39,30 @@ def run(args: argparse.Namespace) -> int:
 
     from bodyformer.constants import AUDIO_RATE, FPS
     from bodyformer.runtime.manifest import ModelManifest
-    from bodyformer.runtime.store import store_path
+    from bodyformer.runtime.store import store_path, text_encoder_dir
+    from bodyformer.speech.align import TranscriptAligner, words_for_audio
     from bodyformer.speech.audio import decode_audio
     from bodyformer.speech.features import SpeechFeaturizer
     from bodyformer.speech.modes import DEFAULT_PAUSE
     from bodyformer.speech.pca import WordPCA
     from bodyformer.speech.text_encoder import TextEncoder
-    from bodyformer.speech.word_formats import parse_words
+    from bodyformer.speech.word_formats import read_word_timings
 
     if args.model and args.pca:
         raise CommandError("give --model or --pca, not both")
-    words = parse_words(args.words.read_bytes(), args.words.name) if args.words else None
+    timings = read_word_timings(args.words.read_bytes(), args.words.name, args.words_format) if args.words else None
     rate, fps, pause = AUDIO_RATE, FPS, DEFAULT_PAUSE
     pca_path, encoder_dir = args.pca, args.text_encoder or store_path(args.store) / DEFAULT_TEXT_ENCODER
-    if args.model or (words and args.pca is None):
+    if args.model or (timings and timings.words and args.pca is None):
         directory = _model_for(args)
         manifest = ModelManifest.load(directory)
         rate, fps, pause = manifest.audio_rate, manifest.fps, manifest.pause_seconds
         pca_path = directory / "word_pca.npz"
-        encoder_dir = directory.resolve().parent.parent / manifest.text_encoder
+        encoder_dir = text_encoder_dir(directory, manifest)
     audio = decode_audio(args.audio.read_bytes(), rate, args.max_seconds)
+    fitted = words_for_audio(audio, rate, timings, None, TranscriptAligner())
+    print_repairs(fitted.warnings if fitted else [])
+    words = fitted.words if fitted else None
     text_encoder = pca = None
     if words:
         pca = WordPCA.load(pca_path)

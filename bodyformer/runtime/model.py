@@ -6,7 +6,7 @@ features (preprocess) -> generate (predict) -> quaternions / bvh (postprocess).
 Generation: the N samples run as one batch. Sample i draws its noise eta from
 `numpy.random.default_rng(seed + i)` scaled by `temperature`, so a seed fixes its motion byte for
 byte whatever N is. Audio longer than the window is decoded in overlapping windows
-(runtime.decoding, which live streams share: runtime.live).
+(runtime.decoding, which live streams share: runtime.live_generation).
 """
 from __future__ import annotations
 
@@ -16,14 +16,16 @@ from typing import Iterator
 
 import numpy as np
 
+from bodyformer.constants import MODE_NAMES
 from bodyformer.motion.bvh import BVH, read_bvh
 from bodyformer.runtime.decoding import WindowedDecoder, WindowInputs
-from bodyformer.runtime.live import LiveGeneration
+from bodyformer.runtime.live_generation import LiveGeneration
 from bodyformer.runtime.manifest import ModelFileError, ModelManifest
 from bodyformer.runtime.output import AnimationFiles, sixd_to_rotations, to_bvh, to_quaternions
 from bodyformer.runtime.prior import PriorFileError, load_prior
 from bodyformer.runtime.sessions import StepDecoder, create_session
 from bodyformer.runtime.step_engine import BatchedStepDecoder, StepEngine
+from bodyformer.runtime.store import text_encoder_dir
 from bodyformer.speech.features import SpeechFeatures, SpeechFeaturizer
 from bodyformer.speech.pca import WordPCA
 from bodyformer.speech.words import Word
@@ -40,6 +42,10 @@ class Generation:
 class MotionChunk:
     start_frame: int
     rotations: np.ndarray  # [N, t, J, 3, 3] float32
+    mode: np.ndarray | None = None  # [t] int8: each frame's speaking mode, where only the chunk knows it (live)
+
+    def mode_names(self) -> list[str] | None:
+        return None if self.mode is None else [MODE_NAMES[m] for m in self.mode]
 
 
 def _load_npz(path: Path, keys: tuple[str, ...]) -> dict[str, np.ndarray]:
@@ -124,7 +130,7 @@ class GestureModel:
         from bodyformer.speech.text_encoder import TextEncoder  # onnxruntime + tokenizers
 
         m = self.manifest
-        encoder_dir = self.directory.parent.parent / m.text_encoder
+        encoder_dir = text_encoder_dir(self.directory, m)
         if not (encoder_dir / "model.onnx").is_file():
             raise ModelFileError(encoder_dir, f"the text encoder '{m.text_encoder}' named by the manifest is missing "
                                               "from the model store")

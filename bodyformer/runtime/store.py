@@ -12,7 +12,7 @@ import os
 import re
 from pathlib import Path
 
-from bodyformer.runtime.manifest import MANIFEST_FILE
+from bodyformer.runtime.manifest import MANIFEST_FILE, ModelManifest
 
 STORE_ENV = "BODYFORMER_MODEL_STORE"
 DEFAULT_MODEL_ENV = "BODYFORMER_DEFAULT_MODEL"
@@ -65,6 +65,13 @@ def parse_ref(ref: str) -> tuple[str, int | None]:
         raise ModelRefError(f"invalid model reference {ref!r}: write 'name' or 'name@version'")
     version = match["version"]
     return check_name(match["name"]), (int(version) if version is not None else None)
+
+
+def text_encoder_dir(directory: str | Path, manifest: ModelManifest) -> Path:
+    """The text encoder a version directory's manifest names, in the store that directory is in
+    (`<store>/<name>/<version>/`): text encoders are shared by the store's models. The path is made
+    absolute, not resolved: a version directory linked into a store uses that store's encoders."""
+    return Path(os.path.abspath(directory)).parent.parent / manifest.text_encoder
 
 
 def scan_store(store: Path) -> dict[str, dict[int, Path]]:

@@ -66,7 +66,7 @@ def log_mel(audio: np.ndarray, rate: int, fps: int = FPS, n_mels: int = N_MELS) 
     power = np.abs(scipy.fft.rfft(framed * _window(hop), axis=1)) ** 2  # [T, hop // 2 + 1]
     # in float64, rounded once to float32: a float32 product rounds a row differently with the number
     # of rows beside it (OpenBLAS picks its kernels by tile), and a live stream computes its frames a
-    # few at a time, where a whole clip computes them at once (runtime.live: the same frames either way)
+    # few at a time, where a whole clip computes them at once (runtime.live_generation: the same frames either way)
     mel = (power.astype(np.float64) @ _mel_basis(rate, hop, n_mels).T).astype(np.float32)  # [T, n_mels]
     return np.log(np.maximum(mel, MEL_POWER_FLOOR))
 

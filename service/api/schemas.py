@@ -1,11 +1,13 @@
 """Pydantic models of the REST API: every route's response model, and the generate parameters."""
 from __future__ import annotations
 
-from typing import Any, Literal
+from dataclasses import asdict
+from typing import Any, Literal, get_type_hints
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, create_model
 
-from service.messages import AnswerFormat
+from service.header import MotionHeader, field_doc, header_fields
+from service.messages import AnswerFormat, ModelInfo
 
 
 class ErrorBody(BaseModel):
@@ -45,6 +47,10 @@ class ModelOut(BaseModel):
     versions: list[VersionStatus]
     licence: str
     training_data: str
+
+
+def model_out(info: ModelInfo) -> ModelOut:
+    return ModelOut.model_validate(asdict(info))
 
 
 class ModelList(BaseModel):
@@ -113,20 +119,15 @@ class WordOut(BaseModel):
     end: float
 
 
-class GenerateOut(BaseModel):
-    model_config = ConfigDict(protected_namespaces=())
+def _answer_model() -> type[BaseModel]:
+    """The JSON answer's model, made from the header's one definition (service/header.py), field by
+    field with its type and description, then `samples`: what Motion.json writes, and what the
+    header test validates real answers against."""
+    hints = get_type_hints(MotionHeader)
+    types = {**hints, "words": list[WordOut], "modes": list[Literal["NS", "SS", "LS"]]}
+    header = {name: (types[name], Field(description=field_doc(name))) for name in header_fields()}
+    return create_model("GenerateOut", __config__=ConfigDict(protected_namespaces=(), extra="forbid"), **header,
+                        samples=(list[Sample], ...))
 
-    model: str
-    version: int
-    fps: float
-    joints: list[str]
-    parents: list[int]
-    humanoid_bones: list[str] = Field(description='each joint\'s VRM 1.0 humanoid bone name; "" for none')
-    has_words: bool = Field(description="false when the request carried no word timings")
-    modes: list[str] = Field(description="speaking mode of each frame: NS, SS or LS (from words or voice activity)")
-    words: list[WordOut] = Field(description="the word timings used, in seconds")
-    words_format: str = Field(description='the format the word timings were read from ("transcript": aligned by '
-                                          'the server); empty without words')
-    warnings: list[str] = Field(description="what was repaired in the word timings, one line each; "
-                                            "also in the X-Word-Timing-Warnings header")
-    samples: list[Sample]
+
+GenerateOut = _answer_model()

@@ -9,7 +9,7 @@ SPEECH, WORDS = str(EXAMPLES / "speech.wav"), str(EXAMPLES / "speech_words.json"
 
 
 def test_glb_is_one_file_with_an_animation_per_sample_and_vrma_a_file_each(bodyformer):
-    result = bodyformer("generate", SPEECH, "--words", WORDS, "-n", "2", "--seed", "4", "--format", "glb", "-o", "out")
+    result = bodyformer("generate", SPEECH, "--words", WORDS, "-n", "2", "--seed", "4", "--format", "glb", "-o", "out.glb")
     assert result.returncode == 0, result.stderr
     assert result.stdout.split() == ["out.glb"]
     gltf = gltfkit.load((bodyformer.cwd / "out.glb").read_bytes())
@@ -18,10 +18,11 @@ def test_glb_is_one_file_with_an_animation_per_sample_and_vrma_a_file_each(bodyf
     assert extras["has_words"] and extras["words"][0]["word"] == "Hello" and "LS" in extras["modes"]
     result = bodyformer("generate", SPEECH, "--words", WORDS, "-n", "2", "--seed", "4", "--format", "vrma", "-o", "out")
     assert result.returncode == 0, result.stderr
-    assert result.stdout.split() == ["out_0.vrma", "out_1.vrma"]
-    vrma = gltfkit.load((bodyformer.cwd / "out_1.vrma").read_bytes())
+    first, second = result.stdout.split()  # the names in the service's zip
+    assert first.startswith("out/demo-v") and first.endswith("-seed4.vrma") and second.endswith("-seed5.vrma")
+    vrma = gltfkit.load((bodyformer.cwd / second).read_bytes())
     assert "leftHand" in vrma.extensions["VRMC_vrm_animation"]["humanoid"]["humanBones"]
-    assert bodyformer("generate", SPEECH, "--words", WORDS, "--seed", "5", "-o", "one").returncode == 0
-    frames = read_bvh(bodyformer.cwd / "one_0.bvh").num_frames
+    assert bodyformer("generate", SPEECH, "--words", WORDS, "--seed", "5", "-o", "one.bvh").returncode == 0
+    frames = read_bvh(bodyformer.cwd / "one.bvh").num_frames
     times, _ = gltfkit.animated_positions(vrma, 0)  # sample 1 of seed 4 is seed 5's motion
     assert len(times) == frames

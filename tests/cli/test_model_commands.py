@@ -14,9 +14,11 @@ SPEECH, WORDS = str(EXAMPLES / "speech.wav"), str(EXAMPLES / "speech_words.json"
 
 
 def test_generate_uses_the_default_model_from_anywhere(bodyformer):
-    result = bodyformer("generate", SPEECH, "--words", WORDS, "-o", "out")
+    result = bodyformer("generate", SPEECH, "--words", WORDS, "-o", "out")  # the README's command
     assert result.returncode == 0, result.stderr
-    bvh = read_bvh(bodyformer.cwd / "out_0.bvh")
+    newest = max(int(p.name) for p in (ROOT / "model_store" / "demo").iterdir() if p.name.isdigit())
+    assert result.stdout.split() == [f"out/demo-v{newest}-seed0.bvh"]  # the service's name for it
+    bvh = read_bvh(bodyformer.cwd / "out" / f"demo-v{newest}-seed0.bvh")
     assert bvh.fps == 20 and abs(bvh.num_frames - 7.38 * 20) <= 2  # examples/speech.wav is 7.38 s
 
 
@@ -26,10 +28,10 @@ def test_the_store_comes_from_the_environment_and_default_from_the_first_name(bo
     (store / "another" / "1" / "model.json").write_text(json.dumps(
         {**json.loads((store / "another" / "1" / "model.json").read_text()), "name": "another", "version": 1}))
     (store / "text-encoders").symlink_to(ROOT / "model_store" / "text-encoders")
-    result = bodyformer("generate", SPEECH, "--format", "json", "-o", "out",
+    result = bodyformer("generate", SPEECH, "--format", "json", "-o", "out.json",
                         env={"BODYFORMER_MODEL_STORE": str(store)})
     assert result.returncode == 0, result.stderr
-    assert json.loads((bodyformer.cwd / "out_0.json").read_text())["model"] == "another"
+    assert json.loads((bodyformer.cwd / "out.json").read_text())["model"] == "another"
 
 
 def test_features_take_the_default_models_word_pca(bodyformer):

@@ -64,9 +64,23 @@ def test_fed_everything_first_it_makes_the_whole_clip_motion(one_window_model, s
     for word in words if with_words else []:
         live.add_word(word)
     live.end()
-    streamed = np.concatenate([c.rotations for c in live.advance()], axis=1)
-    whole = model.generate(model.features(audio, words if with_words else None), 2, 7).rotations
+    chunks = list(live.advance())
+    streamed = np.concatenate([c.rotations for c in chunks], axis=1)
+    features = model.features(audio, words if with_words else None)
+    whole = model.generate(features, 2, 7).rotations
     assert streamed.tobytes() == whole.tobytes()
+    assert sum((c.mode_names() for c in chunks), []) == features.mode_names()
+
+
+def test_each_frame_carries_the_mode_it_was_decoded_with(model, speech):
+    """Words sent once spoken: the long utterance's first frames go out before its words span 2 s
+    (not LS), its last ones after (LS), though the whole clip's modes make all of it LS."""
+    audio, rate, words = speech
+    whole = model.features(audio, words)
+    long_utterance = np.flatnonzero(whole.mode == MODE_LS)
+    modes = sum((chunk.mode_names() for chunk, _, _ in stream(model, audio, rate, words)), [])
+    assert len(modes) == len(whole.mode)
+    assert modes[long_utterance[0]] != "LS" and modes[long_utterance[-1]] == "LS"
 
 
 def test_words_sent_ahead_of_their_audio_give_the_whole_clip_modes(one_window_model, speech):

@@ -13,7 +13,8 @@ import soundfile as sf
 import gltfkit
 from bodyformer.humanoid_bones import humanoid_bones_from_names
 from service.errors import InvalidInput
-from service.messages import Motion, MotionHeader
+from service.header import MotionHeader
+from service.messages import Motion
 from servicekit import grpc_request, multipart
 
 
@@ -94,8 +95,9 @@ def test_a_model_that_is_not_humanoid_answers_vrma_with_the_reason():
         def vrma(self, rotations, seed, extras):
             raise ValueError("no VRM Animation for this model: the skeleton has no joint for ['leftUpperLeg']")
 
-    header = MotionHeader(model="legless", version=1, fps=20.0, joints=["Hips"], parents=[-1], has_words=False,
-                          seeds=[3], total_frames=2, audio_seconds=0.1, modes=["NS", "NS"], words=[])
+    header = MotionHeader(model="legless", version=1, fps=20.0, joints=["Hips"], parents=[-1], humanoid_bones=["hips"],
+                          has_words=False, modes=["NS", "NS"], words=[], words_format="", warnings=[], seeds=[3],
+                          total_frames=2, audio_seconds=0.1)
     with pytest.raises(InvalidInput) as error:
         Motion(header, np.tile(np.eye(3), (1, 2, 1, 1, 1)), LeglessModel()).file("vrma")
     assert error.value.field == "format" and "leftUpperLeg" in error.value.detail

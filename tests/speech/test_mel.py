@@ -23,7 +23,7 @@ def test_log_mel_shape_matches_num_frames(speech_16k):
 
 
 def test_frames_are_the_same_bytes_however_many_are_computed_together(speech_16k):
-    # a live stream computes its frames a few at a time, a whole clip all at once (runtime.live)
+    # a live stream computes its frames a few at a time, a whole clip all at once (runtime.live_generation)
     hop = RATE // 20
     whole = log_mel(speech_16k, RATE)
     for size in (1, 2, 7):

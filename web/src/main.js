@@ -4,7 +4,7 @@ import { ApiError, generate, getModel, listModels } from "./api.js";
 import { AvatarPlayer, buildMannequin, parseVRMAnimation, posesOfGLB, posesOnVRM } from "./avatar.js";
 import { parseBvh } from "./bvh.js";
 import { Player } from "./player.js";
-import { LiveSession } from "./live.js";
+import { LiveSession } from "./live_session.js";
 import { encodeWav, Recorder } from "./recorder.js";
 import { COLOURS, SkeletonView } from "./skeleton.js";
 import { Timeline } from "./timeline.js";

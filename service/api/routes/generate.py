@@ -11,8 +11,6 @@ import binascii
 import json
 from functools import partial
 
-import numpy as np
-import orjson
 from fastapi import APIRouter, Request, Response
 from starlette.datastructures import UploadFile
 
@@ -20,21 +18,20 @@ from bodyformer.speech.words import WordTimings
 from service.api.deps import ContextDep, DataPlaneDep, parse_params
 from service.api.schemas import ErrorBody, GenerateJSON, GenerateMultipart, GenerateOut, GenerateParams
 from service.errors import InvalidInput
-from service.messages import GenerateRequest, Motion, MotionHeader, parse_words_field
+from service.header import FILE_HEADERS, field_doc
+from service.messages import GenerateRequest, Motion, file_headers, parse_words_field
 
 router = APIRouter(prefix="/v1/models", tags=["generate"])
 
 _ERRORS = {status: {"model": ErrorBody} for status in (400, 404, 413, 429, 503, 504)}
 _WORD_TIMING_HEADERS = {  # on every answer with word timings or a transcript, whatever its format
-    "X-Words-Format": {"description": "the format the word timings were read from", "schema": {"type": "string"}},
-    "X-Word-Timing-Warnings": {"description": "what was repaired in them: a JSON list of lines, non-ASCII escaped",
-                               "schema": {"type": "string"}},
-}
+    header: {"description": field_doc(name) + ("; a JSON list, non-ASCII escaped" if name == "warnings" else ""),
+             "schema": {"type": "string"}}
+    for name, header in FILE_HEADERS.items()}
 _BODY_DOC = {"requestBody": {"required": True, "content": {
     "multipart/form-data": {"schema": GenerateMultipart.model_json_schema()},
     "application/json": {"schema": GenerateJSON.model_json_schema()},
 }}}
-JSON_DECIMALS = 6  # quaternion components: float32 holds ~7 significant digits (also the live WebSocket's)
 
 
 @router.post("/{model}/generate", response_model=GenerateOut, openapi_extra=_BODY_DOC,
@@ -54,18 +51,10 @@ async def generate(model: str, request: Request, dataplane: DataPlaneDep, ctx: C
     encode = _encode_json if params.format == "json" else partial(_encode_file, answer_format=params.format)
     (content, media_type, filename), header = await dataplane.generate(
         generate_request, ctx, lambda motion: (encode(motion), motion.header))
-    headers = _word_timing_headers(header)
+    headers = file_headers(header)
     if filename:
         headers["Content-Disposition"] = f'attachment; filename="{filename}"'
     return Response(content, media_type=media_type, headers=headers)
-
-
-def _word_timing_headers(header: MotionHeader) -> dict[str, str]:
-    """What was read and repaired, on every answer: a BVH file or a zip has nowhere else to say it.
-    The warnings are a JSON list with non-ASCII escaped, as a header value must be."""
-    if not header.words_format:
-        return {}
-    return {"X-Words-Format": header.words_format, "X-Word-Timing-Warnings": json.dumps(header.warnings)}
 
 
 async def _read_body(request: Request) -> tuple[GenerateParams, bytes, WordTimings | None]:
@@ -112,21 +101,8 @@ async def _read_json(request: Request) -> tuple[GenerateParams, bytes, WordTimin
 
 
 # Encoders run on the inference thread (they get the finished Motion): (content, media type, file name).
-def rounded_quaternions(quaternions: np.ndarray) -> np.ndarray:
-    """Quaternions as the JSON answers write them: float64 rounded to JSON_DECIMALS (rounded in float32,
-    each number would print as its float32's 17-digit double, 0.7229200005531311 for 0.72292)."""
-    return quaternions.astype(np.float64).round(JSON_DECIMALS)
-
-
 def _encode_json(motion: Motion) -> tuple[bytes, str, None]:
-    header = motion.header
-    quaternions = rounded_quaternions(motion.quaternions)
-    body = {"model": header.model, "version": header.version, "fps": header.fps, "joints": header.joints,
-            "parents": header.parents, "humanoid_bones": header.humanoid_bones, "has_words": header.has_words,
-            "modes": header.modes, "words": header.words,
-            "words_format": header.words_format, "warnings": header.warnings,
-            "samples": [{"seed": seed, "frames": quaternions[i]} for i, seed in enumerate(header.seeds)]}
-    return orjson.dumps(body, option=orjson.OPT_SERIALIZE_NUMPY), "application/json", None
+    return motion.json(), "application/json", None
 
 
 def _encode_file(motion: Motion, answer_format: str) -> tuple[bytes, str, str]:

@@ -16,7 +16,7 @@ _NOT_READY = {503: {"description": "not ready; the body says why"}}
 
 @router.get("/v2/health/live", response_model=Live)
 async def live(dataplane: DataPlaneDep) -> Live:
-    return Live(live=dataplane.live())
+    return Live(live=dataplane.is_alive())
 
 
 @router.get("/v2/health/ready", response_model=Ready, responses=_NOT_READY)

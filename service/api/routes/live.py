@@ -4,9 +4,11 @@ In: a JSON text message `{"type": "start", "encoding": "pcm_s16le" | "pcm_f32le"
 "num_samples", "seed", "temperature", "lookahead_seconds", "chunk_frames"}` first, then binary
 messages of PCM in that encoding and `{"type": "word", "word", "start", "end"}` text messages in any
 order, then `{"type": "end"}`.
-Out, as JSON text: `{"type": "header", model, version, fps, joints, parents, seeds}`, then
-`{"type": "frames", "start_frame", "samples"}` (per sample, per frame, per joint a quaternion w, x, y, z),
-then `{"type": "end", "frames", "compute_seconds"}`. A mistake answers `{"type": "error", "error",
+Out, as JSON text, the header's fields as service/header.py gives them to a live stream's events:
+`{"type": "header", model, version, fps, joints, parents, humanoid_bones, seeds}`, then
+`{"type": "frames", "start_frame", "samples", "modes"}` (per sample, per frame, per joint a quaternion
+w, x, y, z; each frame's speaking mode), then `{"type": "end", "frames", "compute_seconds", has_words,
+words, words_format, warnings, audio_seconds}`. A mistake answers `{"type": "error", "error",
 "detail", "field", "status"}` (the same error table as REST and gRPC; `status` is the HTTP status)
 and closes with code 4000 + that status (4400, 4429, ...).
 """
@@ -19,12 +21,13 @@ import orjson
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
 from bodyformer.speech.words import Word
-from service.api.routes.generate import rounded_quaternions
 from service.errors import InvalidInput, as_service_error, http_status
 from service.logs import RequestContext, request_id
-from service.messages import FrameChunk, LiveAudio, LiveEnd, LiveEvent, LiveStart, LiveWord, MotionHeader, StreamEnd
+from service.header import END, FRAMES, HEADER, MotionHeader, header_fields, header_json
+from service.messages import FrameChunk, LiveAudio, LiveEnd, LiveEvent, LiveStart, LiveWord, StreamEnd, rounded_quaternions
 
 router = APIRouter(prefix="/v1/models", tags=["live"])
+(FRAMES_FIELD,) = header_fields(FRAMES)  # modes: each frames message's own
 _START_FIELDS = {"encoding": str, "sample_rate": int, "num_samples": int, "seed": int, "temperature": float,
                  "lookahead_seconds": float, "chunk_frames": int}
 
@@ -120,10 +123,12 @@ def _word(event: dict) -> Word:
 
 
 def event_message(event: MotionHeader | FrameChunk | StreamEnd) -> dict:
+    """An event as its JSON message: each carries the header's fields service/header.py gives it."""
     if isinstance(event, MotionHeader):
-        return {"type": "header", "model": event.model, "version": event.version, "fps": event.fps,
-                "joints": event.joints, "parents": event.parents, "seeds": event.seeds}
+        return {"type": "header", **header_json(event, header_fields(HEADER))}
     if isinstance(event, FrameChunk):
         return {"type": "frames", "start_frame": event.start_frame,
-                "samples": rounded_quaternions(event.quaternions)}  # [N][t][J][4]
-    return {"type": "end", "frames": event.frames, "compute_seconds": round(event.compute_seconds, 4)}
+                "samples": rounded_quaternions(event.quaternions),  # [N][t][J][4]
+                **({FRAMES_FIELD: event.modes} if event.modes is not None else {})}
+    later = header_json(event.header, header_fields(END)) if event.header is not None else {}
+    return {"type": "end", "frames": event.frames, "compute_seconds": round(event.compute_seconds, 4), **later}

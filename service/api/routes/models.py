@@ -1,19 +1,12 @@
 """GET /v1/models, GET /v1/models/{model}: what the registry holds, and each model's metadata."""
 from __future__ import annotations
 
-from dataclasses import asdict
-
 from fastapi import APIRouter
 
 from service.api.deps import DataPlaneDep
-from service.api.schemas import ErrorBody, ModelList, ModelOut
-from service.messages import ModelInfo
+from service.api.schemas import ErrorBody, ModelList, ModelOut, model_out
 
 router = APIRouter(prefix="/v1/models", tags=["models"])
-
-
-def model_out(info: ModelInfo) -> ModelOut:
-    return ModelOut.model_validate(asdict(info))
 
 
 @router.get("", response_model=ModelList, summary="List the models in the registry")

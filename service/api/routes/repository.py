@@ -4,8 +4,7 @@ from __future__ import annotations
 from fastapi import APIRouter
 
 from service.api.deps import AdminDep, DataPlaneDep
-from service.api.routes.models import model_out
-from service.api.schemas import ErrorBody, ModelList, ModelOut
+from service.api.schemas import ErrorBody, ModelList, ModelOut, model_out
 
 router = APIRouter(prefix="/v2/repository", tags=["repository"], dependencies=[AdminDep],
                    responses={401: {"model": ErrorBody}, 403: {"model": ErrorBody}})

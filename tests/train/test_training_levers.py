@@ -166,7 +166,7 @@ def test_rollout_windows_take_their_inputs_from_the_free_running_output(windows)
         CrossModalObjective(model, TRAIN_CONFIGS["tiny"].with_(rollout_windows=2, right_context_cut=0.5))
 
 
-def test_v4_levers_train_and_export_the_aggregate_prior(windows, tmp_path):
+def test_the_levers_train_and_export_the_aggregate_prior(windows, tmp_path):
     data = training_data(windows, val_fraction=0.34, seed=0)
     # with the later switches too: a posterior blind to time (v6) and live-cut right contexts
     model_config = MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16, posterior_positions=False)

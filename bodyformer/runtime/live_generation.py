@@ -4,10 +4,12 @@ The same windowed decoding as a whole clip (runtime.decoding), fed by StreamingS
 decoded once the audio holds `lookahead` frames past it (or the stream has ended), with the window
 re-encoded over what has arrived so that it hears at least that much. Fed all its audio before its
 first `advance`, a live generation makes the same frames as GestureModel.generate_stream on the
-same features.
+same features. Each chunk carries the speaking mode each of its frames was decoded with: a live
+stream's modes change as words arrive, so only the frames know theirs.
 """
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Iterator
 from typing import TYPE_CHECKING
 
@@ -28,11 +30,26 @@ class LiveGeneration:
         self.lookahead = round(lookahead_seconds * model.manifest.fps)  # frames
         self._decoder = model.windowed_decoder(self._inputs, num_samples, seed, temperature, chunk_frames,
                                                self.lookahead)
+        self._modes = np.zeros(0, np.int8)  # per frame, the mode of the latest encoding before it was decoded
 
     def _inputs(self, start: int, stop: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         features = self.speech.features(start, stop)
+        self._keep_modes(start, features.mode)
         return (self._model.normalised_speech(features)[None], features.mode.astype(np.int64)[None],
                 features.mode_time.astype(np.float32)[None])
+
+    def _keep_modes(self, start: int, mode: np.ndarray) -> None:
+        """An encoding's modes hold for the frames not decoded yet; those decoded keep the ones they had."""
+        stop = start + len(mode)
+        if stop > len(self._modes):
+            self._modes = np.concatenate([self._modes, np.zeros(stop - len(self._modes), np.int8)])
+        first = max(start, self._decoder.frame, self._decoder.emitted)
+        self._modes[first:stop] = mode[first - start:]
+
+    @property
+    def words(self) -> list[Word]:
+        """Every word the stream has taken in."""
+        return self.speech.words
 
     def add_audio(self, audio: np.ndarray) -> None:
         """Mono float32 audio at the stream's source rate."""
@@ -63,6 +80,7 @@ class LiveGeneration:
         total = available if self.speech.ended else None
         ready = available if self.speech.ended else max(0, available - self.lookahead)
         for start, poses in self._decoder.decode(ready, available, total):
-            yield self._model.motion_chunk(start, poses)
+            chunk = self._model.motion_chunk(start, poses)
+            yield dataclasses.replace(chunk, mode=self._modes[start:start + poses.shape[1]].copy())
         if self.done:
             self.close()

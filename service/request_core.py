@@ -1,0 +1,69 @@
+"""The request core: one GenerateRequest on one model version, from its audio to its Motion.
+
+The data plane runs it on an inference thread for REST and gRPC (after its checks, admission and
+lease), and `bodyformer generate` runs it in its own process, so every way in decodes, repairs the
+word timings, computes the features, builds the header and samples the same way, and gives the
+same bytes for the same request and seed:
+
+  decode audio -> fit the word timings to it (or align the transcript) -> features -> header ->
+  sample (all at once, or in chunks for a stream).
+
+Client mistakes are InvalidInput naming the field.
+"""
+from __future__ import annotations
+
+import secrets
+
+import numpy as np
+
+from bodyformer.speech.align import AlignmentError, TranscriptAligner, words_for_audio
+from bodyformer.speech.audio import AudioError, decode_audio, decode_pcm
+from bodyformer.speech.features import SpeechFeatures
+from bodyformer.speech.words import WordTimingError
+from service.errors import InvalidInput
+from service.header import MotionHeader, motion_header
+from service.messages import MAX_SEED, GenerateRequest, Motion, words_invalid
+from service.registry import ServedModel
+
+
+class RequestCore:
+    """`max_audio_seconds`: longer audio is refused (None: no limit). Thread-safe: one serves every
+    inference thread."""
+
+    def __init__(self, max_audio_seconds: float | None) -> None:
+        self.max_audio_seconds = max_audio_seconds
+        self._aligner = TranscriptAligner()  # for requests with a transcript instead of word timings
+
+    def prepare(self, model: ServedModel, name: str, request: GenerateRequest) -> tuple[SpeechFeatures, MotionHeader]:
+        """Decode, fit the word timings to the audio (or align the transcript to it), compute the
+        features: (features, header). `name` is the store's name for the model."""
+        manifest = model.manifest
+        audio = self._decode(request, manifest.audio_rate)
+        seconds = len(audio) / manifest.audio_rate
+        try:
+            fitted = words_for_audio(audio, manifest.audio_rate, request.words, request.transcript, self._aligner)
+            features = model.features(audio, fitted.words if fitted else None)
+        except AlignmentError as error:
+            raise InvalidInput(str(error), "transcript") from None
+        except WordTimingError as error:
+            raise words_invalid(error) from None
+        if len(features.features) == 0:
+            raise InvalidInput(f"audio is {seconds:.3f} s long: shorter than one motion frame", "audio")
+        seed = request.seed if request.seed is not None else secrets.randbelow(MAX_SEED - request.num_samples)
+        seeds = [seed + i for i in range(request.num_samples)]
+        return features, motion_header(name, manifest, seeds, seconds, features, fitted)
+
+    def generate(self, model: ServedModel, name: str, request: GenerateRequest) -> Motion:
+        """Every sample at once."""
+        features, header = self.prepare(model, name, request)
+        generation = model.generate(features, request.num_samples, header.seeds[0], request.temperature)
+        return Motion(header, generation.rotations, model)
+
+    def _decode(self, request: GenerateRequest, rate: int) -> np.ndarray:
+        limit = self.max_audio_seconds
+        try:
+            if request.encoding == "container":
+                return decode_audio(request.audio, rate, limit)
+            return decode_pcm(request.audio, request.encoding, request.sample_rate, rate, limit)
+        except AudioError as error:
+            raise InvalidInput(str(error), "audio") from None
