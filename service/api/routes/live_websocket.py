@@ -1,4 +1,4 @@
-"""WebSocket /v1/models/{model}/live: GenerateLive for browsers (service/live.py does the work).
+"""WebSocket /v1/models/{model}/live: GenerateLive for browsers (service/live_streams.py does the work).
 
 In: a JSON text message `{"type": "start", "encoding": "pcm_s16le" | "pcm_f32le", "sample_rate",
 "num_samples", "seed", "temperature", "lookahead_seconds", "chunk_frames"}` first, then binary
