@@ -16,6 +16,7 @@ from grpc_health.v1 import health_pb2, health_pb2_grpc
 from grpc_health.v1.health import aio as health_aio
 from grpc_reflection.v1alpha import reflection
 
+from bodyformer.speech.bounded_json import JsonLimits
 from bodyformer.speech.words import EngineWord, Word, WordTimings
 from service.dataplane import DataPlane
 from service.errors import InvalidInput, ServiceError, as_service_error, grpc_code
@@ -36,11 +37,12 @@ _current: contextvars.ContextVar[RequestContext] = contextvars.ContextVar("reque
 
 
 # --- edges: proto <-> data plane types ---------------------------------------------------
-def to_request(message, context: grpc.aio.ServicerContext) -> GenerateRequest:
+def to_request(message, context: grpc.aio.ServicerContext, limits: JsonLimits) -> GenerateRequest:
+    """`limits`: on the words_data document (Settings.json_limits)."""
     encoding = _ENCODINGS.get(message.encoding, f"enum value {message.encoding}")
     return GenerateRequest(
         model=message.model or "default", audio=message.audio,
-        words=request_words(message), transcript=message.transcript or None,
+        words=request_words(message, limits), transcript=message.transcript or None,
         num_samples=message.num_samples or 1,
         seed=message.seed if message.HasField("seed") else None,
         temperature=message.temperature if message.HasField("temperature") else 1.0,
@@ -48,12 +50,12 @@ def to_request(message, context: grpc.aio.ServicerContext) -> GenerateRequest:
         chunk_frames=message.chunk_frames or None, timeout=context.time_remaining())
 
 
-def request_words(message) -> WordTimings | None:
+def request_words(message, limits: JsonLimits) -> WordTimings | None:
     """A GenerateRequest's word timings: its Word messages, or a speech engine's output in words_data."""
     if message.words and message.words_data:
         raise InvalidInput("send words or words_data, not both", "words_data")
     if message.words_data:
-        return parse_words_field(message.words_data, None, message.words_format or None)
+        return parse_words_field(message.words_data, None, message.words_format or None, limits)
     if message.words:
         return WordTimings("grpc-words", tuple(EngineWord(w.word, w.start, w.end) for w in message.words))
     return None
@@ -99,6 +101,7 @@ def file_response(motion: Motion, answer_format: str):
 class GestureServicer(pb_grpc.GestureServiceServicer):
     def __init__(self, dataplane: DataPlane) -> None:
         self.dataplane = dataplane
+        self._words_limits = dataplane.settings.json_limits()
 
     async def ListModels(self, request, context):
         return pb.ListModelsResponse(models=[model_message(m) for m in self.dataplane.list_models()])
@@ -109,11 +112,11 @@ class GestureServicer(pb_grpc.GestureServiceServicer):
     async def Generate(self, request, context):
         chosen = answer_format(request.format)
         encode = generate_response if chosen == "json" else partial(file_response, answer_format=chosen)
-        return await self.dataplane.generate(to_request(request, context), _current.get(), encode)
+        return await self.dataplane.generate(to_request(request, context, self._words_limits), _current.get(), encode)
 
     async def GenerateStream(self, request, context):
-        async for response in stream_responses(self.dataplane.generate_stream(to_request(request, context),
-                                                                              _current.get())):
+        generate_request = to_request(request, context, self._words_limits)
+        async for response in stream_responses(self.dataplane.generate_stream(generate_request, _current.get())):
             yield response
 
     async def GenerateLive(self, request_iterator, context):

@@ -12,6 +12,7 @@ from typing import Literal, get_args
 import numpy as np
 import orjson
 
+from bodyformer.speech.bounded_json import WORD_LIMITS, JsonLimits
 from bodyformer.speech.word_formats import UnknownWordFormat, read_word_timings
 from bodyformer.speech.words import Word, WordTimingError, WordTimings
 from service.errors import InvalidInput
@@ -225,12 +226,13 @@ class StreamEnd:
 StreamEvent = MotionHeader | FrameChunk | StreamEnd
 
 
-def parse_words_field(data: bytes | str, filename: str | None = None,
-                      words_format: str | None = None) -> WordTimings:
-    """Word timings in any supported format (the one named, else detected), as
-    InvalidInput(field="words", or "words_format" for an unknown name) when unreadable."""
+def parse_words_field(data: bytes | str, filename: str | None = None, words_format: str | None = None,
+                      limits: JsonLimits = WORD_LIMITS) -> WordTimings:
+    """Word timings in any supported format (the one named, else detected) within `limits`
+    (Settings.json_limits), as InvalidInput(field="words", or "words_format" for an unknown name)
+    when unreadable."""
     try:
-        return read_word_timings(data, filename, words_format)
+        return read_word_timings(data, filename, words_format, limits)
     except WordTimingError as error:
         if isinstance(error, UnknownWordFormat):
             raise InvalidInput(str(error), "words_format") from None

@@ -11,6 +11,7 @@ from pydantic import Field, SecretStr
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from bodyformer.runtime.store import project_store
+from bodyformer.speech.bounded_json import WORD_LIMITS, JsonLimits
 
 MIB = 1024 * 1024
 
@@ -41,6 +42,12 @@ class Settings(BaseSettings):
     max_concurrent_generations: int = Field(4, gt=0)
     retry_after_seconds: int = Field(1, ge=0)
     request_timeout_seconds: float = Field(120.0, gt=0)  # a gRPC deadline may shorten it
+    # JSON a client sends (word timings, the JSON body, live text messages) is measured before it is
+    # parsed and refused past these, naming the field (bodyformer.speech.bounded_json): a words
+    # document's size (REST `words`, gRPC `words_data`), and any document's nesting and items.
+    max_words_bytes: int = Field(WORD_LIMITS.max_bytes, gt=0)
+    max_json_depth: int = Field(WORD_LIMITS.max_depth, gt=0, le=200)  # json.loads recurses once a level
+    max_json_items: int = Field(WORD_LIMITS.max_items, gt=0)  # array items and object members
 
     # Inference runs on this many threads, off the event loop; each onnxruntime session gets
     # `onnx_threads` intra-op threads, and numpy's BLAS as many, so the two multiply to the cores used.
@@ -65,3 +72,7 @@ class Settings(BaseSettings):
     # On SIGTERM: readiness goes false, then in-flight requests and streams get this long.
     shutdown_grace_seconds: float = Field(30.0, ge=0)
     log_level: str = "INFO"
+
+    def json_limits(self, max_bytes: int | None = None) -> JsonLimits:
+        """The limits on one client document of at most `max_bytes` (None: a words document's)."""
+        return JsonLimits(max_bytes or self.max_words_bytes, self.max_json_depth, self.max_json_items)

@@ -13,7 +13,7 @@ import threading
 import numpy as np
 from scipy.signal import resample_poly
 
-from bodyformer.speech.words import EngineWord, FittedWords, WordTimings, fit_words
+from bodyformer.speech.words import EngineWord, FittedWords, WordTimingError, WordTimings, check_word_count, fit_words
 
 ALIGN_RATE = 16_000  # the acoustic model's rate
 _FRAMES_PER_SECOND = 100  # pocketsphinx's frame rate (10 ms)
@@ -40,6 +40,10 @@ class TranscriptAligner:
         tokens = _tokens(transcript)
         if not tokens:
             raise AlignmentError("the transcript has no words")
+        try:  # before the aligner: it takes seconds for a few thousand words
+            check_word_count(len(tokens), len(audio) / rate)
+        except WordTimingError as error:
+            raise AlignmentError(f"the transcript has {error}") from None
         decoder = self._take()
         try:
             known = [index for index, (_, key) in enumerate(tokens) if decoder.lookup_word(key)]

@@ -27,7 +27,7 @@ from bodyformer.speech.features import SpeechFeatures, SpeechFeaturizer, Utteran
 from bodyformer.constants import N_MELS
 from bodyformer.speech.mel import hop_length, log_mel, num_frames
 from bodyformer.speech.modes import speaking_modes
-from bodyformer.speech.words import Word, WordTimingError
+from bodyformer.speech.words import Word, WordTimingError, check_word_count
 
 _CACHED_UTTERANCES = 64  # a window holds a few dozen utterances at most
 WORD_OVERLAP_TOLERANCE = 0.05  # seconds, as validate_words allows: aligners round their times
@@ -125,11 +125,12 @@ class StreamingSpeech:
 
     def add_word(self, word: Word) -> None:
         """Append a word; WordTimingError (index = its place in the stream) when it cannot follow the
-        words before it, or ends before it starts."""
+        words before it, or ends before it starts, or is one more than the stream so far can hold."""
         index = len(self.words)
         if not (np.isfinite(word.start) and np.isfinite(word.end)) or word.start < 0 or word.start >= word.end:
             raise WordTimingError(index, f"word {index} ({word.word!r}) runs from {word.start} to {word.end} s; "
                                          "a word starts at 0 s or later and ends after it starts")
+        check_word_count(index + 1, word.end)  # words may overlap a little, so their count is bounded too
         if self.words and word.start < self.words[-1].start:
             raise WordTimingError(index, f"word {index} ({word.word!r}) starts at {word.start:.2f} s, before the "
                                          f"word before it at {self.words[-1].start:.2f} s; send words in time order")

@@ -17,18 +17,18 @@ bodyformer.speech.words.fit_words repairs and reports against the audio. Times m
 | aws-transcribe | Amazon Transcribe `results.items[]`, times as strings; punctuation joins the word before |
 | azure | Azure Speech detailed output `NBest[0].Words[]` (or batch `recognizedPhrases`), 100 ns ticks |
 | deepgram | Deepgram `results.channels[0].alternatives[0].words[]`, `punctuated_word` where present |
-| assemblyai | AssemblyAI transcript `words[]` with `text`, times in ms |
+| assemblyai | AssemblyAI transcript `words[]` with `text`, times in ms; or that list alone (integer times, `confidence`) |
 | elevenlabs | ElevenLabs text-to-speech with timestamps: per-character `alignment`, joined into words |
 | textgrid | Praat TextGrid, long or short text: the "words"/"word" interval tier, else the first |
 | tsv | GENEA TSV, `start<TAB>end<TAB>word` a line, seconds; a header line is skipped |
 """
 from __future__ import annotations
 
-import json
 import re
 from collections.abc import Callable, Iterator
 from typing import Any
 
+from bodyformer.speech.bounded_json import WORD_LIMITS, JsonLimits, JsonRefused, check_size, load_json
 from bodyformer.speech.words import EngineWord, Word, WordTimingError, WordTimings
 
 WORD_FORMATS = ("json-seconds", "json-milliseconds", "whisper", "whisperx", "google-stt", "polly",
@@ -48,12 +48,18 @@ class UnknownWordFormat(WordTimingError):
         super().__init__(None, f"words_format {name!r} is not one of: {', '.join(WORD_FORMATS)}")
 
 
-def read_word_timings(data: bytes | str, filename: str | None = None, words_format: str | None = None) -> WordTimings:
-    """Word timings in any format of WORD_FORMATS: the one named, else the one the content shows."""
+def read_word_timings(data: bytes | str, filename: str | None = None, words_format: str | None = None,
+                      limits: JsonLimits = WORD_LIMITS) -> WordTimings:
+    """Word timings in any format of WORD_FORMATS: the one named, else the one the content shows.
+    Every format's text is held to `limits.max_bytes`, and JSON to the rest of `limits` too."""
     if words_format and words_format not in WORD_FORMATS:
         raise UnknownWordFormat(words_format)
-    text = _decode_text(data, filename)
     label = _label(filename)
+    try:
+        check_size(data, limits)
+    except JsonRefused as error:
+        raise WordTimingError(None, f"{label}: {error}") from None
+    text = _decode_text(data, filename)
     if words_format in ("textgrid", "tsv"):
         return WordTimings(words_format, tuple(_TEXT_READERS[words_format](text, label)))
     stripped = text.lstrip()
@@ -62,7 +68,10 @@ def read_word_timings(data: bytes | str, filename: str | None = None, words_form
             return WordTimings("textgrid", tuple(_parse_textgrid(text, label)))
         if not stripped.startswith(("[", "{")):
             return WordTimings("tsv", tuple(_parse_tsv(text, label)))
-    document = _load_json(text, label)
+    try:
+        document = load_json(text, limits, lines=True, allow_nan=True)  # lines: Polly's; fit_words checks times
+    except JsonRefused as error:
+        raise WordTimingError(None, f"{label}: {error}") from None
     name = words_format or _detect(document, label)
     try:
         return WordTimings(name, tuple(_JSON_READERS[name](document)))
@@ -95,26 +104,6 @@ def _label(filename: str | None) -> str:
     return f"word timings {filename!r}" if filename else "word timings"
 
 
-def _load_json(text: str, label: str) -> Any:
-    """One JSON document, or JSON lines (Polly's speech marks) as a list of their objects."""
-    try:
-        return json.loads(text)
-    except json.JSONDecodeError as error:
-        if error.msg != "Extra data" or error.lineno == 1:  # not a second document on a later line
-            raise WordTimingError(None, f"{label}: invalid JSON at line {error.lineno}, column {error.colno}: "
-                                        f"{error.msg}") from None
-    documents = []
-    for number, line in enumerate(text.splitlines(), start=1):
-        if not line.strip():
-            continue
-        try:
-            documents.append(json.loads(line))
-        except json.JSONDecodeError as error:
-            raise WordTimingError(None, f"{label}: invalid JSON lines at line {number}, column {error.colno}: "
-                                        f"{error.msg}") from None
-    return documents
-
-
 def _detect(document: Any, label: str) -> str:
     if isinstance(document, list):
         first = document[0] if document and isinstance(document[0], dict) else {}
@@ -124,7 +113,7 @@ def _detect(document: Any, label: str) -> str:
             return "google-stt"
         if "NBest" in first:
             return "azure"
-        return "json-seconds"
+        return "assemblyai" if _assemblyai_words(document) else "json-seconds"
     if not isinstance(document, dict):
         raise WordTimingError(None, f"{label}: expected a JSON list of word objects or an engine's JSON object")
     results = document.get("results")
@@ -145,9 +134,19 @@ def _detect(document: Any, label: str) -> str:
     if "segments" in document:
         return "whisper"
     if "words" in document:
-        return "assemblyai" if _ASSEMBLYAI_KEYS & document.keys() else "json-seconds"
+        return "assemblyai" if _ASSEMBLYAI_KEYS & document.keys() or _assemblyai_words(document["words"]) \
+            else "json-seconds"
     raise WordTimingError(None, f"{label}: a JSON object needs a 'words' list or the layout of one of "
                                 f"{', '.join(WORD_FORMATS)}; found keys {sorted(document)}")
+
+
+def _assemblyai_words(entries: list) -> bool:
+    """AssemblyAI's `words` saved without its transcript (as its SDKs give them): every entry has
+    `text` and `confidence`, and integer `start` and `end` (milliseconds; seconds are fractions)."""
+    return isinstance(entries, list) and bool(entries) and all(
+        isinstance(entry, dict) and {"text", "confidence"} <= entry.keys() and "word" not in entry
+        and all(isinstance(entry.get(key), int) and not isinstance(entry.get(key), bool) for key in ("start", "end"))
+        for entry in entries)
 
 
 def _segment_words(document: dict) -> Iterator[dict]:

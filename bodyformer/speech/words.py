@@ -16,6 +16,9 @@ MIN_WORD_SECONDS = 0.05  # one motion frame at 20 fps: a shorter word may cover 
 TYPICAL_WORD_SECONDS = 0.3  # the time given to a word placed with room on one side only
 PAST_AUDIO_SECONDS = 0.5  # words ending up to this far past the audio are clipped, further is an error
 EDGE_SECONDS = 0.05  # starts this far before the audio are rounding, and clipped
+# Fast speech is 4 to 7 words a second; more than this many cannot be the words of the audio, and
+# refusing them first keeps a list of 100,000s of words from reaching the text encoder.
+MAX_WORDS_PER_SECOND = 20
 _NAMED = 5  # words named in one warning; the rest are counted
 
 
@@ -92,6 +95,14 @@ def validate_words(words: list[Word], audio_seconds: float, tolerance: float = 0
                                          f"({previous.word!r}) lasts until {previous.end:.2f} s")
 
 
+def check_word_count(count: int, audio_seconds: float) -> None:
+    """WordTimingError where `count` words are more than `audio_seconds` of speech can hold
+    (MAX_WORDS_PER_SECOND, a clip under a second counted as one)."""
+    if count > MAX_WORDS_PER_SECOND * max(audio_seconds, 1.0):
+        raise WordTimingError(None, f"{count:,} words for {audio_seconds:.2f} s of audio: more than "
+                                    f"{MAX_WORDS_PER_SECOND} a second, so they cannot be this audio's words")
+
+
 def write_words_tsv(words: list[Word], path: str | Path) -> None:
     """Write GENEA TSV (start, end, word; seconds to the millisecond) that parse_words reads back."""
     lines = [f"{word.start:.3f}\t{word.end:.3f}\t{' '.join(word.word.split())}\n" for word in words]
@@ -111,8 +122,10 @@ def fit_words(timings: WordTimings, audio_seconds: float) -> FittedWords:
     between their timed neighbours, as WhisperX advises), zero-length words (given time shared
     with their neighbours) and slight overlaps (split at the middle). Raises WordTimingError
     naming the word for times that are not numbers, negative, far past the audio, ending before
-    they start, out of order across segments, or one word lying over most of the next.
+    they start, out of order across segments, or one word lying over most of the next, and for more
+    words than the audio can hold (check_word_count).
     """
+    check_word_count(len(timings.words), audio_seconds)
     repairs = _Repairs(list(timings.notes))
     spans = [_Span(index, word.word.strip(), word.start, word.end, word.segment)
              for index, word in enumerate(timings.words)]

@@ -11,10 +11,9 @@ import numpy as np
 import pytest
 import soundfile as sf
 from websockets.asyncio.client import connect
-from websockets.exceptions import ConnectionClosed
 
 from service.errors import STATUS, InvalidInput, TooManyStreams
-from livekit import LiveTimes, collect, live_requests, rotations
+from livekit import LiveTimes, collect, last_answer, live_requests, rotations
 
 FPS = 20
 
@@ -79,20 +78,6 @@ def test_the_websocket_and_grpc_give_the_same_frames(server, speech):
         np.testing.assert_allclose(websocket[sample], rotations(samples[sample]), atol=1e-6)  # JSON's 6 decimals
 
 
-async def _refused(server, first, *then) -> tuple[dict, int]:
-    async with connect(_url(server)) as socket:
-        await socket.send(first)
-        for message in then:
-            await socket.send(message)
-        answer = None
-        try:
-            async for text in socket:
-                answer = json.loads(text)
-        except ConnectionClosed:
-            pass
-        return answer, socket.close_code
-
-
 @pytest.mark.parametrize("messages, field", [
     ((b"\0\0",), "type"),
     (('{"type": "word"}',), "type"),
@@ -103,7 +88,7 @@ async def _refused(server, first, *then) -> tuple[dict, int]:
     (('{"type": "start", "sample_rate": 16000}', 'not json'), "message"),
 ])
 def test_mistakes_get_the_error_table_s_answer(server, messages, field):
-    answer, code = asyncio.run(_refused(server, *messages))
+    answer, code = asyncio.run(last_answer(server, *messages))
     status = int(STATUS[InvalidInput][0])
     assert answer == {"type": "error", "error": "invalid_input", "detail": answer["detail"], "field": field,
                       "status": status}
@@ -117,7 +102,7 @@ def test_too_many_live_streams(model_store, make_server):
         async with connect(_url(server)) as held:
             await held.send(json.dumps({"type": "start", "encoding": "pcm_s16le", "sample_rate": 16000}))
             assert json.loads(await held.recv())["type"] == "header"
-            return await _refused(server, json.dumps({"type": "start", "sample_rate": 16000}))
+            return await last_answer(server, json.dumps({"type": "start", "sample_rate": 16000}))
 
     answer, code = asyncio.run(two())
     assert answer["error"] == "too_many_streams" and code == 4000 + int(STATUS[TooManyStreams][0])

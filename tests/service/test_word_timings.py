@@ -10,9 +10,10 @@ import pytest
 
 from servicekit import SPEECH, grpc_request
 
-ENGINE_FILES = {"polly": "polly_speech_marks.jsonl", "aws-transcribe": "aws_transcribe.json",
-                "azure": "azure_detailed.json", "deepgram": "deepgram.json", "assemblyai": "assemblyai.json",
-                "elevenlabs": "elevenlabs_with_timestamps.json", "whisperx": "whisperx.json"}
+ENGINE_FILES = [("polly", "polly_speech_marks.jsonl"), ("aws-transcribe", "aws_transcribe.json"),
+                ("azure", "azure_detailed.json"), ("deepgram", "deepgram.json"), ("assemblyai", "assemblyai.json"),
+                ("assemblyai", "assemblyai_words.json"),  # its `words` alone, without the transcript around them
+                ("elevenlabs", "elevenlabs_with_timestamps.json"), ("whisperx", "whisperx.json")]
 TRANSCRIPT = "Hello there. Goodbye, my friend, see you tomorrow!"
 
 
@@ -29,7 +30,7 @@ def post(server, speech, words: bytes | None = None, name: str = "words.json", *
                             data={k: str(v) for k, v in {"seed": 1, **fields}.items()})
 
 
-@pytest.mark.parametrize("words_format, name", sorted(ENGINE_FILES.items()))
+@pytest.mark.parametrize("words_format, name", ENGINE_FILES)
 def test_each_engine_file_is_read_and_named(server, speech, words_format, name):
     response = post(server, speech, (SPEECH / "words" / name).read_bytes(), name)
     assert response.status_code == 200, response.text
@@ -99,7 +100,7 @@ def test_a_json_body_takes_a_transcript_and_a_words_format(server, speech):
     assert named.status_code == 200 and named.json()["words_format"] == "json-milliseconds"
 
 
-@pytest.mark.parametrize("words_format, name", sorted(ENGINE_FILES.items()))
+@pytest.mark.parametrize("words_format, name", ENGINE_FILES)
 def test_each_engine_file_over_grpc(server, speech, words_format, name):
     response = server.stub().Generate(grpc_request(speech, words=False, seed=1,
                                                    words_data=(SPEECH / "words" / name).read_bytes()))

@@ -42,7 +42,8 @@ def test_words_the_dictionary_lacks_are_placed_and_reported(aligner, speech_16k)
 @pytest.mark.parametrize("transcript, message", [
     ("  ...  ", "the transcript has no words"),
     ("Zorblax Quuxly", "knows none of the transcript's words"),
-    ("hello " * 400, "the transcript's 400 words could not be aligned to 5.91 s of audio"),
+    ("hello " * 110, "the transcript's 110 words could not be aligned to 5.91 s of audio"),
+    ("hello " * 400, "the transcript has 400 words for 5.91 s of audio: more than 20 a second"),  # not tried
 ])
 def test_a_transcript_that_cannot_be_aligned_says_why(aligner, speech_16k, transcript, message):
     with pytest.raises(AlignmentError, match=message):

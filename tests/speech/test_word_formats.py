@@ -12,6 +12,7 @@ from bodyformer.speech.words import WordTimingError, fit_words
 
 ENGINES = [("polly_speech_marks.jsonl", "polly"), ("aws_transcribe.json", "aws-transcribe"),
            ("azure_detailed.json", "azure"), ("deepgram.json", "deepgram"), ("assemblyai.json", "assemblyai"),
+           ("assemblyai_words.json", "assemblyai"),
            ("elevenlabs_with_timestamps.json", "elevenlabs"), ("whisperx.json", "whisperx")]
 
 
@@ -111,3 +112,16 @@ def test_google_v2_offsets():
         {"word": "hi", "startOffset": "0.400s", "endOffset": "0.900s", "confidence": 0.9}]}]}]}
     timings = read_word_timings(json.dumps(data))
     assert (timings.format, [(w.start, w.end) for w in timings.words]) == ("google-stt", [(0.4, 0.9)])
+
+
+def test_assemblyai_words_alone_are_told_from_seconds_by_their_integer_times():
+    words = [{"text": "Hello", "start": 400, "end": 909, "confidence": 0.98},
+             {"text": "there.", "start": 969, "end": 1421, "confidence": 0.97}]
+    for document in (words, {"words": words}):
+        timings = read_word_timings(json.dumps(document))
+        assert (timings.format, [(w.start, w.end) for w in timings.words]) == (
+            "assemblyai", [(0.4, 0.909), (0.969, 1.421)])
+    in_seconds = [{**word, "start": word["start"] / 1000, "end": word["end"] / 1000} for word in words]
+    assert read_word_timings(json.dumps(in_seconds)).format == "json-seconds"
+    one_in_seconds = [words[0], {**words[1], "end": 1.5}]  # every entry must look like AssemblyAI's
+    assert read_word_timings(json.dumps(one_in_seconds)).format == "json-seconds"

@@ -103,3 +103,11 @@ def test_segments_out_of_order_are_refused():
                              {"words": [{"word": "early", "start": 0.5, "end": 0.9}]}]}
     with pytest.raises(WordTimingError, match="word 1 \\('early'\\) starts at 0.50 s, before word 0 \\('late'\\)"):
         fit_words(read_word_timings(json.dumps(document)), 3.0)
+
+
+def test_more_words_than_the_audio_can_hold_are_refused_before_any_repair():
+    words = tuple(EngineWord("a", None, None) for _ in range(141))  # 7 s hold 140 at 20 a second
+    with pytest.raises(WordTimingError, match="141 words for 7.00 s of audio: more than 20 a second"):
+        fit_words(WordTimings("json-seconds", words), 7.0)
+    fast = tuple(EngineWord("a", i * 0.025, (i + 1) * 0.025) for i in range(20))  # a clip under 1 s counts as 1 s
+    assert len(fit_words(WordTimings("json-seconds", fast), 0.5).words) == 20

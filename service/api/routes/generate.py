@@ -14,8 +14,9 @@ from functools import partial
 from fastapi import APIRouter, Request, Response
 from starlette.datastructures import UploadFile
 
+from bodyformer.speech.bounded_json import JsonRefused, load_json
 from bodyformer.speech.words import WordTimings
-from service.api.deps import ContextDep, DataPlaneDep, parse_params
+from service.api.deps import ContextDep, DataPlaneDep, get_settings, parse_params
 from service.api.schemas import ErrorBody, GenerateJSON, GenerateMultipart, GenerateOut, GenerateParams
 from service.errors import InvalidInput
 from service.header import FILE_HEADERS, field_doc
@@ -68,25 +69,29 @@ async def _read_body(request: Request) -> tuple[GenerateParams, bytes, WordTimin
 
 
 async def _read_multipart(request: Request) -> tuple[GenerateParams, bytes, WordTimings | None]:
-    form = await request.form()
+    # a text field (`words`, `transcript`) may be as large as the body: the field's own check names it
+    form = await request.form(max_part_size=get_settings(request).max_request_bytes)
     audio = form.get("audio")
     if not isinstance(audio, UploadFile):
         raise InvalidInput("multipart field 'audio' must be a file", "audio")
     fields = {k: v for k, v in form.items() if k not in ("audio", "words") and v != ""}
     params = parse_params(GenerateParams, fields)
-    words = form.get("words")
+    words, limits = form.get("words"), get_settings(request).json_limits()
     if isinstance(words, UploadFile):
-        words = parse_words_field(await words.read(), words.filename, params.words_format)
+        words = parse_words_field(await words.read(), words.filename, params.words_format, limits)
     elif words:
-        words = parse_words_field(words, None, params.words_format)
+        words = parse_words_field(words, None, params.words_format, limits)
     return params, await audio.read(), words or None
 
 
 async def _read_json(request: Request) -> tuple[GenerateParams, bytes, WordTimings | None]:
+    settings = get_settings(request)
     try:
-        body = json.loads(await request.body())
-    except (json.JSONDecodeError, UnicodeDecodeError) as error:
-        raise InvalidInput(f"the body is not JSON: {error}", "body") from None
+        body = load_json(await request.body(), settings.json_limits(settings.max_request_bytes))
+    except JsonRefused as error:  # named by the member it is in, where that is a field
+        field = error.member if error.member in GenerateJSON.model_fields else "body"
+        where = "the JSON body" if field == "body" else f"the JSON body's {field!r}"
+        raise InvalidInput(f"{where}: {error}", field) from None
     if not isinstance(body, dict):
         raise InvalidInput("the JSON body must be an object with 'audio_base64'", "body")
     params = parse_params(GenerateJSON, body)
@@ -96,7 +101,8 @@ async def _read_json(request: Request) -> tuple[GenerateParams, bytes, WordTimin
         raise InvalidInput("audio_base64 is not valid base64", "audio_base64") from None
     words = params.words
     if words is not None:  # a structure goes through the same parser as a file's text
-        words = parse_words_field(words if isinstance(words, str) else json.dumps(words), None, params.words_format)
+        words = parse_words_field(words if isinstance(words, str) else json.dumps(words), None, params.words_format,
+                                  settings.json_limits())
     return GenerateParams(**params.model_dump(include=set(GenerateParams.model_fields))), audio, words or None
 
 

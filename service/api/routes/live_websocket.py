@@ -20,6 +20,7 @@ from collections.abc import AsyncIterator
 import orjson
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
+from bodyformer.speech.bounded_json import JsonRefused, load_json
 from bodyformer.speech.words import Word
 from service.errors import InvalidInput, as_service_error, http_status
 from service.logs import RequestContext, request_id
@@ -28,6 +29,7 @@ from service.messages import FrameChunk, LiveAudio, LiveEnd, LiveEvent, LiveStar
 
 router = APIRouter(prefix="/v1/models", tags=["live"])
 (FRAMES_FIELD,) = header_fields(FRAMES)  # modes: each frames message's own
+MESSAGE_BYTES = 64 * 1024  # a text message: a start, a word or the end is under 1 KB
 _START_FIELDS = {"encoding": str, "sample_rate": int, "num_samples": int, "seed": int, "temperature": float,
                  "lookahead_seconds": float, "chunk_frames": int}
 
@@ -83,7 +85,7 @@ async def live_events(websocket: WebSocket) -> AsyncIterator[LiveEvent]:
         if message.get("bytes") is not None:
             yield LiveAudio(message["bytes"])
             continue
-        event = _parse(message.get("text") or "")
+        event = _parse(websocket, message.get("text") or "")
         if event.get("type") == "word":
             yield LiveWord(_word(event))
         elif event.get("type") == "end":
@@ -100,14 +102,16 @@ async def _json_message(websocket: WebSocket, expected: str) -> dict:
         raise WebSocketDisconnect(message.get("code", 1000))
     if message.get("text") is None:
         raise InvalidInput(f"the first message is JSON text ({{\"type\": \"{expected}\", ...}}), not binary", "type")
-    return _parse(message["text"])
+    return _parse(websocket, message["text"])
 
 
-def _parse(text: str) -> dict:
+def _parse(websocket: WebSocket, text: str) -> dict:
+    """A text message as a JSON object within the limits; InvalidInput naming the member at fault."""
     try:
-        value = json.loads(text)
-    except ValueError as error:
-        raise InvalidInput(f"a text message must be JSON: {error}", "message") from None
+        value = load_json(text, websocket.app.state.settings.json_limits(MESSAGE_BYTES))
+    except JsonRefused as error:
+        raise InvalidInput(f"a text message must be JSON within the limits: {error}",
+                           error.member or "message") from None
     if not isinstance(value, dict):
         raise InvalidInput("a text message must be a JSON object", "message")
     return value
