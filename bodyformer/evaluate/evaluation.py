@@ -8,6 +8,7 @@ import numpy as np
 
 from bodyformer.constants import FPS
 from bodyformer.data.genea_reader import GestureFrames
+from bodyformer.evaluate.beat_alignment import BeatAlignment, beat_figures
 from bodyformer.evaluate.diversity import diversity
 from bodyformer.evaluate.fgd import FGD
 from bodyformer.evaluate.generators import MotionGenerator
@@ -49,6 +50,7 @@ class SystemResult:
     semantic: SemanticScore | None  # None: the corpus has no gesture labels
     holds: Holds  # the longest of any sample of any recording
     handedness: dict[str, float | int] | None  # None: the corpus has no gesture labels
+    beat: BeatAlignment  # BC against the recording's own audio, and against another recording's
     samples: dict[str, np.ndarray] = field(repr=False, default_factory=dict)  # id -> [N, T, J, 3]
 
 
@@ -156,7 +158,7 @@ def score(name: str, samples: dict[str, np.ndarray], test: list[EvaluationRecord
         holds=_longest_holds(samples, test),
         handedness=None if classifier is None else handedness(
             samples, {r.id: r.gesture_frames for r in test}, test[0].skeleton),
-        samples=samples)
+        beat=beat_figures(samples, test), samples=samples)
 
 
 def _longest_holds(samples: dict[str, np.ndarray], test: list[EvaluationRecording]) -> Holds:

@@ -13,6 +13,7 @@ from bodyformer.data.genea_reader import SPLITS, GestureFrames, GestureLabel, Re
 from bodyformer.motion.kinematics import forward_kinematics
 from bodyformer.motion.skeleton import Skeleton
 from bodyformer.speech.modes import speaking_modes, voice_activity_modes
+from bodyformer.speech.onsets import ONSET_RATE, audio_onsets
 from bodyformer.speech.words import Word
 
 
@@ -53,6 +54,11 @@ class EvaluationRecording:
         the model makes rotations only, so the metrics compare poses, not root travel.
         """
         return forward_kinematics(self.skeleton, rotations, self.translations[0], self.translations)
+
+    @cached_property
+    def onsets(self) -> np.ndarray:
+        """The audio's onset times (s), for beat alignment (evaluate.beat_alignment); computed once."""
+        return audio_onsets(self.read_audio(ONSET_RATE), ONSET_RATE)
 
     @cached_property
     def ground_truth_positions(self) -> np.ndarray:

@@ -35,6 +35,12 @@ def _joint(skeleton: Skeleton, candidates: tuple[str, ...]) -> int | None:
     return next((skeleton.names.index(n) for n in candidates if n in skeleton.names), None)
 
 
+def hand_joints(skeleton: Skeleton) -> list[int] | None:
+    """The joint indices of the left and right hand (HAND_NAMES), or None where either is missing."""
+    hands = [_joint(skeleton, names) for names in HAND_NAMES]
+    return None if None in hands else hands
+
+
 def gesture_free_frames(labels: tuple[GestureFrames, ...] | None, num_frames: int) -> np.ndarray:
     """[T] True outside every labelled gesture (its clip, or its stroke with a margin)."""
     free = np.ones(num_frames, dtype=bool)
@@ -56,9 +62,9 @@ def _longest_run(mask: np.ndarray) -> int:
 def longest_holds(positions: np.ndarray, skeleton: Skeleton, free: np.ndarray) -> Holds:
     """The longest holds of one sample's positions [T,J,3] (cm) over the frames `free` [T] allows;
     nan where the skeleton has no recognisable hands."""
-    hands = [_joint(skeleton, names) for names in HAND_NAMES]
+    hands = hand_joints(skeleton)
     shoulders = [_joint(skeleton, names) for names in SHOULDER_NAMES]
-    if None in hands or None in shoulders:
+    if hands is None or None in shoulders:
         return Holds(float("nan"), float("nan"))
     speed = np.linalg.norm(np.diff(positions[:, hands], axis=0), axis=-1).max(axis=-1) * FPS  # [T-1]
     still = np.r_[False, speed < STILL_CM_PER_S] & free
@@ -69,8 +75,8 @@ def longest_holds(positions: np.ndarray, skeleton: Skeleton, free: np.ndarray) -
 def hands_used(positions: np.ndarray, skeleton: Skeleton, span: tuple[int, int]) -> str:
     """'left', 'right', 'both' or 'none': which hands rise RAISED_CM above their height at the
     span's start (before the stroke) during the span [start, end) of positions [T,J,3]."""
-    hands = [_joint(skeleton, names) for names in HAND_NAMES]
-    if None in hands:
+    hands = hand_joints(skeleton)
+    if hands is None:
         return "none"
     start, end = span
     height = positions[start:end, hands, _UP]  # [S,2]

@@ -14,6 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from bodyformer.constants import FPS, MODE_NAMES  # noqa: E402
+from bodyformer.evaluate.beat_alignment import BEAT_PROMINENCE_CM_PER_S, BEAT_WINDOW_S, SIGMA_S  # noqa: E402
 from bodyformer.evaluate.evaluation import SystemResult  # noqa: E402
 from bodyformer.evaluate.ground_truth import EvaluationRecording  # noqa: E402
 from bodyformer.evaluate.holds import ONE_HANDED_CLASSES, RAISED_CM, STILL_CM_PER_S  # noqa: E402
@@ -63,6 +64,8 @@ def write_report(out_dir: Path, systems: list[SystemResult], truth: SystemResult
         lines.append(f"| {s.name} | " + " | ".join(cells) + " |")
     lines += ["", f"![velocity per mode]({VELOCITY_PLOT})", ""]
     lines += _smoothness_section([truth, *systems])
+    lines += ["", "## Beat alignment (BEAT's BC; not measured in the paper)", ""]
+    lines += _beat_section([truth, *systems])
     lines += ["", "## Semantic gesture accuracy (not measured in the paper)", ""]
     lines += _semantic_section([truth, *systems])
     lines += ["", "## Holds and handedness (not measured in the paper)", ""]
@@ -129,6 +132,22 @@ def _smoothness_section(everyone: list[SystemResult]) -> list[str]:
     return lines
 
 
+def _beat_section(everyone: list[SystemResult]) -> list[str]:
+    lines = [f"For each audio onset (librosa's detector on the 16 kHz audio), exp(-d² / 2σ²) with "
+             f"σ = {SIGMA_S:g} s and d the time to the nearest kinematic beat: a local minimum of either hand's "
+             f"speed with a prominence of {BEAT_PROMINENCE_CM_PER_S:g} cm/s within {BEAT_WINDOW_S:g} s; the mean "
+             "over onsets, samples and recordings (parameters: bodyformer/evaluate/beat_alignment.py). Motion with many "
+             "minima scores high whatever it hears, so each system is also scored against another recording's "
+             "audio (recording i against recording i + 1's, looped to its length): only a score above that "
+             "control says the beats follow the speech.", "",
+             "| system | BC | BC, another recording's audio | BC / ground truth's |", "| --- | --- | --- | --- |"]
+    truth = everyone[0].beat.score
+    for s in everyone:
+        lines.append(f"| {s.name} | {_number(s.beat.score, 3)} | {_number(s.beat.control, 3)} | "
+                     f"{_number(s.beat.score / truth)} |")
+    return lines
+
+
 def _holds_section(everyone: list[SystemResult]) -> list[str]:
     lines = [f"The longest hold is the longest run, in any sample, of both hands slower than {STILL_CM_PER_S:g} "
              "cm/s (still) or of a hand above its shoulder (raised), outside every labelled gesture's "
@@ -161,7 +180,8 @@ def _system_figures(s: SystemResult) -> dict:
             "diversity_mm": _finite(s.diversity_mm), "velocity": velocity,
             "acceleration": _finite(s.acceleration), "jerk": _finite(s.jerk), "semantic": semantic,
             "longest_hold_s": {"still": _finite(s.holds.still_s), "raised": _finite(s.holds.raised_s)},
-            "handedness": hands}
+            "handedness": hands,
+            "beat_alignment": {"score": _finite(s.beat.score), "control": _finite(s.beat.control)}}
 
 
 def plot_velocity(truth: SystemResult, systems: list[SystemResult], path: Path) -> None:

@@ -40,6 +40,7 @@ def _figures(s: SystemResult) -> dict[str, float]:
                     "semantic accuracy, held-out phrasings (%)": 100 * s.semantic.accuracy_held_out,
                     "stroke found (%)": 100 * s.semantic.detected,
                     "onset error (ms)": s.semantic.onset_error_ms, "onset lag (ms)": s.semantic.onset_lag_ms}
+    figures |= {"beat alignment (BC)": s.beat.score, "BC, another recording's audio": s.beat.control}
     figures |= {"longest still hold (s)": s.holds.still_s, "longest raised hand (s)": s.holds.raised_s}
     if s.handedness is not None:
         figures["samples differ in hand (%)"] = 100 * s.handedness["varied"]

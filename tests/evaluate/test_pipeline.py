@@ -55,7 +55,8 @@ def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
     report = run_evaluation(config, ("Fake", noisy_truth), log=lambda *_: None, seeds={"Fake, seed 1": another_seed})
     text = report.read_text()
     for heading in ("Over 2 training seeds of one recipe", "| Fake | Fake, seed 1 |",
-                    "MAJE", "Summed velocity norm", "Acceleration and jerk", "Semantic gesture accuracy",
+                    "MAJE", "Summed velocity norm", "Acceleration and jerk", "Beat alignment",
+                    "Semantic gesture accuracy",
                     "Holds and handedness",
                     "| Unmatch |", "| Unmatch, train motion |", "| Mean pose |"):
         assert heading in text
@@ -69,6 +70,9 @@ def test_the_report_runs_end_to_end_on_a_tiny_corpus(tiny_corpus, tmp_path):
     assert "classifier accuracy on the test split's true stroke spans" in results["sanity"]
     assert set(truth["longest_hold_s"]) == {"still", "raised"}  # values: tests/evaluate/test_holds.py
     assert set(truth["handedness"]) == {"left", "right", "both", "none", "varied", "gestures"}
+    beat = {s["name"]: s["beat_alignment"] for s in results["systems"]}
+    assert 0 < beat["Ground truth"]["score"] <= 1 and 0 <= beat["Ground truth"]["control"] <= 1
+    assert beat["Mean pose"] == {"score": 0.0, "control": 0.0}  # held still: no beat anywhere
     jerk = {s["name"]: s["jerk"] for s in results["systems"]}
     assert jerk["Ground truth"] > 0 and jerk["Mean pose"] == 0  # values: tests/evaluate/test_metrics.py
     fgds = [s["fgd"] for s in results["systems"][1:3]]
