@@ -1,21 +1,26 @@
 """Windowed decoding, for whole clips and live streams alike.
 
 Audio longer than the window is decoded in windows that overlap by `seed_frames`: each window
-re-encodes its own speech; the first half of the overlap is fed to the decoder as the previous
-window's poses (teacher forcing), so it continues the motion instead of starting over, and over
-the second half the output fades linearly from the previous window's poses to the new window's,
-so the small jump where the decoder takes over is spread out. eta stays the same across windows.
+re-encodes its own speech, and the decoder is fed the previous window's poses over the start of the
+overlap (teacher forcing), so it continues the motion instead of starting over. eta stays the same
+across windows. The two modes differ in how the new window takes over:
 
-`WindowedDecoder.decode(ready, available, total)` decodes every frame below `ready` and yields
-the frames that are final. A whole clip calls it once with all three equal to its length. A live
-stream calls it as audio arrives: `available` frames have speech features, a frame may be decoded
-once `lookahead` more have arrived (`ready`), and `total` is known only at the end. The window
-is re-encoded over what has arrived whenever the frame about to be decoded would otherwise hear
-less than its lookahead, and the decoder continues its cache across those re-encodings
-(StepDecoder.set_memory). A clip's window crossfades into the next over the second half of their
-overlap; a live stream's does not (it would hold each window's last 0.75 s back): the next window is
-teacher-forced over the whole overlap, takes over where the previous one ends, and its jump there
-fades out over the next `seed_frames // 2` frames.
+- `ClipDecoder` (a whole clip, all its speech known): teacher-forced over the first half of the
+  overlap; over the second half the output fades linearly from the previous window's poses to the
+  new window's, so the small jump where the decoder takes over is spread out. A window's last
+  `seed_frames // 2` frames wait for the next window's crossfade. After the overlap, the jump at its
+  last teacher-forced frame fades out too, as a live take-over's does: clips have done both since
+  live decoding came in (issue 15), and the shipped models' figures were measured so.
+- `LiveDecoder` (a live stream, speech arriving): it cannot hold each window's last frames back for
+  a crossfade (0.75 s of every 13.5 at 20 fps), so the next window is teacher-forced over the whole
+  overlap, takes over where the previous one ends, and its jump there fades out over the next
+  `seed_frames // 2` frames (an offset decaying over as many frames: inertialization). A frame is
+  decoded once `lookahead` more have arrived, and the window is re-encoded over what has arrived
+  whenever the frame about to be decoded would otherwise hear less than that; the decoder continues
+  its cache across those re-encodings (Stepper.set_memory).
+
+Both decode through a runtime.stepping.Stepper and yield (first frame, normalised poses [N,t,6J]) for
+frames that are final, at most `chunk_frames` at a time.
 """
 from __future__ import annotations
 
@@ -24,8 +29,7 @@ from collections.abc import Callable, Iterator
 import numpy as np
 import onnxruntime as ort
 
-from bodyformer.runtime.sessions import StepDecoder
-from bodyformer.runtime.step_engine import BatchedStepDecoder
+from bodyformer.runtime.stepping import Stepper
 
 # (start, stop) -> the encoder's inputs for frames [start, stop): normalised speech [1,t,S],
 # mode [1,t] int64, mode_time [1,t] float32
@@ -43,86 +47,41 @@ def decoding_window_starts(num_frames: int, window: int, seed_frames: int) -> li
 
 
 class WindowedDecoder:
-    """One generation's decoding state across windows; see the module docstring."""
+    """What both modes share: one generation's poses, windows and encodings, decoded through a Stepper."""
 
-    def __init__(self, encoder: ort.InferenceSession, decoder: StepDecoder | BatchedStepDecoder, eta: np.ndarray,
-                 inputs: WindowInputs, window: int, seed_frames: int, chunk_frames: int,
-                 lookahead: int | None = None) -> None:
+    def __init__(self, encoder: ort.InferenceSession, decoder: Stepper, eta: np.ndarray, inputs: WindowInputs,
+                 window: int, seed_frames: int, chunk_frames: int, forced: int) -> None:
+        """`forced`: the frames at the start of the overlap fed as already sent; the rest crossfade."""
         self._encoder, self._decoder, self._eta, self._inputs = encoder, decoder, eta, inputs
-        self.window, self.seed_frames, self.chunk_frames, self.lookahead = window, seed_frames, chunk_frames, lookahead
-        # a live stream cannot hold a window's last frames back for the next window's crossfade (0.75 s of
-        # every 13.5 at 20 fps): its overlap is all teacher-forced and the jump where the new window takes
-        # over fades out after it instead (an offset decaying over as many frames: inertialization)
-        self._crossfade = lookahead is None
-        self._blend = seed_frames // 2
-        self._forced = seed_frames - self._blend if self._crossfade else seed_frames
+        self.window, self.seed_frames, self.chunk_frames = window, seed_frames, chunk_frames
+        self._blend = seed_frames // 2  # frames of a fade
+        self._forced = forced
         self._poses = np.zeros((len(eta), window, decoder.prev_pose.shape[1]), np.float32)  # [N,W,P]: this window's
-        self._offset = np.zeros_like(self._poses[:, 0])  # sent minus the new window's own last overlap pose
+        self._offset = np.zeros_like(self._poses[:, 0])  # sent minus the new window's own last forced pose
         self.start = 0  # the current window's first frame
         self.frame = 0  # the next frame to decode
         self.emitted = 0  # frames handed out so far
         self._encoded = 0  # the current encoding covers frames [start, _encoded)
         self._mode = self._mode_time = np.zeros((1, 0))
 
-    def decode(self, ready: int, available: int, total: int | None) -> Iterator[tuple[int, np.ndarray]]:
-        """Decode frames below `ready`; yields (first frame, normalised poses [N,t,6J]) for frames that
-        are final, at most `chunk_frames` at a time."""
-        while True:
-            stop = self.start + self.window
-            last = total is not None and stop >= total
-            end = min(stop, total) if last else stop
-            final = end if last or not self._crossfade else stop - self._blend  # the rest waits for the crossfade
-            if self.frame == 0 and self._encoded == 0:
-                if ready == 0:
-                    return
-                self._encode(min(stop, available))
-                self._decoder.start(self._cross, self._eta)
-            if self.frame == end:
-                if last:
-                    yield from self._flush(end)
-                    return
-                if ready <= stop:  # the stream may yet end here, making this window the last
-                    yield from self._flush(final)
-                    return
-                self._next_window(available)
-                continue
-            if self.frame >= ready:
-                yield from self._flush(min(self.frame, final))
-                return
-            if self.lookahead is not None and self._encoded < min(stop, self.frame + 1 + self.lookahead, available):
-                self._encode(min(stop, available))
-                self._decoder.set_memory(self._cross)
-            self._decode_run(self._run_end(end, final, ready, min(stop, available)))
-            if self.frame - self.emitted == self.chunk_frames and self.frame <= final or self.frame == final:
-                yield from self._flush(self.frame)
-
     def close(self) -> None:
         """The generation is over (finished or abandoned)."""
         self._decoder.release()
 
-    def _run_end(self, end: int, final: int, ready: int, encodable: int) -> int:
-        """Where the run of steps from the current frame stops: at the window's end, the first frame
-        not ready, the next chunk to send, or (live) the first frame that would hear less than its
-        lookahead from the current encoding when more audio could be encoded."""
-        stop = min(end, ready)
-        if self.frame < final:
-            stop = min(stop, final, self.emitted + self.chunk_frames)
-        if self.lookahead is not None and self._encoded < encodable:
-            stop = min(stop, self._encoded - self.lookahead)
-        return stop
+    def _begin_window(self, start: int, encodable: int) -> None:
+        """Move to the window from frame `start` (its overlap with the one before already decoded) and
+        encode its frames below `encodable`."""
+        if start > 0:
+            hop = start - self.start
+            self._poses[:, :self.seed_frames] = self._poses[:, hop:]
+        self.start = self.frame = start
+        self._encode(encodable)
+        self._decoder.start(self._cross, self._eta)
 
     def _encode(self, stop: int) -> None:
         speech, self._mode, self._mode_time = self._inputs(self.start, stop)
         self._cross = self._encoder.run(None, {"speech": speech, "mode": self._mode, "mode_time": self._mode_time})
         self._encoded = stop
-
-    def _next_window(self, available: int) -> None:
-        hop = self.window - self.seed_frames
-        self._poses[:, :self.seed_frames] = self._poses[:, hop:]  # the overlap, already decoded
-        self.start += hop
-        self.frame = self.start
-        self._encode(min(self.start + self.window, available))
-        self._decoder.start(self._cross, self._eta)
 
     def _decode_run(self, stop: int) -> None:
         """Decode the frames up to `stop` as one run of the step decoder."""
@@ -137,10 +96,10 @@ class WindowedDecoder:
         if self.start > 0 and k < self._forced:  # a seed frame: feed the pose already sent
             self._offset = self._poses[:, k] - pose
             self._decoder.force(self._poses[:, k])
-        elif self.start > 0 and self._crossfade and k < self.seed_frames:  # fade from the previous window's frames
+        elif self.start > 0 and k < self.seed_frames:  # (clips) fade from the previous window's frames
             a = (k - self._forced + 1) / (self._blend + 1)
             self._poses[:, k] = (1 - a) * self._poses[:, k] + a * pose
-        elif self.start > 0 and k < self.seed_frames + self._blend:  # live: fade the take-over's jump out
+        elif self.start > 0 and k < self.seed_frames + self._blend:  # fade the take-over's jump out
             a = (k - self.seed_frames + 1) / (self._blend + 1)
             self._poses[:, k] = pose + (1 - a) * self._offset
         else:
@@ -151,3 +110,71 @@ class WindowedDecoder:
             first = self.emitted
             self.emitted = stop
             yield first, self._poses[:, first - self.start:stop - self.start].copy()
+
+
+class ClipDecoder(WindowedDecoder):
+    """A whole clip, each window crossfading into the next (see the module docstring)."""
+
+    def __init__(self, encoder: ort.InferenceSession, decoder: Stepper, eta: np.ndarray, inputs: WindowInputs,
+                 window: int, seed_frames: int, chunk_frames: int) -> None:
+        super().__init__(encoder, decoder, eta, inputs, window, seed_frames, chunk_frames,
+                         forced=seed_frames - seed_frames // 2)
+
+    def decode(self, total: int) -> Iterator[tuple[int, np.ndarray]]:
+        """Every frame of a clip of `total` frames, in chunks of at most `chunk_frames`."""
+        for start in decoding_window_starts(total, self.window, self.seed_frames):
+            end = min(start + self.window, total)
+            self._begin_window(start, end)
+            final = end if end == total else end - self._blend  # the rest waits for the next window's crossfade
+            while self.frame < final:
+                self._decode_run(min(final, self.emitted + self.chunk_frames))
+                yield from self._flush(self.frame)
+            if self.frame < end:
+                self._decode_run(end)
+
+
+class LiveDecoder(WindowedDecoder):
+    """A live stream, decoded as its speech arrives (see the module docstring)."""
+
+    def __init__(self, encoder: ort.InferenceSession, decoder: Stepper, eta: np.ndarray, inputs: WindowInputs,
+                 window: int, seed_frames: int, chunk_frames: int, lookahead: int) -> None:
+        super().__init__(encoder, decoder, eta, inputs, window, seed_frames, chunk_frames, forced=seed_frames)
+        self.lookahead = lookahead
+
+    def decode(self, ready: int, available: int, total: int | None) -> Iterator[tuple[int, np.ndarray]]:
+        """Decode the frames below `ready`, where `available` frames have speech features and `total`
+        is None until the stream has ended; yields the frames that became final."""
+        if self._encoded == 0:  # the first window, once there is a frame to decode
+            if ready == 0:
+                return
+            self._begin_window(0, min(self.window, available))
+        while True:
+            stop = self.start + self.window
+            last = total is not None and stop >= total
+            end = min(stop, total) if last else stop
+            if self.frame == end:
+                if last or ready <= stop:  # the stream may yet end here, making this window the last
+                    yield from self._flush(end)
+                    return
+                start = stop - self.seed_frames
+                self._begin_window(start, min(start + self.window, available))
+                continue
+            if self.frame >= ready:
+                yield from self._flush(self.frame)
+                return
+            encodable = min(stop, available)
+            if self._encoded < min(encodable, self.frame + 1 + self.lookahead):  # the frame would hear too little
+                self._encode(encodable)
+                self._decoder.set_memory(self._cross)
+            self._decode_run(self._run_end(end, ready, encodable))
+            if self.frame - self.emitted == self.chunk_frames or self.frame == end:
+                yield from self._flush(self.frame)
+
+    def _run_end(self, end: int, ready: int, encodable: int) -> int:
+        """Where the run of steps from the current frame stops: at the window's end, the first frame
+        not ready, the next chunk to send, or the first frame that would hear less than its lookahead
+        from the current encoding when more speech could be encoded."""
+        stop = min(end, ready, self.emitted + self.chunk_frames)
+        if self._encoded < encodable:
+            stop = min(stop, self._encoded - self.lookahead)
+        return stop

@@ -28,8 +28,8 @@ class LiveGeneration:
         self._model = model
         self.speech = StreamingSpeech(model.featurizer, source_rate)
         self.lookahead = round(lookahead_seconds * model.manifest.fps)  # frames
-        self._decoder = model.windowed_decoder(self._inputs, num_samples, seed, temperature, chunk_frames,
-                                               self.lookahead)
+        self._decoder = model.live_decoder(self._inputs, num_samples, seed, temperature, chunk_frames,
+                                           self.lookahead)
         self._modes = np.zeros(0, np.int8)  # per frame, the mode of the latest encoding before it was decoded
 
     def _inputs(self, start: int, stop: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -18,13 +18,14 @@ import numpy as np
 
 from bodyformer.constants import MODE_NAMES
 from bodyformer.motion.bvh import BVH, read_bvh
-from bodyformer.runtime.decoding import WindowedDecoder, WindowInputs
+from bodyformer.runtime.decoding import ClipDecoder, LiveDecoder, WindowInputs
 from bodyformer.runtime.live_generation import LiveGeneration
 from bodyformer.runtime.manifest import ModelFileError, ModelManifest
 from bodyformer.runtime.output import AnimationFiles, sixd_to_rotations, to_bvh, to_quaternions
 from bodyformer.runtime.prior import PriorFileError, load_prior
 from bodyformer.runtime.sessions import StepDecoder, create_session
-from bodyformer.runtime.step_engine import BatchedStepDecoder, StepEngine
+from bodyformer.runtime.step_engine import StepEngine
+from bodyformer.runtime.stepping import Stepper
 from bodyformer.runtime.store import text_encoder_dir
 from bodyformer.speech.features import SpeechFeatures, SpeechFeaturizer
 from bodyformer.speech.pca import WordPCA
@@ -162,7 +163,7 @@ class GestureModel:
         """[N, d]: sample i from its own generator seeded seed + i (runtime.prior)."""
         return self.prior.sample(num_samples, seed, temperature)
 
-    def step_decoder(self, num_samples: int) -> StepDecoder | BatchedStepDecoder:
+    def step_decoder(self, num_samples: int) -> Stepper:
         """A stepper for `num_samples` samples over this model's window: rows of the step engine where
         there is one, else a StepDecoder of their own."""
         if self._engine is not None:
@@ -171,15 +172,25 @@ class GestureModel:
         return StepDecoder(self._require()[1], num_samples, m.network.n_decoder_layers, m.network.n_heads,
                            m.head_dim, m.window_frames, m.pose_dim, m.latent_dim, self.growing_cache)
 
-    def windowed_decoder(self, inputs: WindowInputs, num_samples: int, seed: int, temperature: float,
-                         chunk_frames: int, lookahead: int | None = None) -> WindowedDecoder:
-        """The decoding state of one generation whose encoder inputs come from `inputs`."""
+    def _decoder_arguments(self, inputs: WindowInputs, num_samples: int, seed: int, temperature: float,
+                           chunk_frames: int) -> tuple:
+        """What a ClipDecoder and a LiveDecoder both take, for one generation fed by `inputs`."""
         if num_samples < 1 or chunk_frames < 1:
             raise ValueError("num_samples and chunk_frames must be at least 1")
         m = self.manifest
-        return WindowedDecoder(self._require()[0], self.step_decoder(num_samples),
-                               self.sample_eta(num_samples, seed, temperature), inputs, m.window_frames,
-                               m.seed_frames, chunk_frames, lookahead)
+        return (self._require()[0], self.step_decoder(num_samples), self.sample_eta(num_samples, seed, temperature),
+                inputs, m.window_frames, m.seed_frames, chunk_frames)
+
+    def clip_decoder(self, inputs: WindowInputs, num_samples: int, seed: int, temperature: float,
+                     chunk_frames: int) -> ClipDecoder:
+        """The decoding state of a whole clip whose encoder inputs come from `inputs`."""
+        return ClipDecoder(*self._decoder_arguments(inputs, num_samples, seed, temperature, chunk_frames))
+
+    def live_decoder(self, inputs: WindowInputs, num_samples: int, seed: int, temperature: float,
+                     chunk_frames: int, lookahead: int) -> LiveDecoder:
+        """The decoding state of a live stream whose encoder inputs come from `inputs` as speech arrives;
+        a frame is decoded once `lookahead` frames past it have arrived."""
+        return LiveDecoder(*self._decoder_arguments(inputs, num_samples, seed, temperature, chunk_frames), lookahead)
 
     def generate_stream(self, features: SpeechFeatures, num_samples: int = 1, seed: int = 0,
                         temperature: float = 1.0, chunk_frames: int = 20) -> Iterator[MotionChunk]:
@@ -195,9 +206,9 @@ class GestureModel:
         def inputs(start: int, stop: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             return speech[:, start:stop], mode[:, start:stop], mode_time[:, start:stop]
 
-        decoder = self.windowed_decoder(inputs, num_samples, seed, temperature, chunk_frames)
+        decoder = self.clip_decoder(inputs, num_samples, seed, temperature, chunk_frames)
         try:
-            for start, poses in decoder.decode(T, T, T):
+            for start, poses in decoder.decode(T):
                 yield self.motion_chunk(start, poses)
         finally:
             decoder.close()

@@ -14,16 +14,13 @@ get the whole window from the start.
 """
 from __future__ import annotations
 
-from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 import onnxruntime as ort
 from threadpoolctl import threadpool_limits
 
-# called after each step of a run with the poses it made [N,6J] (a buffer the next step overwrites),
-# on whichever thread ran the step
-AfterStep = Callable[[np.ndarray], None]
+from bodyformer.runtime.stepping import AfterStep
 
 CACHE_BLOCK = 32  # slots: a step reads fewer than this many empty ones; a 300-frame window regrows 9 times
 
@@ -81,13 +78,9 @@ def cache_names(layers: int) -> tuple[list[str], list[str], list[str]]:
 
 
 class StepDecoder:
-    """decoder_step.onnx run frame by frame for one batch of N samples over windows of at most W frames.
-
-    Call `start(cross, eta)` at the beginning of each window, then `step(mode, mode_time)` once per
-    frame or `run(modes, mode_times, after_step)` for several (`set_memory(cross)` between steps where
-    the window's encoding changes); `force(pose)` replaces the pose fed to the next step (teacher
-    forcing of seed frames). `growing_cache` says the graph's cache axis is dynamic (see the module
-    docstring). runtime.step_engine.BatchedStepDecoder has the same interface but `step`."""
+    """decoder_step.onnx run frame by frame for one batch of N samples over windows of at most W frames:
+    a runtime.stepping.Stepper, with `step(mode, mode_time)` besides, to decode one frame and get its
+    poses back. `growing_cache` says the graph's cache axis is dynamic (see the module docstring)."""
 
     def __init__(self, session: ort.InferenceSession, num_samples: int, layers: int, heads: int,
                  head_dim: int, window: int, pose_dim: int, latent_dim: int, growing_cache: bool = False) -> None:

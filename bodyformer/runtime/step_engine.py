@@ -41,7 +41,8 @@ from dataclasses import dataclass
 import numpy as np
 import onnxruntime as ort
 
-from bodyformer.runtime.sessions import CACHE_BLOCK, AfterStep, bind_array, cache_names, grown_cache_length
+from bodyformer.runtime.sessions import CACHE_BLOCK, bind_array, cache_names, grown_cache_length
+from bodyformer.runtime.stepping import AfterStep
 
 _GROWTH = 8  # rows added at a time when the arrays are full
 _LET_IN_SECONDS = 0.002  # the longest the runner waits between two steps for threads writing their rows
@@ -143,7 +144,7 @@ class StepEngine:
             self._allocate(self._capacity, memory, cache)
 
     def decoder(self, num_samples: int) -> BatchedStepDecoder:
-        """A StepDecoder-like stepper whose steps this engine batches; `release()` it when done."""
+        """A Stepper (runtime.stepping) whose steps this engine batches; `release()` it when done."""
         with self._arrays():
             while self._free_run(num_samples) is None:
                 self._allocate(self._capacity + max(_GROWTH, num_samples), self._memory_length, self._cache_length)
@@ -257,8 +258,7 @@ class StepEngine:
 
 
 class BatchedStepDecoder:
-    """StepDecoder's interface (runtime.sessions) over rows of a StepEngine: `start`, `set_memory`, `run`,
-    `force`, `prev_pose`; `release()` when the generation is done."""
+    """A runtime.stepping.Stepper over rows of a StepEngine; `release()` gives the rows back."""
 
     def __init__(self, engine: StepEngine, rows: slice) -> None:
         self._engine, self.rows = engine, rows
@@ -283,7 +283,7 @@ class BatchedStepDecoder:
         return self._engine.arrays["prev_pose"][self.rows]
 
     def start(self, cross: list[np.ndarray], eta: np.ndarray) -> None:
-        """Begin a window (see StepDecoder.start)."""
+        """Begin a window (see Stepper.start)."""
         with self._engine._arrays():
             self._engine.arrays["eta"][self.rows] = eta
         self.set_memory(cross)
@@ -306,7 +306,7 @@ class BatchedStepDecoder:
             e.arrays["memory_frames"][self.rows] = T
 
     def run(self, modes: np.ndarray, mode_times: np.ndarray, after_step: AfterStep) -> None:
-        """Decode len(modes) frames (see StepDecoder.run); `after_step` may run on another generation's
+        """Decode len(modes) frames (see Stepper.run); `after_step` may run on another generation's
         thread, the one running the batches, while this one waits."""
         if self.position + len(modes) > self.window:
             raise ValueError(f"window of {self.window} frames is full")
