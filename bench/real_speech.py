@@ -332,7 +332,8 @@ def main(argv: list[str] | None = None) -> None:
     header = [
         f"# Real speech: {len(clips)} clip{'s' if len(clips) > 1 else ''}, the {held}", "",
         f"Clips from `{_shown(args.manifest)}`; "
-        f"{args.samples} samples each (seeds {args.seed} to {args.seed + args.samples - 1}).",
+        f"{args.samples} samples each (seeds {args.seed} to {args.seed + args.samples - 1}). "
+        f"Run as `bench/real_speech.py {' '.join(sys.argv[1:] if argv is None else argv)}`.",
         f"The capture (`{_shown(args.corpus)}` test split, ground truth): hands {capture.speed:.1f} cm/s over whole "
         f"recordings, {capture.speaking:.1f} while its words are spoken, {capture.pauses:.1f} between them "
         f"(pauses / speaking {_x(capture.pauses, capture.speaking)}); BC {_n(capture.beat.score, 3)}, "
