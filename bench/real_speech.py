@@ -164,7 +164,7 @@ def turn_frames(rttm: Path, num_frames: int, fps: int = FPS) -> np.ndarray:
     return speaking
 
 
-def variants(audio: np.ndarray, rate: int) -> dict[str, np.ndarray]:
+def variants(audio: np.ndarray) -> dict[str, np.ndarray]:
     """The clip louder and quieter (clipped at full scale), and with white noise added."""
     out = {name: np.clip(audio * 10 ** (db / 20), -1.0, 1.0) for name, db in GAINS_DB.items()}
     noise = np.random.default_rng(NOISE_SEED).normal(scale=10 ** (NOISE_DBFS / 20), size=len(audio))
@@ -187,13 +187,13 @@ def run_clip(model: GestureModel, clip: Clip, samples: int, seed: int, aligner: 
     if clip.transcript:
         fitted = words_for_audio(audio, rate, None, clip.transcript, aligner)
         conditions["words"] = (audio, fitted.words if fitted else None)
-    conditions |= {name: (varied, None) for name, varied in variants(audio, rate).items()}
+    conditions |= {name: (varied, None) for name, varied in variants(audio).items()}
     hands = {name: sample_speeds(model, a, words, samples, seed) for name, (a, words) in conditions.items()}
     frames = hands["recorded"].shape[1] + 1
     speaking = (turn_frames(clip.turns, frames) if clip.turns is not None
                 else voice_activity_modes(audio, rate, frames, FPS)[0] != MODE_NS)
-    return ClipRun(speeds={name: h.mean(axis=-1) for name, h in hands.items()}, speaking=speaking,
-                   beats={name: [motion_beats(s) for s in hands[name]] for name in ("recorded", "words") if name in hands},
+    beats = {name: [motion_beats(s) for s in hands[name]] for name in ("recorded", "words") if name in hands}
+    return ClipRun(speeds={name: h.mean(axis=-1) for name, h in hands.items()}, speaking=speaking, beats=beats,
                    onsets=audio_onsets(audio, rate), seconds=frames / FPS)
 
 
@@ -291,7 +291,8 @@ def plot(rows: list[tuple[str, str, dict[str, float]]], capture: Capture, path: 
     speed_ax.set_ylabel("mean hand speed (cm/s)")
     speed_ax.legend(fontsize=7)
     beat_ax.axhline(capture.beat.score, color="k", lw=1.2, label=f"capture, {capture.beat.score:.2f}")
-    beat_ax.axhline(capture.beat.control, color="k", ls="--", lw=1, label=f"capture, other audio, {capture.beat.control:.2f}")
+    beat_ax.axhline(capture.beat.control, color="k", ls="--", lw=1,
+                    label=f"capture, other audio, {capture.beat.control:.2f}")
     beat_ax.set_ylabel("beat alignment (BC)")
     beat_ax.set_xticks(x, clips, rotation=30, ha="right", fontsize=8)
     beat_ax.legend(fontsize=7)
@@ -311,7 +312,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--held-out", action="store_true",
                         help="score the held-out part instead of the development part (only for release candidates)")
     parser.add_argument("--clips", nargs="+", help="only these clip ids (of the part scored)")
-    parser.add_argument("--out", type=Path, default=CACHE / "report", help="folder for REPORT.md, the plot and results.json")
+    parser.add_argument("--out", type=Path, default=CACHE / "report",
+                        help="folder for REPORT.md, the plot and results.json")
     args = parser.parse_args(argv)
     part = "held-out" if args.held_out else "development"
     clips = read_clips(args.manifest, part, args.clips)

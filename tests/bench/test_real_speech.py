@@ -23,7 +23,8 @@ SHORT_CLIP = "pocketsphinx-cards-005"  # 3.5 s, with a transcript
 def test_the_set_is_real_varied_attributed_and_mostly_committed():
     clips = json.loads(MANIFEST.read_text())["clips"]
     assert len(clips) >= 8 and len({c["id"] for c in clips}) == len(clips)
-    assert sum(c["part"] == "held-out" for c in clips) >= 4 and {c["part"] for c in clips} == {"development", "held-out"}
+    assert {c["part"] for c in clips} == {"development", "held-out"}
+    assert sum(c["part"] == "held-out" for c in clips) >= 4
     assert all(c["licence"] and c["source"] for c in clips)
     committed = [c for c in clips if "file" in c]
     assert sum(c["transcript"] is not None for c in clips) >= 3
