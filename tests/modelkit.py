@@ -28,7 +28,7 @@ def random_model(config: BodyFormerConfig = TINY, skeleton: str | Path | None = 
 
 
 def export_random_model(directory: str | Path, config: BodyFormerConfig = TINY, skeleton: str | Path | None = None,
-                        name: str = "random", seed: int = 0) -> ModelManifest:
+                        name: str = "random", seed: int = 0, speech_front_end: str = "log-mel") -> ModelManifest:
     """A loadable version directory (`directory` = <store>/<name>/<version>) with random weights: the
     joints of a real BVH (`skeleton`, default a Bandai Namco fixture) with pose_dim set from them, a
     random word PCA and unit-scale normalisation."""
@@ -46,7 +46,7 @@ def export_random_model(directory: str | Path, config: BodyFormerConfig = TINY, 
         normalisation={"speech_mean": np.zeros(SPEECH_DIM), "speech_std": np.ones(SPEECH_DIM),
                        "motion_mean": rest_sixd, "motion_std": np.full(6 * len(joint_names), 0.2)},
         training_data="none: random weights for tests", licence="test model, not for use",
-        seed_frames=max(2, config.window // 4))
+        seed_frames=max(2, config.window // 4), speech_front_end=speech_front_end)
     try:
         return write_version_dir(model, facts, directory)
     finally:

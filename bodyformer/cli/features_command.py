@@ -43,6 +43,7 @@ def run(args: argparse.Namespace) -> int:
     from bodyformer.speech.align import TranscriptAligner, words_for_audio
     from bodyformer.speech.audio import decode_audio
     from bodyformer.speech.features import SpeechFeaturizer
+    from bodyformer.speech.front_end import DEFAULT_FRONT_END
     from bodyformer.speech.modes import DEFAULT_PAUSE
     from bodyformer.speech.pca import WordPCA
     from bodyformer.speech.text_encoder import TextEncoder
@@ -51,12 +52,12 @@ def run(args: argparse.Namespace) -> int:
     if args.model and args.pca:
         raise CommandError("give --model or --pca, not both")
     timings = read_word_timings(args.words.read_bytes(), args.words.name, args.words_format) if args.words else None
-    rate, fps, pause = AUDIO_RATE, FPS, DEFAULT_PAUSE
+    rate, fps, pause, front_end = AUDIO_RATE, FPS, DEFAULT_PAUSE, DEFAULT_FRONT_END
     pca_path, encoder_dir = args.pca, args.text_encoder or store_path(args.store) / DEFAULT_TEXT_ENCODER
     if args.model or (timings and timings.words and args.pca is None):
         directory = _model_for(args)
         manifest = ModelManifest.load(directory)
-        rate, fps, pause = manifest.audio_rate, manifest.fps, manifest.pause_seconds
+        rate, fps, pause, front_end = manifest.audio_rate, manifest.fps, manifest.pause_seconds, manifest.speech_front_end
         pca_path = directory / "word_pca.npz"
         encoder_dir = text_encoder_dir(directory, manifest)
     audio = decode_audio(args.audio.read_bytes(), rate, args.max_seconds)
@@ -67,7 +68,7 @@ def run(args: argparse.Namespace) -> int:
     if words:
         pca = WordPCA.load(pca_path)
         text_encoder = TextEncoder.load(encoder_dir)
-    result = SpeechFeaturizer(text_encoder, pca, rate, fps, pause).compute(audio, words)
+    result = SpeechFeaturizer(text_encoder, pca, rate, fps, pause, front_end).compute(audio, words)
     with open(args.out, "wb") as file:  # a file object: np.savez would append ".npz" to other names
         np.savez(file, features=result.features, mode=result.mode, mode_time=result.mode_time,
                  fps=np.int32(result.fps), has_words=np.bool_(result.has_words))

@@ -131,7 +131,8 @@ def run(args: argparse.Namespace) -> int:
             train_config = train_config.with_(pretrain=False)
         data = prepare_run_data(args.out, MODEL_CONFIGS[args.config].window, args.corpus, args.windows,
                                 text_encoder, args.word_pca, train_config.val_fraction,
-                                seed=0, progress=ddp.is_main, word_pca_fit=train_config.word_pca_fit)
+                                seed=0, progress=ddp.is_main, word_pca_fit=train_config.word_pca_fit,
+                                front_end=train_config.speech_front_end, audio_variants=train_config.audio_variants)
         if ddp.world_size > 1 and ddp.is_main:
             dist.barrier()
         window = data.train.speech.shape[1]

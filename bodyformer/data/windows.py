@@ -2,21 +2,24 @@
 windows, with the normalisation statistics of the training split.
 
 Speech features are cached beside each recording as `<id>.features.npz`, keyed on a hash of
-the featurizer's settings (rate, fps, pause, text encoder, PCA basis); a changed setting makes
-the cache stale and it is recomputed. All files are npz without pickles.
+the featurizer's settings (rate, fps, pause, front-end, text encoder, PCA basis); a changed setting
+makes the cache stale and it is recomputed. The audio columns of its recording variants
+(data.recording_variants) are cached alike, as `<id>.variants.npz`. All files are npz without pickles.
 """
 from __future__ import annotations
 
 import hashlib
 import json
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
-from bodyformer.constants import SPEECH_DIM, WORD_DIM
+from bodyformer.constants import N_MELS, SPEECH_DIM, WORD_DIM
 from bodyformer.data.genea_reader import Recording, read_corpus
+from bodyformer.data.recording_variants import recording_variant
 from bodyformer.motion.bvh import BVH
 from bodyformer.motion.rotations import matrix_to_sixd
 from bodyformer.speech.features import SpeechFeaturizer
@@ -42,6 +45,9 @@ class TrainingWindows:
     # [N, T] bool: the frame lies inside a labelled gesture clip (preparation to retraction); all
     # False where the corpus has no gesture labels (or in windows saved before the field existed)
     gesture: np.ndarray | None = None
+    # [K, N, T, 27] float16: the audio columns of K variants of each window's recording
+    # (data.recording_variants); None when the windows were made without variants
+    audio_variants: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         if self.gesture is None:
@@ -53,7 +59,8 @@ class TrainingWindows:
     def save(self, path: str | Path) -> None:
         np.savez(path, speech=self.speech, mode=self.mode, mode_time=self.mode_time, motion=self.motion,
                  joint_names=np.array(self.joint_names), parents=self.parents, fps=np.int64(self.fps),
-                 recording_ids=np.array(self.recording_ids), starts=self.starts, gesture=self.gesture)
+                 recording_ids=np.array(self.recording_ids), starts=self.starts, gesture=self.gesture,
+                 **({} if self.audio_variants is None else {"audio_variants": self.audio_variants}))
 
     @classmethod
     def load(cls, path: str | Path) -> TrainingWindows:
@@ -62,7 +69,8 @@ class TrainingWindows:
                        motion=data["motion"], joint_names=tuple(data["joint_names"].tolist()),
                        parents=data["parents"], fps=int(data["fps"]),
                        recording_ids=tuple(data["recording_ids"].tolist()), starts=data["starts"],
-                       gesture=data["gesture"] if "gesture" in data else None)
+                       gesture=data["gesture"] if "gesture" in data else None,
+                       audio_variants=data["audio_variants"] if "audio_variants" in data else None)
 
 
 @dataclass(frozen=True)
@@ -143,6 +151,7 @@ def featurizer_key(featurizer: SpeechFeaturizer) -> str:
     digest = hashlib.sha256()
     manifest = getattr(featurizer.text_encoder, "manifest", None)
     digest.update(json.dumps({"rate": featurizer.rate, "fps": featurizer.fps, "pause": featurizer.pause,
+                              **({} if featurizer.front_end == "log-mel" else {"front_end": featurizer.front_end}),
                               "encoder": manifest}, sort_keys=True, default=str).encode())
     if featurizer.pca is not None:
         for array in (featurizer.pca.mean, featurizer.pca.components):
@@ -165,6 +174,25 @@ def recording_features(recording: Recording, featurizer: SpeechFeaturizer,
     mode_time = computed.mode_time.astype(np.float32)
     np.savez(cache, key=np.array(key), features=features, mode=mode, mode_time=mode_time)
     return features, mode, mode_time
+
+
+def recording_audio_variants(recording: Recording, featurizer: SpeechFeaturizer, count: int,
+                             key: str | None = None) -> np.ndarray:
+    """[count, T, 27] float16: the audio columns of `count` variants of the recording's speech, each
+    drawn from a generator seeded by the recording's id and the variant's number; cached."""
+    key = f"{key or featurizer_key(featurizer)}-variants"
+    cache = recording.audio_path.with_suffix(".variants.npz")
+    if cache.is_file():
+        with np.load(cache, allow_pickle=False) as data:
+            if str(data["key"]) == key and len(data["audio"]) >= count:
+                return data["audio"][:count]
+    audio = recording.read_audio(featurizer.rate)
+    seed = zlib.crc32(recording.id.encode())
+    columns = np.stack([featurizer.audio_columns(recording_variant(audio, featurizer.rate,
+                                                                   np.random.default_rng([seed, k])))
+                        for k in range(count)]).astype(np.float16)
+    np.savez(cache, key=np.array(key), audio=columns)
+    return columns
 
 
 def motion_sixd(bvh: BVH) -> np.ndarray:
@@ -197,16 +225,18 @@ def training_window_starts(num_frames: int, length: int, hop: int) -> list[int]:
 
 def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturizer,
                      length: int = DEFAULT_LENGTH, hop: int = DEFAULT_HOP,
-                     progress: bool = True) -> TrainingWindows:
-    """Every window of a split. A recording shorter than one window gives none."""
+                     progress: bool = True, audio_variants: int = 0) -> TrainingWindows:
+    """Every window of a split, with `audio_variants` variants of its audio columns. A recording
+    shorter than one window gives none."""
     key = featurizer_key(featurizer)
     recordings = read_corpus(corpus, split)
     if not recordings:
         raise FileNotFoundError(f"no recordings in the {split} split of {corpus}")
-    speech, mode, mode_time, motion, gesture, ids, starts = [], [], [], [], [], [], []
+    speech, mode, mode_time, motion, gesture, ids, starts, variants = [], [], [], [], [], [], [], []
     skeleton = None
     for recording in tqdm(recordings, desc=f"windows {split}", unit="rec", disable=not progress):
         features, modes, times = recording_features(recording, featurizer, key)
+        varied = recording_audio_variants(recording, featurizer, audio_variants, key) if audio_variants else None
         bvh = recording.read_motion(featurizer.fps)
         if skeleton is None:
             skeleton = bvh.skeleton
@@ -222,6 +252,8 @@ def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturize
             mode_time.append(times[start:stop])
             motion.append(sixd[start:stop])
             gesture.append(in_gesture[start:stop])
+            if varied is not None:
+                variants.append(varied[:, start:stop])
             ids.append(recording.id)
             starts.append(start)
     joints = skeleton.num_joints
@@ -233,4 +265,6 @@ def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturize
         joint_names=skeleton.names, parents=skeleton.parents.astype(np.int64), fps=featurizer.fps,
         recording_ids=tuple(ids), starts=np.array(starts, dtype=np.int64),
         gesture=np.stack(gesture) if gesture else np.zeros((0, length), bool),
+        audio_variants=(np.stack(variants, axis=1) if variants else np.zeros((audio_variants, 0, length, N_MELS), np.float16))
+        if audio_variants else None,
     )

@@ -19,6 +19,7 @@ from bodyformer.nn.model import BodyFormer
 from bodyformer.runtime.manifest import STATED_ELSEWHERE, ModelManifest, Network
 from bodyformer.runtime.prior import Prior
 from bodyformer.runtime.store import DEFAULT_TEXT_ENCODER, store_path
+from bodyformer.speech.front_end import DEFAULT_FRONT_END
 from bodyformer.speech.modes import DEFAULT_PAUSE
 
 DEMO_LICENCE = "CC BY-NC 4.0 (motion: Bandai Namco Research Motion Dataset)"
@@ -39,13 +40,16 @@ class ModelFacts:
     seed_frames: int | None = None  # default: a tenth of the window
     text_encoder: str = DEFAULT_TEXT_ENCODER
     pause_seconds: float = DEFAULT_PAUSE
+    speech_front_end: str = DEFAULT_FRONT_END  # what the model heard of the log-mel in training
 
 
 def checkpoint_facts(state: dict, name: str, word_pca: Path, skeleton: BVH, **provenance) -> ModelFacts:
     """The facts of a training checkpoint (its normalisation and joints), with those it does not hold
     (`provenance`: ModelFacts' other fields)."""
+    front_end = state.get("train_config", {}).get("speech_front_end", DEFAULT_FRONT_END)
     return ModelFacts(name=name, normalisation={k: np.asarray(v) for k, v in state["normalisation"].items()},
-                      word_pca=word_pca, skeleton=skeleton, joint_names=tuple(state["joint_names"]), **provenance)
+                      word_pca=word_pca, skeleton=skeleton, joint_names=tuple(state["joint_names"]),
+                      **({"speech_front_end": front_end} | provenance))
 
 
 def reference_skeleton(source: BVH, joint_names: tuple[str, ...]) -> BVH:
@@ -153,7 +157,7 @@ def write_version_dir(model: BodyFormer, facts: ModelFacts, directory: str | Pat
         latent_dim=c.d_model, text_encoder=facts.text_encoder, pause_seconds=facts.pause_seconds, graphs=graphs,
         network=Network(**{k: v for k, v in c.to_dict().items() if k not in STATED_ELSEWHERE}),
         training_data=facts.training_data, licence=facts.licence, evaluation=dict(facts.evaluation or {}),
-        created=dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"))
+        created=dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"), speech_front_end=facts.speech_front_end)
     (directory / "MODEL_CARD.md").write_text(_model_card(manifest, c, model.num_parameters()))
     manifest.save(directory)
     return ModelManifest.load(directory)  # checks what was written

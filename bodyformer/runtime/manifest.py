@@ -12,6 +12,7 @@ from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
 from bodyformer.humanoid_bones import check_humanoid_bones, humanoid_bones_from_names
+from bodyformer.speech.front_end import DEFAULT_FRONT_END, FRONT_ENDS
 
 MANIFEST_FILE = "model.json"
 # Everything a version directory holds besides the manifest and the graphs it names.
@@ -75,7 +76,7 @@ class Network:
 # BodyFormerConfig's fields that are not Network's, and the manifest field or property stating each
 STATED_ELSEWHERE = {"d_model": "latent_dim", "window": "window_frames", "pose_dim": "pose_dim",
                     "speech_dim": "speech_dim"}
-_OPTIONAL = {"training_data", "licence", "evaluation", "created", "humanoid_bones"}
+_OPTIONAL = {"training_data", "licence", "evaluation", "created", "humanoid_bones", "speech_front_end"}
 
 
 @dataclass(frozen=True)
@@ -101,6 +102,8 @@ class ModelManifest:
     # each joint's VRM 1.0 humanoid bone name, "" for none; manifests written before it had one
     # get it from the joint names (motion.humanoid)
     humanoid_bones: tuple[str, ...] = ()
+    # what the model hears of the log-mel (speech.front_end); manifests written before it had one heard it as computed
+    speech_front_end: str = DEFAULT_FRONT_END
 
     def __post_init__(self) -> None:
         if not self.humanoid_bones:
@@ -165,6 +168,8 @@ class ModelManifest:
             check_humanoid_bones(self.joint_names, self.humanoid_bones)
         except ValueError as error:
             raise ModelFileError(path, f"humanoid_bones: {error}") from None
+        if self.speech_front_end not in FRONT_ENDS:
+            raise ModelFileError(path, f"speech_front_end {self.speech_front_end!r} is not one of {list(FRONT_ENDS)}")
         if str(self.version) != directory.name:
             raise ModelFileError(path, f"version {self.version} is not the directory name {directory.name!r}")
         if not 0 <= self.seed_frames < self.window_frames:

@@ -137,7 +137,7 @@ class GestureModel:
                                               "from the model store")
         featurizer = SpeechFeaturizer(TextEncoder.load(encoder_dir, self.threads),
                                       WordPCA.load(self.directory / "word_pca.npz"), m.audio_rate, m.fps,
-                                      m.pause_seconds)
+                                      m.pause_seconds, m.speech_front_end)
         featurizer.compute(np.zeros(m.audio_rate // 2, np.float32), [Word("warm", 0.1, 0.3)])  # librosa's lazy imports
         return featurizer
 

@@ -7,6 +7,7 @@ from typing import Protocol
 import numpy as np
 
 from bodyformer.constants import AUDIO_RATE, FPS, MODE_NAMES, N_MELS, SPEECH_DIM, WORD_DIM
+from bodyformer.speech.front_end import DEFAULT_FRONT_END, FrontEnd, open_front_end
 from bodyformer.speech.mel import frame_span, log_mel, num_frames
 from bodyformer.speech.modes import DEFAULT_PAUSE, speaking_modes, split_utterances, voice_activity_modes
 from bodyformer.speech.words import Word, validate_words
@@ -24,7 +25,7 @@ class WordProjection(Protocol):
 class SpeechFeatures:
     """Per-frame model inputs for one clip; T = num_frames(len(audio), rate, fps)."""
 
-    features: np.ndarray  # [T, 59] float32: 0:27 log-mel, 27:59 word vector (0 where silent)
+    features: np.ndarray  # [T, 59] float32: 0:27 log-mel after the front-end, 27:59 word vector (0 where silent)
     mode: np.ndarray  # [T] int8: MODE_NS / MODE_SS / MODE_LS
     mode_time: np.ndarray  # [T] float32: frames since the frame's mode segment began
     fps: int
@@ -43,21 +44,33 @@ class SpeechFeatures:
 class SpeechFeaturizer:
     """Audio (+ word timings) -> SpeechFeatures. Holds the loaded text encoder and PCA.
 
-    Either may be None for a featurizer that only serves requests without words.
+    Either may be None for a featurizer that only serves requests without words. `front_end`
+    names what the model hears of the log-mel (speech.front_end).
     """
 
     def __init__(self, text_encoder: UtteranceEncoder | None, pca: WordProjection | None,
-                 rate: int = AUDIO_RATE, fps: int = FPS, pause: float = DEFAULT_PAUSE):
+                 rate: int = AUDIO_RATE, fps: int = FPS, pause: float = DEFAULT_PAUSE,
+                 front_end: str = DEFAULT_FRONT_END):
         self.text_encoder = text_encoder
         self.pca = pca
         self.rate = rate
         self.fps = fps
         self.pause = pause
+        self.front_end = front_end
+        self.open_front_end()  # an unknown name fails here, not at the first request
+
+    def open_front_end(self) -> FrontEnd:
+        """A fresh front-end state, for one recording or stream."""
+        return open_front_end(self.front_end, N_MELS, self.fps)
+
+    def audio_columns(self, audio: np.ndarray) -> np.ndarray:
+        """[T, 27]: the log-mel of a whole recording after the front-end."""
+        return self.open_front_end().push(log_mel(audio, self.rate, self.fps))
 
     def compute(self, audio: np.ndarray, words: list[Word] | None = None,
                 mel: np.ndarray | None = None) -> SpeechFeatures:
-        """Features of mono float32 audio at `self.rate`; `mel`: its log_mel, where the caller has it
-        (a live stream computes each frame's once).
+        """Features of mono float32 audio at `self.rate`; `mel`: its audio columns (log_mel after the
+        front-end), where the caller has them (a live stream computes each frame's once).
 
         `words=None` means no transcript: modes come from voice activity. An empty list means a
         transcript with no words: every frame is not-speaking. Raises WordTimingError for
@@ -65,7 +78,7 @@ class SpeechFeaturizer:
         """
         total = num_frames(len(audio), self.rate, self.fps)
         features = np.zeros((total, SPEECH_DIM), dtype=np.float32)
-        features[:, :N_MELS] = log_mel(audio, self.rate, self.fps) if mel is None else mel
+        features[:, :N_MELS] = self.audio_columns(audio) if mel is None else mel
         if words is None:
             mode, mode_time = voice_activity_modes(audio, self.rate, total, self.fps, self.pause)
             return SpeechFeatures(features, mode, mode_time, self.fps, False, ())

@@ -2,8 +2,9 @@
 become known, and the features of any range of frames computed over what has arrived.
 
 - Mel is exact: a frame's mel reads only its own samples (speech.mel), so each complete frame's
-  is computed once, as it completes. A frame is complete once all its samples are in; at the end
-  of the stream the last, partial frame counts too.
+  is computed once, as it completes, and goes through the stream's front-end state
+  (speech.front_end, causal) in time order, as a whole clip's frames do. A frame is complete once
+  all its samples are in; at the end of the stream the last, partial frame counts too.
 - Word vectors: the words that overlap the range, each utterance encoded with the words of it that
   lie in the range (the same rule as a window of a whole clip); encodings are cached, so each new
   word costs one encoding of the utterance it extends.
@@ -106,7 +107,9 @@ class StreamingSpeech:
     def __init__(self, featurizer: SpeechFeaturizer, source_rate: int) -> None:
         encoder = featurizer.text_encoder
         self._featurizer = SpeechFeaturizer(None if encoder is None else CachedUtteranceEncoder(encoder),
-                                            featurizer.pca, featurizer.rate, featurizer.fps, featurizer.pause)
+                                            featurizer.pca, featurizer.rate, featurizer.fps, featurizer.pause,
+                                            featurizer.front_end)
+        self._front_end = self._featurizer.open_front_end()
         self.rate, self.fps = featurizer.rate, featurizer.fps
         self._hop = hop_length(self.rate, self.fps)
         self._resampler = StreamingResampler(source_rate, self.rate)
@@ -114,7 +117,7 @@ class StreamingSpeech:
         self._audio = np.zeros(0, np.float32)
         self._audio_start = 0  # the sample _audio[0] is: audio before the oldest range asked for is dropped
         self.samples = 0  # samples at the model's rate so far
-        self._mel = np.zeros((0, N_MELS), np.float32)  # of frames [_audio_start // hop, ...), each computed once
+        self._mel = np.zeros((0, N_MELS), np.float32)  # after the front-end, of frames [_audio_start // hop, ...), each computed once
         self.words: list[Word] = []
         self.ended = False
 
@@ -163,10 +166,10 @@ class StreamingSpeech:
         complete = len(audio) // self._hop  # the last frame may be partial once the stream has ended
         if complete > len(self._mel):
             new = self._audio[len(self._mel) * self._hop:complete * self._hop]
-            self._mel = np.concatenate([self._mel, log_mel(new, self.rate, self.fps)])
+            self._mel = np.concatenate([self._mel, self._front_end.push(log_mel(new, self.rate, self.fps))])
         mel = self._mel[:stop - start]
-        if len(mel) < stop - start:
-            mel = np.concatenate([mel, log_mel(audio[len(mel) * self._hop:], self.rate, self.fps)])
+        if len(mel) < stop - start:  # the partial last frame: heard without moving the front-end on
+            mel = np.concatenate([mel, self._front_end.peek(log_mel(audio[len(mel) * self._hop:], self.rate, self.fps))])
         offset, seconds = start / self.fps, len(audio) / self.rate
         # the range's words, in its own time, cut to it (a word that runs past the range's end
         # has not been heard to its end yet)

@@ -72,6 +72,15 @@ class TrainConfig(DictConfig):
     # this share of training windows has its log-mel varied as another recording would (gain, tilt,
     # telephone band limit, noise floor: train.data.vary_recording), so real voices are in distribution
     vary_recording: float = 0.0
+    # what the model hears of the log-mel (speech.front_end): "log-mel" as computed, or "level-normalised",
+    # the recording's level and noise floor taken out causally, so real voices at any gain or over a
+    # noise floor sound as the corpus does
+    speech_front_end: str = "log-mel"
+    # the windows are made with this many variants of each recording's waveform (microphone, room, noise
+    # floor, level, telephone band or codec: data.recording_variants), and this share of training windows
+    # hears its audio through one of them, drawn afresh each time
+    audio_variants: int = 0
+    varied_audio: float = 0.0
     # this share of training windows has the encoder's right context cut, as a live stream's lookahead
     # cuts it: no pose hears speech further than a lookahead drawn from 0.25 to 1 s past it
     # (train.objectives.live_right_context)

@@ -11,8 +11,8 @@ TRAIN_FILE, VAL_FILE = "train.npz", "val.npz"
 
 
 def corpus_windows(corpus: Path, window: int, text_encoder: Path, word_pca: Path | None,
-                   progress: bool = True, word_pca_fit: str = "tokens"
-                   ) -> tuple[TrainingWindows, TrainingWindows | None, Path]:
+                   progress: bool = True, word_pca_fit: str = "tokens", front_end: str = "log-mel",
+                   audio_variants: int = 0) -> tuple[TrainingWindows, TrainingWindows | None, Path]:
     """Train and val windows of a corpus (val None when it has none), and the word PCA used. The PCA
     is read from `word_pca` (default <corpus>/word_pca.npz, or word_pca-types.npz when fitted on word
     types) or fitted on the train split and saved there, where `bodyformer evaluate` looks for it."""
@@ -27,8 +27,9 @@ def corpus_windows(corpus: Path, window: int, text_encoder: Path, word_pca: Path
     else:
         pca = fit_word_pca(corpus, encoder, fit_on=word_pca_fit)
         pca.save(pca_path)
-    featurizer = SpeechFeaturizer(encoder, pca)
-    train = training_windows(corpus, "train", featurizer, length=window, hop=window // 2, progress=progress)
+    featurizer = SpeechFeaturizer(encoder, pca, front_end=front_end)
+    train = training_windows(corpus, "train", featurizer, length=window, hop=window // 2, progress=progress,
+                             audio_variants=audio_variants)
     try:
         val = training_windows(corpus, "val", featurizer, length=window, hop=window // 2, progress=progress)
     except FileNotFoundError:
@@ -52,7 +53,8 @@ def load_windows(directory: Path) -> tuple[TrainingWindows, TrainingWindows | No
 
 def prepare_run_data(run_dir: Path, window: int, corpus: Path | None, windows: Path | None,
                      text_encoder: Path, word_pca: Path | None, val_fraction: float, seed: int,
-                     progress: bool = True, word_pca_fit: str = "tokens") -> TrainingData:
+                     progress: bool = True, word_pca_fit: str = "tokens", front_end: str = "log-mel",
+                     audio_variants: int = 0) -> TrainingData:
     """The windows a run trains on, kept in <run>/windows/ (so --resume and other ranks reuse them)
     with the word PCA beside them in <run>/word_pca.npz."""
     kept = run_dir / "windows"
@@ -61,7 +63,8 @@ def prepare_run_data(run_dir: Path, window: int, corpus: Path | None, windows: P
     if windows is not None:
         train, val = load_windows(windows)
     else:
-        train, val, pca_path = corpus_windows(corpus, window, text_encoder, word_pca, progress, word_pca_fit)
+        train, val, pca_path = corpus_windows(corpus, window, text_encoder, word_pca, progress, word_pca_fit,
+                                              front_end, audio_variants)
         save_windows(kept, train, val)
         run_dir.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(pca_path, run_dir / "word_pca.npz")

@@ -25,17 +25,23 @@ class WindowDataset(Dataset):
     each item also carries a partner window of the same recording, drawn afresh each time
     (`partner_motion`, `partner_mode`, `partner_mode_time`): what the recording keeps throughout (its
     style, its posture) but not what this window does. Off, no draw touches torch's random stream, so
-    a recipe without a style latent trains as it did before partners existed."""
+    a recipe without a style latent trains as it did before partners existed. With `varied_audio` > 0
+    (TrainConfig.varied_audio) and `audio_variants` [K,N,T,27] given, that share of items hears its
+    audio columns through one of the K recording variants (data.recording_variants), drawn afresh."""
 
     def __init__(self, speech: np.ndarray, mode: np.ndarray, mode_time: np.ndarray, motion: np.ndarray,
-                 gesture: np.ndarray, stats: NormalisationStats, partners: list[np.ndarray] | None = None):
+                 gesture: np.ndarray, stats: NormalisationStats, partners: list[np.ndarray] | None = None,
+                 audio_variants: np.ndarray | None = None):
         self.speech = torch.as_tensor((speech - stats.speech_mean) / stats.speech_std, dtype=torch.float32)
+        self.audio_variants = None if audio_variants is None else torch.as_tensor(
+            (audio_variants.astype(np.float32) - stats.speech_mean[:N_MELS]) / stats.speech_std[:N_MELS])
         self.mode = torch.as_tensor(mode, dtype=torch.long)
         self.mode_time = torch.as_tensor(mode_time, dtype=torch.float32)
         self.motion = torch.as_tensor((motion - stats.motion_mean) / stats.motion_std, dtype=torch.float32)
         self.gesture = torch.as_tensor(gesture, dtype=torch.bool)
         self.partners = partners  # [N] arrays of window indices (recording_partners); needed to draw
         self.draw_partners = False
+        self.varied_audio = 0.0
 
     def __len__(self) -> int:
         return self.speech.shape[0]
@@ -43,6 +49,9 @@ class WindowDataset(Dataset):
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
         item = {"speech": self.speech[i], "mode": self.mode[i], "mode_time": self.mode_time[i],
                 "motion": self.motion[i], "gesture": self.gesture[i]}
+        if self.varied_audio > 0 and torch.rand(()).item() < self.varied_audio:
+            k = int(torch.randint(len(self.audio_variants), ()).item())
+            item["speech"] = torch.cat([self.audio_variants[k, i], self.speech[i, :, N_MELS:]], dim=-1)
         if not self.draw_partners:
             return item
         choices = self.partners[i]
@@ -147,13 +156,14 @@ class TrainingData:
 def _select(windows: TrainingWindows, keep: np.ndarray) -> TrainingWindows:
     return replace(windows, speech=windows.speech[keep], mode=windows.mode[keep], mode_time=windows.mode_time[keep],
                    motion=windows.motion[keep], gesture=windows.gesture[keep], recording_ids=tuple(np.asarray(windows.recording_ids)[keep]),
-                   starts=windows.starts[keep])
+                   starts=windows.starts[keep],
+                   audio_variants=None if windows.audio_variants is None else windows.audio_variants[:, keep])
 
 
 def _dataset(windows: TrainingWindows, stats: NormalisationStats) -> WindowDataset:
     partners = recording_partners(windows.recording_ids, windows.starts, windows.motion.shape[1])
     return WindowDataset(windows.speech, windows.mode, windows.mode_time, windows.motion, windows.gesture, stats,
-                         partners)
+                         partners, windows.audio_variants)
 
 
 def training_data(train: TrainingWindows, val: TrainingWindows | None = None, val_fraction: float = 0.1,

@@ -107,6 +107,10 @@ class Trainer:
         self.model = BodyFormer(model_config).to(self.device)
         for dataset in (data.train, data.val):
             dataset.draw_partners = config.style_dims > 0
+        if config.varied_audio > 0:
+            if data.train.audio_variants is None or not len(data.train.audio_variants):
+                raise ValueError("varied_audio needs windows made with audio_variants > 0")
+            data.train.varied_audio = config.varied_audio  # validation hears the corpus as recorded
         self.log = RunLog(self.run_dir, enabled=ddp.is_main)
         if ddp.is_main:
             self.run_dir.mkdir(parents=True, exist_ok=True)

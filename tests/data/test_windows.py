@@ -127,3 +127,14 @@ def test_word_basis_fitted_on_the_gesture_classes_of_trigger_phrases(corpus):
     with pytest.raises(ValueError, match="one of tokens, types, classes"):
         fit_word_pca(corpus, encoder, fit_on="phrases")
 
+
+def test_windows_carry_their_recordings_variants_cached(corpus, featurizer, tmp_path):
+    windows = training_windows(corpus, "train", featurizer, length=200, hop=100, progress=False, audio_variants=2)
+    n = len(windows)
+    assert windows.audio_variants.shape == (2, n, 200, 27) and windows.audio_variants.dtype == np.float16
+    assert not np.allclose(windows.audio_variants[0], windows.speech[..., :27], atol=0.5)
+    again = training_windows(corpus, "train", featurizer, length=200, hop=100, progress=False, audio_variants=2)
+    assert np.array_equal(again.audio_variants, windows.audio_variants)
+    windows.save(tmp_path / "w.npz")
+    assert np.array_equal(TrainingWindows.load(tmp_path / "w.npz").audio_variants, windows.audio_variants)
+    assert training_windows(corpus, "train", featurizer, length=200, hop=100, progress=False).audio_variants is None

@@ -1,6 +1,7 @@
 """Live generation: speech fed as it arrives gives every frame once, after its lookahead, without
 seams; fed everything first it gives what a whole clip gives."""
 import json
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -11,6 +12,7 @@ from scipy.signal import resample_poly
 from bodyformer.constants import MODE_LS, MODE_SS
 from bodyformer.nn.config import TINY
 from bodyformer.runtime.decoding import decoding_window_starts
+from bodyformer.runtime.manifest import ModelFileError, ModelManifest
 from bodyformer.runtime.model import GestureModel
 from bodyformer.speech.streaming import StreamingResampler, StreamingSpeech
 from bodyformer.speech.words import Word, WordTimingError
@@ -171,3 +173,35 @@ def test_words_must_come_in_time_order(model):
     with pytest.raises(WordTimingError):
         live.add_word(Word("again", 1.2, 1.1))
     live.close()  # abandoned: its rows go back to the step engine
+
+
+def test_a_level_normalised_model_hears_the_same_live_and_whole(tmp_path, speech):
+    """The manifest names the front-end, and a live stream goes through it as a whole clip does."""
+    audio, rate, words = speech
+    directory = tmp_path / "store" / "levelled" / "1"
+    export_random_model(directory, TINY.with_(window=160), name="levelled", speech_front_end="level-normalised")
+    model = GestureModel(directory)
+    model.load()
+    assert model.manifest.speech_front_end == model.featurizer.front_end == "level-normalised"
+    features = model.features(audio, words)
+    assert not np.array_equal(features.features[:, :27], model.features(audio * 0.1, words).features[:, :27])
+    assert np.abs(features.features[:, :27] - model.features(audio * 0.1, words).features[:, :27]).mean() < 0.5
+    live = model.live(rate, 2, 7, 1.0, 0.5, 5)
+    for start in range(0, len(audio), rate // 10):
+        live.add_audio(audio[start:start + rate // 10])
+    for word in words:
+        live.add_word(word)
+    live.end()
+    streamed = np.concatenate([c.rotations for c in live.advance()], axis=1)
+    assert streamed.tobytes() == model.generate(features, 2, 7).rotations.tobytes()
+
+
+def test_manifests_name_a_known_front_end_or_none(model_dir, tmp_path):
+    copy = tmp_path / "random" / "1"
+    shutil.copytree(model_dir, copy)
+    values = json.loads((copy / "model.json").read_text())
+    (copy / "model.json").write_text(json.dumps({k: v for k, v in values.items() if k != "speech_front_end"}))
+    assert ModelManifest.load(copy).speech_front_end == "log-mel"  # what models before it heard
+    (copy / "model.json").write_text(json.dumps({**values, "speech_front_end": "loud"}))
+    with pytest.raises(ModelFileError, match="speech_front_end 'loud'"):
+        ModelManifest.load(copy)
