@@ -7,12 +7,22 @@
 #   docker run --rm -p 8000:8000 -v /srv/my-store:/models:ro bodyformer:0.1.0
 #   # or anywhere else:  -v /srv/my-store:/mnt/store:ro -e BODYFORMER_MODEL_STORE=/mnt/store
 #
-# Needs BuildKit (the default builder since Docker 23) for the bind mount in the runtime stage.
-# tests/deploy/test_image_steps.py runs the same steps outside Docker: keep the two in step.
+#   # no registry or index reachable: a base made from Debian's packages, wheels made on the host
+#   # (docs/deployment.md; tests/deploy/test_image.py builds and runs the image this way):
+#   docker build --build-arg PYTHON_IMAGE=localhost/bodyformer-base:bookworm \
+#     --build-context wheelhouse=build/wheelhouse -t bodyformer:0.1.0 .
+#
+# Needs BuildKit (the default builder since Docker 23) or podman for the bind mounts. Under podman,
+# `podman build --format docker` keeps the HEALTHCHECK (OCI images have none).
 
 # Pinned base; pin the digest as well (python:3.11.11-slim-bookworm@sha256:...) where the
 # build can reach the registry to look it up.
 ARG PYTHON_IMAGE=python:3.11.11-slim-bookworm
+
+# --- wheelhouse: empty. An offline build replaces this stage with a folder of wheels
+# (`--build-context wheelhouse=DIR`; deploy/image/wheelhouse.sh makes one): then the build stage
+# installs from those alone (--no-index), its isolated build environment included.
+FROM scratch AS wheelhouse
 
 # --- build: the project's wheel, with its gRPC stubs, and every wheel the runtime needs ---------
 FROM ${PYTHON_IMAGE} AS build
@@ -25,7 +35,9 @@ COPY service/ service/
 # pyproject.toml's [build-system]; pip installs that in an isolated build environment, so it
 # never reaches /wheels. (torch is not needed either: the default model's ONNX graphs are
 # committed in model_store/, exported beforehand.)
-RUN pip wheel --no-cache-dir --wheel-dir /wheels .
+RUN --mount=type=bind,from=wheelhouse,target=/wheelhouse \
+    if [ -n "$(ls -A /wheelhouse)" ]; then set -- --no-index --find-links /wheelhouse; fi \
+ && pip wheel --no-cache-dir "$@" --wheel-dir /wheels .
 
 # --- runtime: no torch, no compilers, no build tools -----------------------------------------
 FROM ${PYTHON_IMAGE} AS runtime

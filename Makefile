@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 # pytest's arguments, e.g. `make test PYTEST_ARGS="tests/motion -x"`
 PYTEST_ARGS ?=
 
-.PHONY: serve test venv venv-train venv-blender web-deps system-deps deploy-tools render screenshot load-test clean
+.PHONY: serve test venv venv-train venv-blender web-deps system-deps deploy-tools render image wheelhouse screenshot load-test clean
 
 # Serving dependencies only: the service never needs torch. Installing generates the gRPC stubs
 # (setup.py), so a changed proto reinstalls.
@@ -66,6 +66,20 @@ screenshot: venv-train system-deps
 # deploy/manifests/ from the Helm chart, for users without Helm
 render:
 	bash deploy/render.sh
+
+# The image: docker where its daemon answers, else podman (with --format docker: an OCI image drops
+# the HEALTHCHECK). Without a registry or an index (docs/deployment.md): WHEELHOUSE=DIR installs from
+# the wheels `make wheelhouse` made, PYTHON_IMAGE=... names another base.
+IMAGE ?= bodyformer:0.1.0
+ENGINE ?= $(shell docker info >/dev/null 2>&1 && echo docker || echo podman)
+image:
+	$(ENGINE) build $(if $(filter podman,$(notdir $(ENGINE))),--format docker) \
+	  $(if $(PYTHON_IMAGE),--build-arg PYTHON_IMAGE=$(PYTHON_IMAGE)) \
+	  $(if $(WHEELHOUSE),--build-context wheelhouse=$(WHEELHOUSE)) --tag $(IMAGE) .
+
+# The wheels the image's build installs, made here with this machine's pip set-up (Python 3.11)
+wheelhouse:
+	PYTHON=$(PYTHON) bash deploy/image/wheelhouse.sh $(or $(WHEELHOUSE),build/wheelhouse)
 
 test: venv-train venv-blender web-deps system-deps deploy-tools
 	$(BIN)/pytest $(PYTEST_ARGS)

@@ -1,5 +1,5 @@
-"""The Dockerfile: hadolint-clean, and the properties the deployment relies on. No Docker engine
-runs here; test_image_steps.py runs the image's install and start steps outside Docker."""
+"""The Dockerfile: hadolint-clean, and the properties the deployment relies on, read from its text.
+test_image.py builds the image and runs it."""
 from __future__ import annotations
 
 import re
@@ -35,15 +35,19 @@ def test_multi_stage_with_a_pinned_slim_python():
     # a full patch version, not a moving tag like 3.11-slim or latest
     assert re.fullmatch(r"python:3\.11\.\d+-slim(-\w+)?(@sha256:[0-9a-f]{64})?", base), base
     froms = [stage[0] for stage in stages()]
-    assert froms == ["FROM ${PYTHON_IMAGE} AS build", "FROM ${PYTHON_IMAGE} AS runtime"]
+    # the empty wheelhouse stage, which --build-context wheelhouse=DIR replaces
+    assert froms == ["FROM scratch AS wheelhouse", "FROM ${PYTHON_IMAGE} AS build", "FROM ${PYTHON_IMAGE} AS runtime"]
+    assert stages()[0] == ["FROM scratch AS wheelhouse"]
 
 
 def test_build_stage_builds_the_wheel_whose_build_generates_the_stubs():
-    build = " ".join(stages()[0])
+    build = " ".join(stages()[1])
     assert "setup.py" in build  # its build_py generates the stubs
     assert "pip wheel" in build
     # grpcio-tools comes from [build-system] into pip's isolated build environment, never /wheels
     assert "grpcio-tools" not in build and "--no-build-isolation" not in build
+    # offline when given wheels: the isolated build environment then installs from them too
+    assert "from=wheelhouse" in build and "--no-index --find-links /wheelhouse" in build
 
 
 def test_runtime_stage():

@@ -1,6 +1,6 @@
 """Packaging: grpcio-tools builds the gRPC stubs and is no runtime dependency, and an editable
 install (what `make venv` runs) generates the stubs into the source tree it imports from.
-test_image_steps.py checks the wheel and a runtime install without extras."""
+test_image.py checks the wheel's stubs and files, and the runtime without extras, in the image."""
 from __future__ import annotations
 
 import hashlib
