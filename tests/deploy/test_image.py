@@ -73,7 +73,7 @@ def remove(path: Path) -> None:
 
 def cached(name: str, inputs: list[bytes], make: Callable[[Path], None]) -> Path:
     """CACHE/<stem>-<key><suffix>, made by `make` if missing; the key is a hash of `inputs`. One of
-    each is kept: a new key removes the old one (a base is 135 MB, a wheelhouse 200)."""
+    each is kept: a new key removes the old one (a base is 135 MB, a wheelhouse 200 MB)."""
     stem, dot, suffix = name.partition(".")
     key = hashlib.sha256(b"\0".join(inputs)).hexdigest()[:16]
     path = CACHE / f"{stem}-{key}{dot}{suffix}"
