@@ -23,6 +23,7 @@ SUBCOMMANDS = {
     "features": "Compute the 59-d speech features, modes and mode times of an audio file",
     "corpus": "Build the demo speech-gesture corpus",
     "train": "Train a BodyFormer model (pre-training and cross-modal phases)",
+    "recipe": "List the shipped recipes, or run one to reproduce a default model",
     "evaluate": "Evaluate a model on a corpus's test split and write a report",
     "export": "Export a trained checkpoint to a model version directory (ONNX)",
     "generate": "Generate gesture sequences for an audio file",

@@ -3,7 +3,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from bodyformer.data.windows import WORD_PCA_FITS
 from bodyformer.dictconfig import DictConfig
+from bodyformer.speech.front_end import FRONT_ENDS
+
+# switches whose trials lost and that left the code (docs/lab/training-trials.md has their figures), with
+# the value at which each did nothing: a checkpoint's config may hold them at that value only
+RETIRED = {"speed_distribution_weight": 0.0, "speed_distribution_frames": 20}
+# the options that take one of a few names, and those names
+CHOICES = {"kl_units": ("latent", "elements"), "prior_fit": ("learned", "aggregate"),
+           "joint_weighting": ("channel", "variance"), "word_pca_fit": WORD_PCA_FITS,
+           "speech_front_end": FRONT_ENDS}
 
 
 @dataclass(frozen=True)
@@ -25,10 +35,6 @@ class TrainConfig(DictConfig):
     mask_noise_ratio: float = 0.1
     # phase 2 loss: MSE + magnitude_weight * L_m + lambda3 * KL, lambda3 cycling kl_min -> kl_max
     magnitude_weight: float = 0.3
-    # + speed_distribution_weight * each joint's speeds sorted within chunks of speed_distribution_frames
-    # (train.losses.speed_distribution_loss): the amount of motion without its exact timing
-    speed_distribution_weight: float = 0.0
-    speed_distribution_frames: int = 20
     kl_min: float = 0.2
     kl_max: float = 3.0
     kl_cycle_epochs: int = 10
@@ -126,6 +132,20 @@ class TrainConfig(DictConfig):
     val_fraction: float = 0.1  # windows held out by clip id when the corpus has no validation split
     seed: int = 1337
     log_every: int = 10  # steps between log.jsonl records
+
+    @classmethod
+    def from_dict(cls, values: dict) -> "TrainConfig":
+        """A checkpoint's config; retired switches are dropped where they were off, refused where not."""
+        used = {k: v for k, v in values.items() if k in RETIRED and v != RETIRED[k]}
+        if used:
+            raise ValueError(f"this run used switches that have left the code: {used}; read it with a "
+                             "version of this project from before 2026-12-24")
+        return super().from_dict({k: v for k, v in values.items() if k not in RETIRED})
+
+    def __post_init__(self) -> None:
+        for name, allowed in CHOICES.items():
+            if getattr(self, name) not in allowed:
+                raise ValueError(f"{name}={getattr(self, name)!r}: expected one of {', '.join(allowed)}")
 
 
 TRAIN_CONFIGS = {

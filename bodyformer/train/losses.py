@@ -49,26 +49,6 @@ def joint_speeds(motion: torch.Tensor) -> torch.Tensor:
     return (motion[:, 1:] - motion[:, :-1]).view(B, T - 1, P // 6, 6).norm(dim=-1)
 
 
-def speed_distribution_loss(pred: torch.Tensor, target: torch.Tensor, chunk: int,
-                            joint_weights: torch.Tensor | None = None) -> torch.Tensor:
-    """Squared difference of each joint's speeds sorted within consecutive chunks of `chunk` frames,
-    predicted against ground truth ([B,T,6J] each; a last partial chunk is left out). Within a chunk
-    it asks how much and how peaked the motion is, not when: a beat made a few frames off its
-    syllable costs nothing here, where the magnitude loss and the MSE pay for it twice, and a speed
-    averaged over the uncertain timings (the still arm) pays in full."""
-    vel_pred, vel_true = joint_speeds(pred), joint_speeds(target)  # [B,T-1,J]
-    B, S, J = vel_pred.shape
-    if chunk < 2 or chunk > S:
-        raise ValueError(f"speed_distribution_frames {chunk}: must be between 2 and the window's {S} speeds")
-    usable = S // chunk * chunk
-    sorted_pred = vel_pred[:, :usable].reshape(B, -1, chunk, J).sort(dim=2).values
-    sorted_true = vel_true[:, :usable].reshape(B, -1, chunk, J).sort(dim=2).values
-    err = (sorted_pred - sorted_true) ** 2  # [B,K,chunk,J]
-    if joint_weights is not None:
-        err = err * joint_weights
-    return err.mean()
-
-
 def joint_variance_weights(motion_std: torch.Tensor) -> torch.Tensor:
     """[J] weights, mean 1, proportional to each joint's motion variance (its 6 channels' mean of
     std^2 from the normalisation statistics [6J]): z-scored channels weigh alike, this restores

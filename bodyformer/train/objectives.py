@@ -10,8 +10,7 @@ from bodyformer.constants import FPS, N_MELS
 from bodyformer.nn import BodyFormer
 from bodyformer.train.config import TrainConfig
 from bodyformer.train.data import corrupt_frames, drop_words, frame_dropout, spec_augment, vary_recording
-from bodyformer.train.losses import (gaussian_kl, gesture_frame_weights, kl_term, magnitude_loss, masked_mse,
-                                     speed_distribution_loss, weighted_mse)
+from bodyformer.train.losses import gaussian_kl, gesture_frame_weights, kl_term, magnitude_loss, masked_mse, weighted_mse
 
 Batch = dict[str, torch.Tensor]
 
@@ -102,10 +101,6 @@ class CrossModalObjective(nn.Module):
         kl = kl_term(kl_window, c.kl_units, mu.shape[-1], motion.shape[1] * motion.shape[2], c.free_bits)
         loss = mse + c.magnitude_weight * magnitude + kl_weight * kl
         terms = {"mse": mse, "magnitude": magnitude, "kl": kl, "kl_window": kl_window.mean().detach()}
-        if c.speed_distribution_weight > 0:
-            terms["speed_distribution"] = speed_distribution_loss(pred, motion, c.speed_distribution_frames,
-                                                                  self.joint_weights)
-            loss = loss + c.speed_distribution_weight * terms["speed_distribution"]
         return {"loss": loss, **terms}
 
     @torch.no_grad()

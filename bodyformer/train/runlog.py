@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 
 EPOCH_COLUMNS = ("phase", "epoch", "split", "step", "lr", "loss", "msm", "mmm", "mse", "magnitude",
-                 "speed_distribution", "kl", "kl_window", "kl_weight", "motion_dropout", "sampled_share", "metric", "speech_only_mse",
+                 "kl", "kl_window", "kl_weight", "motion_dropout", "sampled_share", "metric", "speech_only_mse",
                  "free_speed_NS", "free_speed_SS", "free_speed_LS", "free_diversity", "free_speed_error",
                  "free_metric",
                  # evaluate.checkpoint_figures: whole validation recordings, where free_run_figures asks

@@ -16,7 +16,6 @@ from bodyformer.train.losses import (  # noqa: E402
     magnitude_loss,
     masked_mse,
     motion_dropout,
-    speed_distribution_loss,
     warmup_cosine,
 )
 
@@ -100,19 +99,3 @@ def test_frame_dropout_drops_whole_frames():
     assert ((per_frame == 0) | (per_frame == 6)).all()
     assert (per_frame == 0).float().mean().item() == pytest.approx(0.6, abs=0.05)
     assert frame_dropout(torch.ones(2, 3, 6), 1.0).abs().sum() == 0
-
-
-def test_speed_distribution_loss_ignores_timing_within_a_chunk_but_not_stillness():
-    # one joint (6 channels) moving 1 unit a frame on frame 3 of each 5-frame chunk
-    target = torch.zeros(1, 11, 6)
-    target[0, 3:, 0] = 1.0
-    target[0, 8:, 0] = 2.0  # speeds [0,0,1,0,0, 0,0,1,0,0]
-    late = torch.zeros(1, 11, 6)
-    late[0, 5:, 0] = 1.0
-    late[0, 10:, 0] = 2.0  # the same beats two frames late, still inside their chunks
-    assert speed_distribution_loss(late, target, chunk=5).item() == 0.0
-    assert magnitude_loss(late, target).item() > 0.0  # the aligned term pays for the timing
-    still = torch.zeros(1, 11, 6)
-    assert speed_distribution_loss(still, target, chunk=5).item() == pytest.approx(2 / 10)
-    with pytest.raises(ValueError, match="speed_distribution_frames 20"):
-        speed_distribution_loss(late, target, chunk=20)
