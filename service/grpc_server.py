@@ -38,7 +38,8 @@ _current: contextvars.ContextVar[RequestContext] = contextvars.ContextVar("reque
 
 # --- edges: proto <-> data plane types ---------------------------------------------------
 def to_request(message, context: grpc.aio.ServicerContext, limits: JsonLimits) -> GenerateRequest:
-    """`limits`: on the words_data document (Settings.json_limits)."""
+    """`limits`: on the words_data document (Settings.json_limits). Parsing words_data takes seconds
+    at the limits: callers run it off the event loop."""
     encoding = _ENCODINGS.get(message.encoding, f"enum value {message.encoding}")
     return GenerateRequest(
         model=message.model or "default", audio=message.audio,
@@ -112,10 +113,11 @@ class GestureServicer(pb_grpc.GestureServiceServicer):
     async def Generate(self, request, context):
         chosen = answer_format(request.format)
         encode = generate_response if chosen == "json" else partial(file_response, answer_format=chosen)
-        return await self.dataplane.generate(to_request(request, context, self._words_limits), _current.get(), encode)
+        generate_request = await asyncio.to_thread(to_request, request, context, self._words_limits)
+        return await self.dataplane.generate(generate_request, _current.get(), encode)
 
     async def GenerateStream(self, request, context):
-        generate_request = to_request(request, context, self._words_limits)
+        generate_request = await asyncio.to_thread(to_request, request, context, self._words_limits)
         async for response in stream_responses(self.dataplane.generate_stream(generate_request, _current.get())):
             yield response
 

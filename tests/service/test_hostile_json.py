@@ -12,6 +12,7 @@ import logging
 import time
 
 import grpc
+import numpy as np
 import pytest
 from livekit import last_answer
 from servicekit import grpc_request
@@ -144,3 +145,32 @@ def test_the_server_stays_ready_and_answers(server, speech):
     answer = _generate(server, files={"audio": ("a.wav", speech.wav), "words": ("w.json", speech.words_json)},
                        data={"seed": "1"})
     assert answer.status_code == 200 and answer.json()["words_format"] == "json-seconds"
+
+
+def test_a_words_document_at_the_limits_does_not_stall_the_health_probes(server, speech):
+    """The largest words document every limit admits takes seconds to parse; it is parsed off the
+    event loop, so the liveness probe keeps answering meanwhile (an orchestrator would otherwise
+    restart a server that is only busy)."""
+    import threading
+
+    document = json.dumps([{"word": "a", "start": 0.1, "end": 0.2}] * 200_000, separators=(",", ":")).encode()
+    done, took = threading.Event(), []
+
+    def send():
+        started = time.perf_counter()
+        _check(_generate(server, files={"audio": ("a.wav", speech.wav), "words": ("w.json", document)}),
+               "words", "more than 20 a second")
+        took.append(time.perf_counter() - started)
+        done.set()
+
+    sender = threading.Thread(target=send)
+    sender.start()
+    answered = []
+    while not done.is_set():
+        assert server.rest.get("/v2/health/live").status_code == 200
+        answered.append(time.perf_counter())
+        time.sleep(0.02)
+    sender.join()
+    gaps = np.diff(answered) if len(answered) > 1 else np.array([took[0]])
+    assert took[0] > 0.5, "the document parsed too fast to tell"
+    assert gaps.max() < 0.5 * took[0], (gaps.max(), took[0])

@@ -12,6 +12,7 @@ import json
 from functools import partial
 
 from fastapi import APIRouter, Request, Response
+from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import UploadFile
 
 from bodyformer.speech.bounded_json import JsonRefused, load_json
@@ -77,17 +78,20 @@ async def _read_multipart(request: Request) -> tuple[GenerateParams, bytes, Word
     fields = {k: v for k, v in form.items() if k not in ("audio", "words") and v != ""}
     params = parse_params(GenerateParams, fields)
     words, limits = form.get("words"), get_settings(request).json_limits()
+    # parsing a large words document takes seconds at the limits: off the event loop, so other
+    # requests and the health probes go on meanwhile
     if isinstance(words, UploadFile):
-        words = parse_words_field(await words.read(), words.filename, params.words_format, limits)
+        words = await run_in_threadpool(parse_words_field, await words.read(), words.filename, params.words_format,
+                                        limits)
     elif words:
-        words = parse_words_field(words, None, params.words_format, limits)
+        words = await run_in_threadpool(parse_words_field, words, None, params.words_format, limits)
     return params, await audio.read(), words or None
 
 
 async def _read_json(request: Request) -> tuple[GenerateParams, bytes, WordTimings | None]:
     settings = get_settings(request)
     try:
-        body = load_json(await request.body(), settings.json_limits(settings.max_request_bytes))
+        body = await run_in_threadpool(load_json, await request.body(), settings.json_limits(settings.max_request_bytes))
     except JsonRefused as error:  # named by the member it is in, where that is a field
         field = error.member if error.member in GenerateJSON.model_fields else "body"
         where = "the JSON body" if field == "body" else f"the JSON body's {field!r}"
@@ -101,8 +105,8 @@ async def _read_json(request: Request) -> tuple[GenerateParams, bytes, WordTimin
         raise InvalidInput("audio_base64 is not valid base64", "audio_base64") from None
     words = params.words
     if words is not None:  # a structure goes through the same parser as a file's text
-        words = parse_words_field(words if isinstance(words, str) else json.dumps(words), None, params.words_format,
-                                  settings.json_limits())
+        words = await run_in_threadpool(parse_words_field, words if isinstance(words, str) else json.dumps(words),
+                                        None, params.words_format, settings.json_limits())
     return GenerateParams(**params.model_dump(include=set(GenerateParams.model_fields))), audio, words or None
 
 
