@@ -9,7 +9,7 @@ from bodyformer.speech.front_end import FRONT_ENDS
 
 # switches whose trials lost and that left the code (docs/lab/training-trials.md has their figures), with
 # the value at which each did nothing: a checkpoint's config may hold them at that value only
-RETIRED = {"speed_distribution_weight": 0.0, "speed_distribution_frames": 20}
+RETIRED = {"speed_distribution_weight": 0.0, "speed_distribution_frames": 20, "ema_decay": 0.0}
 # the options that take one of a few names, and those names
 CHOICES = {"kl_units": ("latent", "elements"), "prior_fit": ("learned", "aggregate"),
            "joint_weighting": ("channel", "variance"), "word_pca_fit": WORD_PCA_FITS,
@@ -114,10 +114,6 @@ class TrainConfig(DictConfig):
     free_run_figures: bool = False
     free_run_samples: int = 4
     free_run_prior_scale: float = 0.35
-    # phase 2 validates, chooses and keeps an exponential moving average of the weights with this decay
-    # (0: the weights themselves); the trained weights go on training. From epoch to epoch the free-running
-    # figures of one run jumped (FGD 505 at epoch 12, 108 at 24: demo v4's card, the 30-epoch run)
-    ema_decay: float = 0.0
     spec_augment_max: float = 0.2  # zero up to this fraction of consecutive frames, audio and words apart
     # frame-level dropout of the decoder's pose inputs, annealed over this fraction of phase 2's steps
     # (the paper: over its warmup) and held at motion_dropout_end after it. demo v9 (and v10, fine-tuned

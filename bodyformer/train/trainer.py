@@ -101,7 +101,6 @@ class Trainer:
         self.run_dir = Path(run_dir)
         self.ddp = ddp
         self.scoring = scoring
-        self.ema: dict[str, torch.Tensor] | None = None  # phase 2's averaged weights (config.ema_decay)
         self.device = ddp.device
         torch.manual_seed(config.seed)  # the same initial weights on every rank
         self.model = BodyFormer(model_config).to(self.device)
@@ -137,7 +136,6 @@ class Trainer:
         if resume and last.exists():
             state = load_checkpoint(last, self.device)
             self.model.load_state_dict(state["model"])
-            self.ema = state.get("ema")
             self.best_val, self.best_epoch = state["best_val"], state["best_epoch"]
             names = [name for name, _ in phases]
             phases = phases[names.index(state["phase"]):] if state["phase"] in names else phases
@@ -174,8 +172,6 @@ class Trainer:
         # phase 1 leaves cross-attention, posterior and prior unused
         wrapped = (DistributedDataParallel(objective, find_unused_parameters=phase == PRETRAIN)
                    if self.ddp.world_size > 1 else objective)
-        if phase == CROSSMODAL and c.ema_decay and self.ema is None:
-            self.ema = _copy(self.model.state_dict())
         summary: dict = {}
         for epoch in range(start_epoch, epochs):
             # seeded per (phase, epoch, rank): a resumed run draws the same masks as an unbroken one
@@ -185,7 +181,6 @@ class Trainer:
             train, step, frames = self._train_epoch(phase, wrapped, optimizer, scheduler, loader, epoch, epochs,
                                                     step, int(c.motion_dropout_fraction * total_steps))
             seconds = time.perf_counter() - started
-            trained = self._swap_in_ema() if phase == CROSSMODAL else None  # validated and kept: the average
             val = self._validate(phase, objective)
             servable = None  # a free-running epoch's checkpoint as it would be served, kept whole
             if phase == CROSSMODAL and self._free_runs(epoch, epochs):
@@ -212,8 +207,6 @@ class Trainer:
                 head = objective.speech_head.state_dict() if phase == PRETRAIN else None
                 state_now = self._model_state(phase, epoch + 1, step, head)
                 resumable = {"optimizer": optimizer.state_dict(), "scheduler": scheduler.state_dict()}
-                if trained is not None:  # training goes on from its own weights, and the average beside them
-                    resumable |= {"model": trained, "ema": self.ema}
                 save_checkpoint(self.run_dir / "last.pt", state_now | resumable)
                 if improved:
                     save_checkpoint(self.run_dir / "best.pt", servable or self._with_sampling_prior(state_now, None))
@@ -221,8 +214,6 @@ class Trainer:
                     # every free-running epoch is kept, so the run's checkpoint can be chosen again
                     # on other measures (`bodyformer evaluate --checkpoints`)
                     save_checkpoint(self.run_dir / f"epoch-{epoch + 1:03d}.pt", servable)
-            if trained is not None:
-                self.model.load_state_dict(trained)
             summary = {"phase": phase, "epoch": epoch + 1, "step": step, "train": train, "val": val,
                        "best_val": self.best_val, "frames_per_second": frames * self.ddp.world_size / seconds}
         return summary
@@ -303,8 +294,6 @@ class Trainer:
             optimizer.step()
             scheduler.step()
             step += 1
-            if phase == CROSSMODAL and self.ema is not None:
-                self._update_ema(step)
             batches += 1
             frames += batch["speech"].shape[0] * batch["speech"].shape[1]
             values = {k: float(v.detach()) for k, v in terms.items()} | extra
@@ -340,30 +329,6 @@ class Trainer:
                 dist.all_reduce(v)
         objective.train()
         return {k: float(v / count) for k, v in sums.items()}
-
-    # --- weight averaging ----------------------------------------------------------------------------
-
-    @torch.no_grad()
-    def _update_ema(self, updates: int) -> None:
-        """Move the average toward the weights after `updates` phase-2 steps. The decay ramps up as
-        (1 + n) / (10 + n) until it reaches config.ema_decay, so the average soon forgets the
-        pre-trained start (TensorFlow's ExponentialMovingAverage with num_updates)."""
-        decay = min(self.config.ema_decay, (1 + updates) / (10 + updates))
-        for name, value in self.model.state_dict().items():
-            average = self.ema[name]
-            if average.is_floating_point():
-                average.lerp_(value, 1.0 - decay)
-            else:
-                average.copy_(value)
-
-    def _swap_in_ema(self) -> dict[str, torch.Tensor] | None:
-        """Put the averaged weights into the model; returns the trained ones to put back afterwards,
-        or None without averaging."""
-        if self.ema is None:
-            return None
-        trained = _copy(self.model.state_dict())
-        self.model.load_state_dict(self.ema)
-        return trained
 
     def _model_state(self, phase: str, epoch: int, step: int, pretrain_head: dict | None = None) -> dict:
         """The checkpoint without the optimiser's state: the model, its configs, statistics and skeleton."""

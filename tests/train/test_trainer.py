@@ -70,17 +70,3 @@ def test_pretraining_ablations(windows, tmp_path, changes):
         assert not pre
     else:
         assert pre and "mmm" not in pre[0]
-
-
-def test_weight_averaging_validates_and_keeps_the_average_while_training_goes_on(windows, tmp_path):
-    trainer = _trainer(windows, tmp_path, ema_decay=0.9, epochs=1)
-    trainer.fit()
-    last, best = load_checkpoint(tmp_path / "last.pt"), load_checkpoint(tmp_path / "best.pt")
-    weights = [k for k, v in last["model"].items() if v.is_floating_point() and v.numel() > 1]
-    assert any(not torch.equal(last["model"][k], last["ema"][k]) for k in weights)  # two sets of weights
-    assert all(torch.equal(best["model"][k], last["ema"][k]) for k in weights if not k.startswith("prior."))
-    # the model goes on with its trained weights, and a resumed run with its average
-    assert all(torch.equal(trainer.model.state_dict()[k], last["model"][k]) for k in weights)
-    resumed = _trainer(windows, tmp_path, ema_decay=0.9, epochs=1)
-    resumed.fit(resume=True)  # nothing left to train: the average is the one it was saved with
-    assert all(torch.equal(resumed.ema[k], last["ema"][k]) for k in weights)
