@@ -28,10 +28,8 @@ class BodyFormerConfig(DictConfig):
     # not in the paper: a learned locality bias on cross-attention (model.AlignmentBias), without
     # which the short CPU schedules never learned to use the speech
     alignment_bias: bool = False
-    # not in the paper: the posterior's set transformer sees each frame's pose and velocity without
-    # GPE or MPE, an unordered set, so eta can say which hand and how much but not when (the speech
-    # must say that); True embeds the frames as the decoder does, with their positions
-    posterior_positions: bool = True
+    # the v6 trial's posterior blind to time (posterior_positions=False) lost (docs/lab/model-cards/demo-v4.md)
+    RETIRED = {"posterior_positions": True}
 
     def __post_init__(self) -> None:
         if self.d_model % self.n_heads:
@@ -61,7 +59,6 @@ TINY = BodyFormerConfig(d_model=32, n_heads=2, n_encoder_layers=1, n_decoder_lay
                         d_ff=64, posterior_ff=64, dropout=0.0, window=32, alignment_bias=True)
 
 # "small-v4" and "small-v5" are the small network under demo v4's and v5's training schedules
-# (train.config.TRAIN_CONFIGS); "small-v6" is small-v4's schedule with a posterior blind to time;
-# "medium-v4" the medium network under small-v4's schedule (scripts/train_gpu.py)
+# (train.config.TRAIN_CONFIGS); "medium-v4" the medium network under small-v4's schedule (scripts/train_gpu.py)
 MODEL_CONFIGS = {"paper": PAPER, "medium": MEDIUM, "medium-v4": MEDIUM, "small": SMALL, "small-v4": SMALL,
-                 "small-v5": SMALL, "small-v6": SMALL.with_(posterior_positions=False), "tiny": TINY}
+                 "small-v5": SMALL, "tiny": TINY}

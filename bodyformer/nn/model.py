@@ -282,9 +282,6 @@ class BodyFormer(nn.Module):
         self.decoder = nn.ModuleList([DecoderLayer(config) for _ in range(config.n_decoder_layers)])
         self.ln_decoder = nn.LayerNorm(config.d_model)
         self.pose_out = nn.Linear(config.d_model, config.pose_dim)  # the output projection layer
-        if not config.posterior_positions:  # frame-wise [pose, velocity] -> d, no positions
-            self.posterior_proj = ProjectionNet(config, 2 * config.pose_dim)
-            self.posterior_norm = nn.LayerNorm(config.d_model)
         self.posterior = SetTransformerPosterior(config)
         self.prior = LearnablePrior(config)
         # ablations drop a feature group at the input, so training and inference see the same thing
@@ -324,10 +321,7 @@ class BodyFormer(nn.Module):
     def posterior_params(self, motion: torch.Tensor, mode: torch.Tensor,
                          mode_time: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """q(eta | y): mean and log-variance [B,d] from the embedded target motion [B,T,6J]."""
-        if self.config.posterior_positions:
-            return self.posterior(self.embed_motion(motion, mode, mode_time))
-        velocity = torch.cat([torch.zeros_like(motion[:, :1]), motion[:, 1:] - motion[:, :-1]], dim=1)  # [B,T,6J]
-        return self.posterior(self.posterior_norm(self.posterior_proj(torch.cat([motion, velocity], dim=-1))))
+        return self.posterior(self.embed_motion(motion, mode, mode_time))
 
     def decode(self, prev_motion: torch.Tensor, mode: torch.Tensor, mode_time: torch.Tensor,
                eta: torch.Tensor | None, memory: torch.Tensor | None,

@@ -10,7 +10,9 @@ from __future__ import annotations
 import json
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
+from typing import ClassVar
 
+from bodyformer.dictconfig import without_retired
 from bodyformer.humanoid_bones import check_humanoid_bones, humanoid_bones_from_names
 from bodyformer.speech.front_end import DEFAULT_FRONT_END, FRONT_ENDS
 
@@ -70,7 +72,7 @@ class Network:
     use_audio: bool = True
     use_words: bool = True
     alignment_bias: bool = False
-    posterior_positions: bool = True  # training only: sampling draws eta from the prior
+    RETIRED: ClassVar[dict[str, object]] = {"posterior_positions": True}  # nn.config.BodyFormerConfig's
 
 
 # BodyFormerConfig's fields that are not Network's, and the manifest field or property stating each
@@ -153,7 +155,7 @@ class ModelManifest:
                 "parents": tuple(int(p) for p in values["parents"]),
                 "humanoid_bones": tuple(values.get("humanoid_bones", ())),
                 "graphs": {k: GraphSpec.from_dict(v) for k, v in values["graphs"].items()},
-                "network": Network(**values["network"]),
+                "network": Network(**without_retired(values["network"], Network.RETIRED, "this manifest's network")),
             })
         except (KeyError, TypeError, ValueError) as error:
             raise ModelFileError(path, f"malformed manifest: {error!r}") from None

@@ -7,9 +7,6 @@ from bodyformer.data.windows import WORD_PCA_FITS
 from bodyformer.dictconfig import DictConfig
 from bodyformer.speech.front_end import FRONT_ENDS
 
-# switches whose trials lost and that left the code (docs/lab/training-trials.md has their figures), with
-# the value at which each did nothing: a checkpoint's config may hold them at that value only
-RETIRED = {"speed_distribution_weight": 0.0, "speed_distribution_frames": 20, "ema_decay": 0.0}
 # the options that take one of a few names, and those names
 CHOICES = {"kl_units": ("latent", "elements"), "prior_fit": ("learned", "aggregate"),
            "joint_weighting": ("channel", "variance"), "word_pca_fit": WORD_PCA_FITS,
@@ -129,14 +126,8 @@ class TrainConfig(DictConfig):
     seed: int = 1337
     log_every: int = 10  # steps between log.jsonl records
 
-    @classmethod
-    def from_dict(cls, values: dict) -> "TrainConfig":
-        """A checkpoint's config; retired switches are dropped where they were off, refused where not."""
-        used = {k: v for k, v in values.items() if k in RETIRED and v != RETIRED[k]}
-        if used:
-            raise ValueError(f"this run used switches that have left the code: {used}; read it with a "
-                             "version of this project from before 2026-12-24")
-        return super().from_dict({k: v for k, v in values.items() if k not in RETIRED})
+    # trials that lost (docs/lab/training-trials.md): a timing-free speed term, averaged weights
+    RETIRED = {"speed_distribution_weight": 0.0, "speed_distribution_frames": 20, "ema_decay": 0.0}
 
     def __post_init__(self) -> None:
         for name, allowed in CHOICES.items():
@@ -169,7 +160,5 @@ TRAIN_CONFIGS = {
 # the v5 trial (not shipped: demo v4's card): small-v4 with half the windows' log-mel varied as other recordings would sound (gain, tilt,
 # telephone band, noise floor), so that real voices without words move the body
 TRAIN_CONFIGS["small-v5"] = TRAIN_CONFIGS["small-v4"].with_(vary_recording=0.5)
-# the v6 trial: small-v4's schedule; its network (nn.config.MODEL_CONFIGS) has a posterior that sees frames without their times
-TRAIN_CONFIGS["small-v6"] = TRAIN_CONFIGS["small-v4"]
 # the medium network on a GPU (scripts/train_gpu.py): small-v4's schedule, its epochs fitted to a time budget
 TRAIN_CONFIGS["medium-v4"] = TRAIN_CONFIGS["small-v4"]

@@ -202,26 +202,12 @@ def test_a_cut_right_context_hears_no_further_than_its_lookahead(model, config, 
     assert torch.allclose(model(speech, mode, mode_time, prev)[2], before[2], atol=1e-6)
 
 
-def test_a_posterior_without_positions_says_what_moves_but_not_when(config, inputs):
-    _, mode, mode_time, motion = inputs
-    torch.manual_seed(0)
-    timeless = BodyFormer(config.with_(posterior_positions=False)).eval()
-    positioned = BodyFormer(config).eval()
-    order = torch.randperm(T)
-    # the timeless posterior is a function of the set of (pose, velocity) frames, in any order
-    velocity = torch.cat([torch.zeros_like(motion[:, :1]), motion[:, 1:] - motion[:, :-1]], dim=1)
-    frames = timeless.posterior_norm(timeless.posterior_proj(torch.cat([motion, velocity], dim=-1)))
-    mu, _ = timeless.posterior_params(motion, mode, mode_time)
-    assert torch.allclose(timeless.posterior(frames[:, order])[0], mu, atol=1e-5)
-    assert torch.equal(timeless.posterior_params(motion, mode.roll(3, 1), mode_time.roll(3, 1))[0], mu)
-    # the paper's embeds each frame with its time and mode
-    assert not torch.allclose(positioned.posterior_params(motion, mode.roll(3, 1), mode_time.roll(3, 1))[0],
-                              positioned.posterior_params(motion, mode, mode_time)[0], atol=1e-3)
-    assert not any(name.startswith("posterior_proj") for name in positioned.state_dict())
-
-
 def test_config_round_trip_and_checks(config):
     assert BodyFormerConfig.from_dict(config.to_dict()) == config
+    # a checkpoint from before the timeless posterior (v6's trial) left the code reads where it was off
+    assert BodyFormerConfig.from_dict(config.to_dict() | {"posterior_positions": True}) == config
+    with pytest.raises(ValueError, match="left the code: {'posterior_positions': False}"):
+        BodyFormerConfig.from_dict(config.to_dict() | {"posterior_positions": False})
     with pytest.raises(ValueError):
         BodyFormerConfig.from_dict({**config.to_dict(), "bogus": 1})
     with pytest.raises(ValueError):

@@ -46,7 +46,7 @@ def test_options_that_name_a_choice_are_checked_and_retired_switches_read_only_w
         TrainConfig().with_settings(["speech_front_end=loud"])
     old = TrainConfig().to_dict() | {"speed_distribution_weight": 0.0, "speed_distribution_frames": 20}
     assert TrainConfig.from_dict(old) == TrainConfig()
-    with pytest.raises(ValueError, match="left the code: {'speed_distribution_weight': 0.5}"):
+    with pytest.raises(ValueError, match="uses switches that have left the code: {'speed_distribution_weight': 0.5}"):
         TrainConfig.from_dict(old | {"speed_distribution_weight": 0.5})
 
 

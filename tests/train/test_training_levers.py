@@ -168,8 +168,8 @@ def test_rollout_windows_take_their_inputs_from_the_free_running_output(windows)
 
 def test_the_levers_train_and_export_the_aggregate_prior(windows, tmp_path):
     data = training_data(windows, val_fraction=0.34, seed=0)
-    # with the later switches too: a posterior blind to time (v6) and live-cut right contexts
-    model_config = MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16, posterior_positions=False)
+    # with the later switches too: live-cut right contexts and swapped latents
+    model_config = MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16)
     config = TRAIN_CONFIGS["tiny"].with_(**(V4_LEVERS | {"free_run_every": 1, "gesture_weight": 3.0,
                                                          "right_context_cut": 0.5, "latent_swap": 0.5}))
     summary = Trainer(model_config, config, data, tmp_path).fit()
