@@ -37,13 +37,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from bodyformer.constants import AUDIO_RATE, FPS
+    from bodyformer.constants import AUDIO_RATE, DEFAULT_FRONT_END, FPS
     from bodyformer.runtime.manifest import ModelManifest
     from bodyformer.runtime.store import store_path, text_encoder_dir
     from bodyformer.speech.align import TranscriptAligner, words_for_audio
     from bodyformer.speech.audio import decode_audio
     from bodyformer.speech.features import SpeechFeaturizer
-    from bodyformer.speech.front_end import DEFAULT_FRONT_END
     from bodyformer.speech.modes import DEFAULT_PAUSE
     from bodyformer.speech.pca import WordPCA
     from bodyformer.speech.text_encoder import TextEncoder

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from bodyformer.constants import AUDIO_RATE, FPS, N_MELS, SPEECH_DIM
+from bodyformer.constants import AUDIO_RATE, DEFAULT_FRONT_END, FPS, N_MELS, SPEECH_DIM
 from bodyformer.export.onnx_export import export_graphs
 from bodyformer.motion.bvh import BVH, write_bvh
 from bodyformer.nn.config import BodyFormerConfig
@@ -19,7 +19,6 @@ from bodyformer.nn.model import BodyFormer
 from bodyformer.runtime.manifest import STATED_ELSEWHERE, ModelManifest, Network
 from bodyformer.runtime.prior import Prior
 from bodyformer.runtime.store import DEFAULT_TEXT_ENCODER, store_path
-from bodyformer.speech.front_end import DEFAULT_FRONT_END
 from bodyformer.speech.modes import DEFAULT_PAUSE
 
 DEMO_LICENCE = "CC BY-NC 4.0 (motion: Bandai Namco Research Motion Dataset)"

@@ -12,9 +12,9 @@ from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import ClassVar
 
+from bodyformer.constants import DEFAULT_FRONT_END, FRONT_ENDS
 from bodyformer.dictconfig import without_retired
 from bodyformer.humanoid_bones import check_humanoid_bones, humanoid_bones_from_names
-from bodyformer.speech.front_end import DEFAULT_FRONT_END, FRONT_ENDS
 
 MANIFEST_FILE = "model.json"
 # Everything a version directory holds besides the manifest and the graphs it names.

@@ -20,18 +20,26 @@ import math
 import re
 import sys
 from dataclasses import dataclass
+from functools import cache
 from typing import Any
-
-import numpy as np
 
 MIB = 1024 * 1024
 _STRING = re.compile(r'"[^"\\]*(?:\\.[^"\\]*)*"', re.DOTALL)  # a JSON string, escapes included
 _CHUNK = 1 << 20  # structure bytes per numpy pass: bounds the pass's memory, and stops early
-_DEPTH_STEP = np.zeros(256, np.int32)
-_DEPTH_STEP[[ord("["), ord("{")]] = 1
-_DEPTH_STEP[[ord("]"), ord("}")]] = -1
-_ITEM = np.zeros(256, np.int32)  # an item: each comma, and each container's first value
-_ITEM[[ord(","), ord("["), ord("{")]] = 1
+
+
+@cache
+def _byte_tables():
+    """(depth step, item count) of each byte value; numpy is imported here, on the first document,
+    so that the command-line tools' --help (which list the word formats) stay instant."""
+    import numpy as np
+
+    depth_step = np.zeros(256, np.int32)
+    depth_step[[ord("["), ord("{")]] = 1
+    depth_step[[ord("]"), ord("}")]] = -1
+    item = np.zeros(256, np.int32)  # an item: each comma, and each container's first value
+    item[[ord(","), ord("["), ord("{")]] = 1
+    return depth_step, item
 
 
 @dataclass(frozen=True)
@@ -105,13 +113,16 @@ def _decode(data: bytes) -> str:
 def _walk(structure: bytes, limits: JsonLimits, stop: int | None = None) -> tuple[str | None, int, int]:
     """(the limit first passed: "depth", "items" or None; where, in `structure`; the last comma
     at the top level of an object before there, or -1), walking `structure` up to `stop`."""
+    import numpy as np
+
+    depth_step, item = _byte_tables()
     codes = np.frombuffer(structure, np.uint8)
     end = len(codes) if stop is None else stop
     depth, items, comma = 0, 0, -1
     for first in range(0, end, _CHUNK):
         chunk = codes[first:min(first + _CHUNK, end)]
-        depths = depth + np.cumsum(_DEPTH_STEP[chunk])
-        counts = items + np.cumsum(_ITEM[chunk])
+        depths = depth + np.cumsum(depth_step[chunk])
+        counts = items + np.cumsum(item[chunk])
         top_commas = np.flatnonzero((chunk == ord(",")) & (depths == 1))
         over = np.flatnonzero((depths > limits.max_depth) | (counts > limits.max_items))
         if over.size:

@@ -6,8 +6,8 @@ from typing import Protocol
 
 import numpy as np
 
-from bodyformer.constants import AUDIO_RATE, FPS, MODE_NAMES, N_MELS, SPEECH_DIM, WORD_DIM
-from bodyformer.speech.front_end import DEFAULT_FRONT_END, FrontEnd, open_front_end
+from bodyformer.constants import AUDIO_RATE, DEFAULT_FRONT_END, FPS, MODE_NAMES, N_MELS, SPEECH_DIM, WORD_DIM
+from bodyformer.speech.front_end import FrontEnd, open_front_end
 from bodyformer.speech.mel import frame_span, log_mel, num_frames
 from bodyformer.speech.modes import DEFAULT_PAUSE, speaking_modes, split_utterances, voice_activity_modes
 from bodyformer.speech.words import Word, validate_words

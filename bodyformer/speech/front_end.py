@@ -25,8 +25,7 @@ from typing import Protocol
 
 import numpy as np
 
-FRONT_ENDS = ("log-mel", "level-normalised")
-DEFAULT_FRONT_END = "log-mel"  # models exported before the front-end existed
+from bodyformer.constants import FRONT_ENDS
 
 NOISE_WINDOW_FRAMES = 50  # 2.5 s at 20 fps: longer than most runs of speech without a gap, shorter than a change of room
 NOISE_SMOOTHING = 0.35  # the share of a new frame in the band power the noise floor is tracked on

@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 from bodyformer.data.windows import WORD_PCA_FITS
 from bodyformer.dictconfig import DictConfig
-from bodyformer.speech.front_end import FRONT_ENDS
+from bodyformer.constants import FRONT_ENDS
 
 # the options that take one of a few names, and those names
 CHOICES = {"kl_units": ("latent", "elements"), "prior_fit": ("learned", "aggregate"),
