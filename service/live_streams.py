@@ -53,6 +53,7 @@ class LiveStreams:
         self._open = 0
         self._closing: dict[asyncio.Event, asyncio.AbstractEventLoop] = {}  # one per open stream
         self._shutting_down = False
+        metrics.watch_live_streams(lambda: self._open, settings.max_live_streams)
 
     @property
     def open_streams(self) -> int:

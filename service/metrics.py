@@ -36,6 +36,13 @@ class Metrics:
         self.models_loaded = Gauge("bodyformer_models_loaded", "Model versions loaded and ready",
                                    ("model",), registry=r)
 
+    def watch_live_streams(self, open_streams: Callable[[], int], limit: int) -> None:
+        """Export the open live streams, read at each scrape, and their limit: open / limit is how full a
+        replica is, the signal to scale live serving on (CPU lags it: a stream costs little until it talks)."""
+        Gauge("bodyformer_live_streams_open", "Live streams open now", registry=self.registry).set_function(open_streams)
+        Gauge("bodyformer_live_streams_limit", "Live streams a replica admits (max_live_streams)",
+              registry=self.registry).set(limit)
+
     def watch_engines(self, counts: Callable[[], Iterable[tuple[str, str, int, int, float]]]) -> None:
         """Export the step engines' counters, read at each scrape from `counts()`: (model, version, steps,
         rows served, seconds in steps) per loaded version with an engine. rate(rows) / rate(steps) is the

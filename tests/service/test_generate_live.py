@@ -137,15 +137,24 @@ def test_live_stream_limit_and_cancel_frees_the_slot(model_store, make_server):
     error = _error(stub.GenerateLive(iter([_start()]), timeout=30))
     assert error.code() == STATUS[TooManyStreams][1] == grpc.StatusCode.RESOURCE_EXHAUSTED
     assert dict(error.trailing_metadata())["bodyformer-error"] == "too_many_streams"
+    assert _gauges(server) == {"bodyformer_live_streams_open": 2.0, "bodyformer_live_streams_limit": 2.0}
     held[0].call.cancel()
     deadline = time.monotonic() + 5
     while server.dataplane.live_streams.open_streams > 1:
         assert time.monotonic() < deadline, "the cancelled stream kept its slot"
         time.sleep(0.01)
+    assert _gauges(server)["bodyformer_live_streams_open"] == 1.0
     third = _Held(stub)  # the freed slot is there at once
     for stream in (held[1], third):
         stream.release.set()
         stream.call.cancel()
+
+
+def _gauges(server) -> dict[str, float]:
+    """The live-stream gauges as Prometheus scrapes them."""
+    lines = server.rest.get("/metrics").text.splitlines()
+    return {name: float(value) for name, value in (line.split() for line in lines
+                                                  if line.startswith("bodyformer_live_streams_"))}
 
 
 def test_a_stream_that_stops_sending_times_out(model_store, make_server):
