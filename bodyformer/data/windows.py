@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from bodyformer.constants import N_MELS, SPEECH_DIM, WORD_DIM
+from bodyformer.constants import DEFAULT_FRONT_END, N_MELS, SPEECH_DIM, WORD_DIM
 from bodyformer.data.genea_reader import Recording, read_corpus
 from bodyformer.data.recording_variants import recording_variant
 from bodyformer.motion.bvh import BVH
@@ -151,7 +151,7 @@ def featurizer_key(featurizer: SpeechFeaturizer) -> str:
     digest = hashlib.sha256()
     manifest = getattr(featurizer.text_encoder, "manifest", None)
     digest.update(json.dumps({"rate": featurizer.rate, "fps": featurizer.fps, "pause": featurizer.pause,
-                              **({} if featurizer.front_end == "log-mel" else {"front_end": featurizer.front_end}),
+                              **({} if featurizer.front_end == DEFAULT_FRONT_END else {"front_end": featurizer.front_end}),
                               "encoder": manifest}, sort_keys=True, default=str).encode())
     if featurizer.pca is not None:
         for array in (featurizer.pca.mean, featurizer.pca.components):

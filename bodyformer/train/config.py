@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 from bodyformer.data.windows import WORD_PCA_FITS
 from bodyformer.dictconfig import DictConfig
-from bodyformer.constants import FRONT_ENDS
+from bodyformer.constants import DEFAULT_FRONT_END, FRONT_ENDS
 
 # the options that take one of a few names, and those names
 CHOICES = {"kl_units": ("latent", "elements"), "prior_fit": ("learned", "aggregate"),
@@ -78,7 +78,7 @@ class TrainConfig(DictConfig):
     # what the model hears of the log-mel (speech.front_end): "log-mel" as computed, or "level-normalised",
     # the recording's level and noise floor taken out causally, so real voices at any gain or over a
     # noise floor sound as the corpus does
-    speech_front_end: str = "log-mel"
+    speech_front_end: str = DEFAULT_FRONT_END
     # the windows are made with this many variants of each recording's waveform (microphone, room, noise
     # floor, level, telephone band or codec: data.recording_variants), and this share of training windows
     # hears its audio through one of them, drawn afresh each time

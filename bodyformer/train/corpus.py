@@ -4,6 +4,7 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
+from bodyformer.constants import DEFAULT_FRONT_END
 from bodyformer.data.windows import TrainingWindows, fit_word_pca, training_windows
 from bodyformer.train.data import TrainingData, training_data
 
@@ -11,7 +12,7 @@ TRAIN_FILE, VAL_FILE = "train.npz", "val.npz"
 
 
 def corpus_windows(corpus: Path, window: int, text_encoder: Path, word_pca: Path | None,
-                   progress: bool = True, word_pca_fit: str = "tokens", front_end: str = "log-mel",
+                   progress: bool = True, word_pca_fit: str = "tokens", front_end: str = DEFAULT_FRONT_END,
                    audio_variants: int = 0) -> tuple[TrainingWindows, TrainingWindows | None, Path]:
     """Train and val windows of a corpus (val None when it has none), and the word PCA used. The PCA
     is read from `word_pca` (default <corpus>/word_pca.npz, or word_pca-types.npz when fitted on word
@@ -53,7 +54,7 @@ def load_windows(directory: Path) -> tuple[TrainingWindows, TrainingWindows | No
 
 def prepare_run_data(run_dir: Path, window: int, corpus: Path | None, windows: Path | None,
                      text_encoder: Path, word_pca: Path | None, val_fraction: float, seed: int,
-                     progress: bool = True, word_pca_fit: str = "tokens", front_end: str = "log-mel",
+                     progress: bool = True, word_pca_fit: str = "tokens", front_end: str = DEFAULT_FRONT_END,
                      audio_variants: int = 0) -> TrainingData:
     """The windows a run trains on, kept in <run>/windows/ (so --resume and other ranks reuse them)
     with the word PCA beside them in <run>/word_pca.npz."""

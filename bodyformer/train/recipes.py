@@ -7,7 +7,7 @@ in the export's prior.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 
 @dataclass(frozen=True)
@@ -40,7 +40,6 @@ class Recipe:
     steps: tuple[TrainingStep, ...]
     export: ExportStep
     threads: int = 1  # torch threads of the shipped run (the recipe reproduces it; --threads may change it)
-    notes: tuple[str, ...] = field(default=())
 
 
 # demo v9's whole run: small-v4's schedule with gesture-weighted frames, the word basis fitted on gesture
