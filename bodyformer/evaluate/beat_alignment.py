@@ -30,8 +30,7 @@ from scipy.signal import find_peaks
 
 from bodyformer.constants import FPS
 from bodyformer.evaluate.ground_truth import EvaluationRecording
-from bodyformer.evaluate.holds import HAND_NAMES, hand_joints
-from bodyformer.motion.skeleton import Skeleton
+from bodyformer.evaluate.holds import hand_speed
 
 SIGMA_S = 0.1
 BEAT_PROMINENCE_CM_PER_S = 5.0
@@ -42,15 +41,6 @@ BEAT_WINDOW_S = 0.5
 class BeatAlignment:
     score: float  # BC of the motion against its own audio
     control: float  # BC of the same motion against another recording's audio; nan with one recording
-
-
-def hand_speed(positions: np.ndarray, skeleton: Skeleton, fps: int = FPS) -> np.ndarray:
-    """[..., T-1, 2] speed (the skeleton's unit per second) of the left and right hand between
-    consecutive frames of positions [..., T, J, 3]."""
-    hands = hand_joints(skeleton)
-    if hands is None:
-        raise ValueError("the skeleton has no hands named " + " or ".join(n for names in HAND_NAMES for n in names))
-    return np.linalg.norm(np.diff(positions[..., hands, :], axis=-3), axis=-1) * fps
 
 
 def motion_beats(speed: np.ndarray, fps: int = FPS) -> np.ndarray:

@@ -59,6 +59,15 @@ def _longest_run(mask: np.ndarray) -> int:
     return best
 
 
+def hand_speed(positions: np.ndarray, skeleton: Skeleton, fps: int = FPS) -> np.ndarray:
+    """[..., T-1, 2] speed (the skeleton's unit per second) of the left and right hand between
+    consecutive frames of positions [..., T, J, 3]."""
+    hands = hand_joints(skeleton)
+    if hands is None:
+        raise ValueError("the skeleton has no hands named " + " or ".join(n for names in HAND_NAMES for n in names))
+    return np.linalg.norm(np.diff(positions[..., hands, :], axis=-3), axis=-1) * fps
+
+
 def longest_holds(positions: np.ndarray, skeleton: Skeleton, free: np.ndarray) -> Holds:
     """The longest holds of one sample's positions [T,J,3] (cm) over the frames `free` [T] allows;
     nan where the skeleton has no recognisable hands."""
@@ -66,7 +75,7 @@ def longest_holds(positions: np.ndarray, skeleton: Skeleton, free: np.ndarray) -
     shoulders = [_joint(skeleton, names) for names in SHOULDER_NAMES]
     if hands is None or None in shoulders:
         return Holds(float("nan"), float("nan"))
-    speed = np.linalg.norm(np.diff(positions[:, hands], axis=0), axis=-1).max(axis=-1) * FPS  # [T-1]
+    speed = hand_speed(positions, skeleton).max(axis=-1)  # [T-1]
     still = np.r_[False, speed < STILL_CM_PER_S] & free
     raised = (positions[:, hands, _UP] > positions[:, shoulders, _UP]).any(axis=-1) & free
     return Holds(still_s=_longest_run(still) / FPS, raised_s=_longest_run(raised) / FPS)
