@@ -148,6 +148,62 @@ def _member(text: str, structure: bytes, position: int, comma: int) -> str | Non
     return json.loads(key.group()) if key else None
 
 
+class _YieldingDecoder:
+    """`decoder.decode`, with the document's arrays walked here in Python, to `levels` deep. One C
+    call over a whole document holds the GIL for as long as it takes (a second for 16 MB on a busy
+    machine), and the server's other threads, its event loop and health probes among them, wait for
+    it; between the items walked here the interpreter switches threads. An object inside an array
+    (a word, a segment) is a record, parsed by the decoder's C scanner in one short call; objects
+    elsewhere (the document, an object's members) are walked, as they may hold the long arrays."""
+
+    def __init__(self, decoder: json.JSONDecoder, levels: int = 4) -> None:
+        self.scan_once, self.levels = decoder.scan_once, levels
+
+    def decode(self, text: str) -> Any:
+        value, end = self._value(text, _skip_space(text, 0), self.levels, in_array=False)
+        end = _skip_space(text, end)
+        if end != len(text):
+            raise json.JSONDecodeError("Extra data", text, end)
+        return value
+
+    def _value(self, text: str, at: int, levels: int, in_array: bool) -> tuple[Any, int]:
+        opener = text[at:at + 1]
+        if levels == 0 or opener not in ("[", "{") or (opener == "{" and in_array):
+            try:
+                return self.scan_once(text, at)
+            except StopIteration as stop:
+                raise json.JSONDecodeError("Expecting value", text, stop.value) from None
+        closer, is_object = ("}", True) if opener == "{" else ("]", False)
+        items: list[Any] = []
+        at = _skip_space(text, at + 1)
+        if text[at:at + 1] == closer:
+            return ({} if is_object else []), at + 1
+        while True:
+            if is_object:
+                if text[at:at + 1] != '"':
+                    raise json.JSONDecodeError("Expecting property name enclosed in double quotes", text, at)
+                key, at = json.decoder.scanstring(text, at + 1)
+                at = _skip_space(text, at)
+                if text[at:at + 1] != ":":
+                    raise json.JSONDecodeError("Expecting ':' delimiter", text, at)
+                at = _skip_space(text, at + 1)
+            value, at = self._value(text, at, levels - 1, in_array=not is_object)
+            items.append((key, value) if is_object else value)
+            at = _skip_space(text, at)
+            if text[at:at + 1] == closer:
+                return (dict(items) if is_object else items), at + 1
+            if text[at:at + 1] != ",":
+                raise json.JSONDecodeError("Expecting ',' delimiter", text, at)
+            at = _skip_space(text, at + 1)
+
+
+_SPACE = re.compile(r"[ \t\n\r]*")
+
+
+def _skip_space(text: str, at: int) -> int:
+    return _SPACE.match(text, at).end()
+
+
 def _refuse_constant(name: str) -> float:
     raise _NotANumber(f"{name} is not a JSON number; leave the value out or send a finite number", name)
 
@@ -161,7 +217,7 @@ def _finite(literal: str) -> float:
 
 def _parse(text: str, lines: bool, allow_nan: bool) -> Any:
     strict = {} if allow_nan else {"parse_constant": _refuse_constant, "parse_float": _finite}
-    decode = json.JSONDecoder(**strict).decode
+    decode = _YieldingDecoder(json.JSONDecoder(**strict)).decode
     try:
         return decode(text)
     except json.JSONDecodeError as error:
