@@ -88,6 +88,13 @@ class TrainConfig(DictConfig):
     # cuts it: no pose hears speech further than a lookahead drawn from 0.25 to 1 s past it
     # (train.objectives.live_right_context)
     right_context_cut: float = 0.0
+    # this share of training batches is cut to a random length from `short_window_frames` to the whole
+    # window, each window at its own offset (train.data.shorten_windows): a live stream's windows are
+    # shorter than offline ones, so that the encoder's cost a chunk stays bounded, and a window that
+    # begins mid-sentence must still gesture. Unlike right_context_cut it keeps the free-running
+    # rollouts of rollout_windows as served, since a shorter window is still a whole window
+    short_windows: float = 0.0
+    short_window_frames: int = 60
     # weigh each joint's loss terms by its share of the motion's variance ("variance"), rather than
     # every z-scored channel alike ("channel"), so the arms outweigh the nearly still legs
     joint_weighting: str = "channel"

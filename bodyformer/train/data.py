@@ -135,6 +135,22 @@ def vary_recording(mel: torch.Tensor, p: float) -> torch.Tensor:
     return chosen * varied + (1 - chosen) * mel
 
 
+def shorten_windows(batch: dict[str, torch.Tensor], frames: int) -> dict[str, torch.Tensor]:
+    """The batch with every per-frame tensor [B,T,...] cut to `frames` consecutive frames, each window
+    at its own random offset; the style partners' tensors (`partner_*`) stay whole, as they describe
+    the recording's manner, not the frames decoded."""
+    B, T = batch["motion"].shape[:2]
+    if not 0 < frames <= T:
+        raise ValueError(f"a window of {frames} frames cannot be cut from windows of {T}")
+    offsets = torch.randint(0, T - frames + 1, (B, 1), device=batch["motion"].device)
+    index = offsets + torch.arange(frames, device=offsets.device)  # [B,frames]
+
+    def cut(x: torch.Tensor) -> torch.Tensor:
+        return x.gather(1, index.view(B, frames, *([1] * (x.dim() - 2))).expand(B, frames, *x.shape[2:]))
+
+    return {k: v if k.startswith("partner_") else cut(v) for k, v in batch.items()}
+
+
 def frame_dropout(poses: torch.Tensor, p: float) -> torch.Tensor:
     """Zero whole frames of the decoder's pose inputs [B,T,6J] with probability p (no rescaling:
     a zero frame is the mean pose, a missing-input signal rather than a scaled one)."""

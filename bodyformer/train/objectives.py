@@ -9,7 +9,8 @@ import torch.nn.functional as F
 from bodyformer.constants import FPS, N_MELS
 from bodyformer.nn import BodyFormer
 from bodyformer.train.config import TrainConfig
-from bodyformer.train.data import corrupt_frames, drop_words, frame_dropout, spec_augment, vary_recording
+from bodyformer.train.data import (corrupt_frames, drop_words, frame_dropout, shorten_windows, spec_augment,
+                                   vary_recording)
 from bodyformer.train.losses import gaussian_kl, gesture_frame_weights, kl_term, magnitude_loss, masked_mse, weighted_mse
 
 Batch = dict[str, torch.Tensor]
@@ -72,6 +73,9 @@ class CrossModalObjective(nn.Module):
     def forward(self, batch: Batch, kl_weight: float, motion_dropout: float,
                 sampled_share: float = 0.0) -> dict[str, torch.Tensor]:
         c, m = self.config, self.model
+        if c.short_windows > 0 and torch.rand(()).item() < c.short_windows:
+            T = batch["motion"].shape[1]
+            batch = shorten_windows(batch, int(torch.randint(min(c.short_window_frames, T), T + 1, ()).item()))
         speech, mode, mode_time, motion = batch["speech"], batch["mode"], batch["mode_time"], batch["motion"]
         if c.vary_recording > 0:
             mel = vary_recording(speech[..., :N_MELS] * self.mel_std + self.mel_mean, c.vary_recording)

@@ -15,7 +15,7 @@ from bodyformer.train.checkpoint import load_checkpoint
 from bodyformer.train.config import TRAIN_CONFIGS
 from bodyformer.constants import FPS, N_MELS
 from bodyformer.speech.mel import MEL_POWER_FLOOR
-from bodyformer.train.data import drop_words, training_data, vary_recording
+from bodyformer.train.data import drop_words, shorten_windows, training_data, vary_recording
 from bodyformer.train.losses import (gesture_frame_weights, joint_variance_weights, kl_term, magnitude_loss,
                                      scheduled_sampling_share, weighted_mse)
 from bodyformer.runtime.prior import mixture_prior
@@ -164,6 +164,31 @@ def test_rollout_windows_take_their_inputs_from_the_free_running_output(windows)
     assert torch.allclose(inputs[2:], passed, atol=1e-6)
     with pytest.raises(ValueError, match="right_context_cut"):
         CrossModalObjective(model, TRAIN_CONFIGS["tiny"].with_(rollout_windows=2, right_context_cut=0.5))
+
+
+def test_short_windows_are_consecutive_frames_of_each_window_and_keep_the_partners_whole():
+    torch.manual_seed(0)
+    B, T = 4, 30
+    frame = torch.arange(T, dtype=torch.float32).expand(B, T)  # each tensor holds its frame index
+    batch = {"speech": frame.unsqueeze(-1).expand(B, T, 3), "mode": frame.long(), "gesture": frame > 10,
+             "motion": frame.unsqueeze(-1).expand(B, T, 2), "partner_motion": frame.unsqueeze(-1).expand(B, T, 2)}
+    short = shorten_windows(batch, 12)
+    assert short["partner_motion"].shape == (B, T, 2)
+    first = short["mode"][:, :1]
+    assert torch.equal(short["mode"], first + torch.arange(12))  # 12 consecutive frames
+    assert len(set(first.flatten().tolist())) > 1  # each window at its own offset
+    assert torch.equal(short["speech"][..., 0], short["mode"].float()) and torch.equal(short["gesture"], short["mode"] > 10)
+    with pytest.raises(ValueError, match="31 frames"):
+        shorten_windows(batch, 31)
+
+
+def test_short_windows_train_together_with_free_running_rollouts(windows, tmp_path):
+    """The live issue's bounded context is trained with short windows, which keep the rollouts."""
+    data = training_data(windows, val_fraction=0.34, seed=0)
+    config = TRAIN_CONFIGS["tiny"].with_(short_windows=1.0, short_window_frames=6, rollout_windows=1,
+                                         scheduled_sampling=1.0)
+    summary = Trainer(MODEL_CONFIGS["tiny"].with_(pose_dim=18, window=16), config, data, tmp_path).fit()
+    assert math.isfinite(summary["val"]["metric"])
 
 
 def test_the_levers_train_and_export_the_aggregate_prior(windows, tmp_path):
