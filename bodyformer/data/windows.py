@@ -19,13 +19,16 @@ from tqdm import tqdm
 
 from bodyformer.constants import DEFAULT_FRONT_END, N_MELS, SPEECH_DIM, WORD_DIM
 from bodyformer.data.genea_reader import Recording, read_corpus
+from bodyformer.data.lexicon import GESTURE_CLASSES
 from bodyformer.data.recording_variants import recording_variant
 from bodyformer.motion.bvh import BVH
 from bodyformer.motion.rotations import matrix_to_sixd
 from bodyformer.speech.features import SpeechFeaturizer
+from bodyformer.speech.mel import frame_span
 from bodyformer.speech.modes import DEFAULT_PAUSE, split_utterances
 from bodyformer.speech.pca import WordPCA
 from bodyformer.speech.text_encoder import TextEncoder
+from bodyformer.speech.words import Word
 
 DEFAULT_LENGTH = 300  # frames: 15 s at 20 fps
 DEFAULT_HOP = 150
@@ -48,10 +51,16 @@ class TrainingWindows:
     # [K, N, T, 27] float16: the audio columns of K variants of each window's recording
     # (data.recording_variants); None when the windows were made without variants
     audio_variants: np.ndarray | None = None
+    # [N, T] int8: on the frames of each labelled trigger phrase's first word, the phrase's class as an
+    # index of data.lexicon.GESTURE_CLASSES (where a gesture tag would mark it: speech.gesture_tags);
+    # -1 elsewhere, and everywhere in windows saved before the field existed
+    tag_class: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         if self.gesture is None:
             object.__setattr__(self, "gesture", np.zeros(self.mode.shape, dtype=bool))
+        if self.tag_class is None:
+            object.__setattr__(self, "tag_class", np.full(self.mode.shape, -1, dtype=np.int8))
 
     def __len__(self) -> int:
         return len(self.speech)
@@ -60,6 +69,7 @@ class TrainingWindows:
         np.savez(path, speech=self.speech, mode=self.mode, mode_time=self.mode_time, motion=self.motion,
                  joint_names=np.array(self.joint_names), parents=self.parents, fps=np.int64(self.fps),
                  recording_ids=np.array(self.recording_ids), starts=self.starts, gesture=self.gesture,
+                 tag_class=self.tag_class,
                  **({} if self.audio_variants is None else {"audio_variants": self.audio_variants}))
 
     @classmethod
@@ -70,6 +80,7 @@ class TrainingWindows:
                        parents=data["parents"], fps=int(data["fps"]),
                        recording_ids=tuple(data["recording_ids"].tolist()), starts=data["starts"],
                        gesture=data["gesture"] if "gesture" in data else None,
+                       tag_class=data["tag_class"] if "tag_class" in data else None,
                        audio_variants=data["audio_variants"] if "audio_variants" in data else None)
 
 
@@ -116,14 +127,7 @@ def fit_word_pca(corpus: str | Path, encoder: TextEncoder, dim: int = WORD_DIM,
     words inside labelled trigger phrases from each other and from the other words."""
     if fit_on not in WORD_PCA_FITS:
         raise ValueError(f"word_pca_fit {fit_on!r} is not one of {', '.join(WORD_PCA_FITS)}")
-    utterances, labels = [], []
-    for recording in read_corpus(corpus, "train"):
-        words = recording.read_words() or []
-        for utterance in split_utterances(words, pause):
-            utterances.append([words[i].word for i in utterance])
-            labels += [_word_class(recording, words[i].start, words[i].end) for i in utterance]
-    if not utterances:
-        raise ValueError(f"the train split of {corpus} has no transcribed words to fit a word PCA on")
+    utterances, labels = labelled_utterances(corpus, pause)
     vectors = np.concatenate(encoder.encode_utterances(utterances))
     if fit_on == "tokens":
         return WordPCA.fit(vectors, dim)
@@ -135,6 +139,21 @@ def fit_word_pca(corpus: str | Path, encoder: TextEncoder, dim: int = WORD_DIM,
         raise ValueError(f"word_pca_fit 'classes' needs gesture labels on trigger phrases; the train split of "
                          f"{corpus} has none (use 'types')")
     return WordPCA.fit_with_classes(vectors, np.array(labels), type_vectors, dim)
+
+
+def labelled_utterances(corpus: str | Path, pause: float = DEFAULT_PAUSE,
+                        split: str = "train") -> tuple[list[list[str]], list[str]]:
+    """The words of a split's utterances (split as the featurizer splits them, each encoded alone), and
+    each word's gesture class: the class of the trigger phrase it lies in, or NO_GESTURE."""
+    utterances, labels = [], []
+    for recording in read_corpus(corpus, split):
+        words = recording.read_words() or []
+        for utterance in split_utterances(words, pause):
+            utterances.append([words[i].word for i in utterance])
+            labels += [_word_class(recording, words[i].start, words[i].end) for i in utterance]
+    if not utterances:
+        raise ValueError(f"the {split} split of {corpus} has no transcribed words")
+    return utterances, labels
 
 
 def _word_class(recording: Recording, start: float, end: float) -> str:
@@ -211,6 +230,22 @@ def gesture_mask(recording: Recording, num_frames: int, fps: int) -> np.ndarray:
     return mask
 
 
+def tag_frames(recording: Recording, words: list[Word], num_frames: int, fps: int) -> np.ndarray:
+    """[num_frames] int8: the frames of the first word of each labelled trigger phrase (by the word's
+    midpoint) hold the phrase's class, an index of GESTURE_CLASSES; the others, and every frame of a
+    phrase whose class is not one of them, hold -1."""
+    tags = np.full(num_frames, -1, dtype=np.int8)
+    for gesture in recording.gestures or ():
+        if gesture.gesture not in GESTURE_CLASSES:
+            continue
+        inside = [w for w in words if gesture.phrase_span[0] <= (w.start + w.end) / 2 <= gesture.phrase_span[1]]
+        if inside:
+            first = min(inside, key=lambda w: w.start)
+            start, stop = frame_span(first.start, first.end, fps, num_frames)
+            tags[start:stop] = GESTURE_CLASSES.index(gesture.gesture)
+    return tags
+
+
 def training_window_starts(num_frames: int, length: int, hop: int) -> list[int]:
     """Starts of full training windows of `length` frames every `hop` frames, plus one flush with the
     end so the tail is not lost; none for a shorter recording. (Decoding windows, which overlap by a
@@ -232,7 +267,7 @@ def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturize
     recordings = read_corpus(corpus, split)
     if not recordings:
         raise FileNotFoundError(f"no recordings in the {split} split of {corpus}")
-    speech, mode, mode_time, motion, gesture, ids, starts, variants = [], [], [], [], [], [], [], []
+    speech, mode, mode_time, motion, gesture, tags, ids, starts, variants = [], [], [], [], [], [], [], [], []
     skeleton = None
     for recording in tqdm(recordings, desc=f"windows {split}", unit="rec", disable=not progress):
         features, modes, times = recording_features(recording, featurizer, key)
@@ -245,6 +280,7 @@ def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturize
         sixd = motion_sixd(bvh)
         frames = min(len(features), len(sixd))  # a GENEA BVH may end a frame before its audio
         in_gesture = gesture_mask(recording, frames, featurizer.fps)
+        tagged = tag_frames(recording, recording.read_words() or [], frames, featurizer.fps)
         for start in training_window_starts(frames, length, hop):
             stop = start + length
             speech.append(features[start:stop])
@@ -252,6 +288,7 @@ def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturize
             mode_time.append(times[start:stop])
             motion.append(sixd[start:stop])
             gesture.append(in_gesture[start:stop])
+            tags.append(tagged[start:stop])
             if varied is not None:
                 variants.append(varied[:, start:stop])
             ids.append(recording.id)
@@ -265,6 +302,7 @@ def training_windows(corpus: str | Path, split: str, featurizer: SpeechFeaturize
         joint_names=skeleton.names, parents=skeleton.parents.astype(np.int64), fps=featurizer.fps,
         recording_ids=tuple(ids), starts=np.array(starts, dtype=np.int64),
         gesture=np.stack(gesture) if gesture else np.zeros((0, length), bool),
+        tag_class=np.stack(tags) if tags else np.zeros((0, length), np.int8),
         audio_variants=(np.stack(variants, axis=1) if variants else np.zeros((audio_variants, 0, length, N_MELS), np.float16))
         if audio_variants else None,
     )

@@ -72,6 +72,10 @@ class TrainConfig(DictConfig):
     # this share of training windows loses its word vectors (as a request without word timings
     # arrives), so the voice alone must move the body
     word_dropout: float = 0.0
+    # in this share of training windows the first word of each labelled trigger phrase hears its class's
+    # gesture tag vector instead of its own (speech.gesture_tags: what a word tagged `gesture: CLASS` gets),
+    # so a tag asks for its gesture whatever the phrasing
+    tagged_words: float = 0.0
     # this share of training windows has its log-mel varied as another recording would (gain, tilt,
     # telephone band limit, noise floor: train.data.vary_recording), so real voices are in distribution
     vary_recording: float = 0.0

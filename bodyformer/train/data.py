@@ -31,7 +31,7 @@ class WindowDataset(Dataset):
 
     def __init__(self, speech: np.ndarray, mode: np.ndarray, mode_time: np.ndarray, motion: np.ndarray,
                  gesture: np.ndarray, stats: NormalisationStats, partners: list[np.ndarray] | None = None,
-                 audio_variants: np.ndarray | None = None):
+                 audio_variants: np.ndarray | None = None, tag_class: np.ndarray | None = None):
         self.speech = torch.as_tensor((speech - stats.speech_mean) / stats.speech_std, dtype=torch.float32)
         self.audio_variants = None if audio_variants is None else torch.as_tensor(
             (audio_variants.astype(np.float32) - stats.speech_mean[:N_MELS]) / stats.speech_std[:N_MELS])
@@ -39,6 +39,8 @@ class WindowDataset(Dataset):
         self.mode_time = torch.as_tensor(mode_time, dtype=torch.float32)
         self.motion = torch.as_tensor((motion - stats.motion_mean) / stats.motion_std, dtype=torch.float32)
         self.gesture = torch.as_tensor(gesture, dtype=torch.bool)
+        self.tag_class = torch.as_tensor(np.full(mode.shape, -1, np.int8) if tag_class is None else tag_class,
+                                         dtype=torch.long)  # [N,T], see data.windows.TrainingWindows
         self.partners = partners  # [N] arrays of window indices (recording_partners); needed to draw
         self.draw_partners = False
         self.varied_audio = 0.0
@@ -48,7 +50,7 @@ class WindowDataset(Dataset):
 
     def __getitem__(self, i: int) -> dict[str, torch.Tensor]:
         item = {"speech": self.speech[i], "mode": self.mode[i], "mode_time": self.mode_time[i],
-                "motion": self.motion[i], "gesture": self.gesture[i]}
+                "motion": self.motion[i], "gesture": self.gesture[i], "tag_class": self.tag_class[i]}
         if self.varied_audio > 0 and torch.rand(()).item() < self.varied_audio:
             k = int(torch.randint(len(self.audio_variants), ()).item())
             item["speech"] = torch.cat([self.audio_variants[k, i], self.speech[i, :, N_MELS:]], dim=-1)
@@ -151,6 +153,16 @@ def shorten_windows(batch: dict[str, torch.Tensor], frames: int) -> dict[str, to
     return {k: v if k.startswith("partner_") else cut(v) for k, v in batch.items()}
 
 
+def tag_words(speech: torch.Tensor, tag_class: torch.Tensor, p: float, tag_vectors: torch.Tensor) -> torch.Tensor:
+    """speech [B,T,59] with, in `p` of the windows, the word columns of every tagged frame (tag_class
+    [B,T] >= 0) replaced by its class's tag vector (`tag_vectors` [C,32], normalised): the gesture tags
+    of speech.gesture_tags, dropped in and out, so the model learns the class's direction as a cue and
+    still hears the phrase's own words in the other windows."""
+    tagged = (tag_class >= 0) & (torch.rand(tag_class.shape[0], 1, device=speech.device) < p)  # [B,T]
+    words = torch.where(tagged.unsqueeze(-1), tag_vectors[tag_class.clamp(min=0)], speech[..., N_MELS:])
+    return torch.cat([speech[..., :N_MELS], words], dim=-1)
+
+
 def frame_dropout(poses: torch.Tensor, p: float) -> torch.Tensor:
     """Zero whole frames of the decoder's pose inputs [B,T,6J] with probability p (no rescaling:
     a zero frame is the mean pose, a missing-input signal rather than a scaled one)."""
@@ -171,7 +183,8 @@ class TrainingData:
 
 def _select(windows: TrainingWindows, keep: np.ndarray) -> TrainingWindows:
     return replace(windows, speech=windows.speech[keep], mode=windows.mode[keep], mode_time=windows.mode_time[keep],
-                   motion=windows.motion[keep], gesture=windows.gesture[keep], recording_ids=tuple(np.asarray(windows.recording_ids)[keep]),
+                   motion=windows.motion[keep], gesture=windows.gesture[keep],
+                   tag_class=windows.tag_class[keep], recording_ids=tuple(np.asarray(windows.recording_ids)[keep]),
                    starts=windows.starts[keep],
                    audio_variants=None if windows.audio_variants is None else windows.audio_variants[:, keep])
 
@@ -179,7 +192,7 @@ def _select(windows: TrainingWindows, keep: np.ndarray) -> TrainingWindows:
 def _dataset(windows: TrainingWindows, stats: NormalisationStats) -> WindowDataset:
     partners = recording_partners(windows.recording_ids, windows.starts, windows.motion.shape[1])
     return WindowDataset(windows.speech, windows.mode, windows.mode_time, windows.motion, windows.gesture, stats,
-                         partners, windows.audio_variants)
+                         partners, windows.audio_variants, windows.tag_class)
 
 
 def training_data(train: TrainingWindows, val: TrainingWindows | None = None, val_fraction: float = 0.1,

@@ -9,7 +9,7 @@ import torch.nn.functional as F
 from bodyformer.constants import FPS, N_MELS
 from bodyformer.nn import BodyFormer
 from bodyformer.train.config import TrainConfig
-from bodyformer.train.data import (corrupt_frames, drop_words, frame_dropout, shorten_windows, spec_augment,
+from bodyformer.train.data import (corrupt_frames, drop_words, frame_dropout, shorten_windows, spec_augment, tag_words,
                                    vary_recording)
 from bodyformer.train.losses import gaussian_kl, gesture_frame_weights, kl_term, magnitude_loss, masked_mse, weighted_mse
 
@@ -55,7 +55,8 @@ class CrossModalObjective(nn.Module):
     earlier output, and the magnitude loss sees what the model makes from them."""
 
     def __init__(self, model: BodyFormer, config: TrainConfig, joint_weights: torch.Tensor | None = None,
-                 no_words: torch.Tensor | None = None, mel_stats: tuple[torch.Tensor, torch.Tensor] | None = None):
+                 no_words: torch.Tensor | None = None, mel_stats: tuple[torch.Tensor, torch.Tensor] | None = None,
+                 tag_vectors: torch.Tensor | None = None):
         super().__init__()
         if config.posture_in_style and not config.style_dims:
             raise ValueError("posture_in_style=true needs a style half to carry the posture: set style_dims too")
@@ -69,6 +70,10 @@ class CrossModalObjective(nn.Module):
         # [27] each: the log-mel columns' normalisation, to vary recordings in log-power units
         self.register_buffer("mel_mean", None if mel_stats is None else mel_stats[0], persistent=False)
         self.register_buffer("mel_std", None if mel_stats is None else mel_stats[1], persistent=False)
+        if config.tagged_words > 0 and tag_vectors is None:
+            raise ValueError("tagged_words needs the corpus's gesture tag vectors (data.gesture_directions)")
+        # [len(GESTURE_CLASSES), 32] normalised, see train.data.tag_words
+        self.register_buffer("tag_vectors", tag_vectors, persistent=False)
 
     def forward(self, batch: Batch, kl_weight: float, motion_dropout: float,
                 sampled_share: float = 0.0) -> dict[str, torch.Tensor]:
@@ -80,6 +85,8 @@ class CrossModalObjective(nn.Module):
         if c.vary_recording > 0:
             mel = vary_recording(speech[..., :N_MELS] * self.mel_std + self.mel_mean, c.vary_recording)
             speech = torch.cat([(mel - self.mel_mean) / self.mel_std, speech[..., N_MELS:]], dim=-1)
+        if c.tagged_words > 0:  # before the words are dropped: a tag is said with its word
+            speech = tag_words(speech, batch["tag_class"], c.tagged_words, self.tag_vectors)
         if c.word_dropout > 0:
             speech = drop_words(speech, c.word_dropout, self.no_words)
         speech = spec_augment(speech, c.spec_augment_max)

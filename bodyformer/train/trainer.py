@@ -19,6 +19,8 @@ from torch.utils.data import DataLoader, DistributedSampler
 from tqdm import tqdm
 
 from bodyformer.constants import N_MELS
+from bodyformer.data.lexicon import GESTURE_CLASSES
+from bodyformer.speech.gesture_tags import GESTURE_TAGS_FILE, GestureTags
 from bodyformer.nn import BodyFormer, BodyFormerConfig
 from bodyformer.train.checkpoint import load_checkpoint, save_checkpoint
 from bodyformer.train.config import TrainConfig
@@ -122,8 +124,21 @@ class Trainer:
         self.no_words = torch.as_tensor(-words_mean / words_std, dtype=torch.float32).to(self.device)
         self.mel_stats = tuple(torch.as_tensor(np.asarray(values)[:N_MELS], dtype=torch.float32).to(self.device)
                                for values in (data.stats.speech_mean, data.stats.speech_std))
+        self.tag_vectors = self._tag_vectors(words_mean, words_std) if config.tagged_words > 0 else None
         arms = [j for j, name in enumerate(data.joint_names) if "Arm" in name or "Hand" in name]
         self.arm_joints = arms or list(range(len(data.joint_names)))
+
+    def _tag_vectors(self, words_mean: np.ndarray, words_std: np.ndarray) -> torch.Tensor:
+        """[len(GESTURE_CLASSES), 32]: each class's gesture tag vector from <run>/gesture_tags.npz (made
+        with the windows), normalised as the word columns are; zero for a class the corpus lacks."""
+        path = self.run_dir / GESTURE_TAGS_FILE
+        if not path.exists():
+            raise FileNotFoundError(f"tagged_words needs {path}, made with the windows from a corpus with "
+                                    "gesture labels")
+        tags = GestureTags.load(path)
+        vectors = np.stack([(tags.vector(name) - words_mean) / words_std if name in tags.classes
+                            else np.zeros_like(words_mean) for name in GESTURE_CLASSES])
+        return torch.as_tensor(vectors, dtype=torch.float32).to(self.device)
 
     # --- the plan -----------------------------------------------------------------------------------
 
@@ -154,7 +169,8 @@ class Trainer:
     def _run_phase(self, phase: str, epochs: int, state: dict | None) -> dict:
         c = self.config
         objective = (PretrainObjective(self.model, c) if phase == PRETRAIN
-                     else CrossModalObjective(self.model, c, self.joint_weights, self.no_words, self.mel_stats))
+                     else CrossModalObjective(self.model, c, self.joint_weights, self.no_words, self.mel_stats,
+                                              self.tag_vectors))
         objective.to(self.device)
         loader = self._loader(self.data.train, shuffle=True)
         total_steps = max(epochs * len(loader), 1)

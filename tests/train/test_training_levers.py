@@ -215,3 +215,42 @@ def test_the_levers_train_and_export_the_aggregate_prior(windows, tmp_path):
     mixture = best["posterior_mixture"]
     assert mixture["mu"].shape == (len(data.train), model_config.d_model) == mixture["logvar"].shape
     assert torch.allclose(mixture["mu"].mean(0), best["model"]["prior.mu"], atol=1e-5)
+
+
+def test_tags_mark_the_first_word_of_each_trigger_phrase():
+    from pathlib import Path
+
+    from bodyformer.data.genea_reader import GestureLabel, Recording
+    from bodyformer.data.lexicon import GESTURE_CLASSES
+    from bodyformer.data.windows import tag_frames
+    from bodyformer.speech.words import Word
+
+    words = [Word("well", 0.2, 0.5), Word("hey", 1.0, 1.3), Word("there", 1.35, 1.7), Word("this", 2.0, 2.2),
+             Word("way", 2.25, 2.6)]
+    labels = (GestureLabel("wave", "hey there", False, (1.0, 1.7), (1.0, 2.0), None),
+              GestureLabel("guide", "this way", False, (2.0, 2.6), (2.0, 3.0), None),
+              GestureLabel("shrug", "well", False, (0.2, 0.5), (0.2, 1.0), None))  # not a class the tags know
+    recording = Recording("r", "train", Path("r.wav"), Path("r.bvh"), None, labels)
+    tags = tag_frames(recording, words, 60, FPS)
+    assert set(np.flatnonzero(tags == GESTURE_CLASSES.index("wave"))) == set(range(20, 26))  # "hey" only
+    assert set(np.flatnonzero(tags == GESTURE_CLASSES.index("guide"))) == set(range(40, 44))  # "this" only
+    assert (tags[:20] == -1).all() and (tags[26:40] == -1).all() and (tags[44:] == -1).all()
+
+
+def test_tagged_words_hear_their_class_vector_in_a_share_of_the_windows():
+    from bodyformer.train.data import tag_words
+
+    torch.manual_seed(0)
+    B, T = 64, 10
+    speech = torch.randn(B, T, N_MELS + 32)
+    tag_class = torch.full((B, T), -1)
+    tag_class[:, 3:5] = 1
+    vectors = torch.arange(3 * 32, dtype=torch.float32).view(3, 32)
+    tagged = tag_words(speech, tag_class, 0.5, vectors)
+    changed = (tagged != speech).any(-1)  # [B,T]
+    assert torch.equal(tagged[..., :N_MELS], speech[..., :N_MELS])
+    assert not changed[:, :3].any() and not changed[:, 5:].any()
+    hit = changed[:, 3]
+    assert 16 < int(hit.sum()) < 48  # about half the windows
+    assert torch.equal(tagged[hit][:, 3:5, N_MELS:], vectors[1].expand(int(hit.sum()), 2, 32))
+    assert torch.equal(tag_words(speech, tag_class, 0.0, vectors), speech)
