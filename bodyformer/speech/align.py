@@ -4,6 +4,9 @@ acoustic model and pronouncing dictionary its wheel ships (nothing is downloaded
 The words come back as `WordTimings` in the transcript's own spelling ("Hello," keeps its comma);
 a word the dictionary cannot pronounce (a name, "2024") is left without times, so that
 bodyformer.speech.words.fit_words places it between its aligned neighbours and reports it.
+
+Inline gesture tags, `[wave] Hello there, [guide] this way please.`, are not spoken: each gives the
+word after it that gesture (Word.gesture; which classes a model knows is its version's to check).
 """
 from __future__ import annotations
 
@@ -21,6 +24,7 @@ _NOT_WORDS = ("<s>", "</s>", "<sil>")
 _SPACE = re.compile(r"[\s\x00-\x1f]+")  # control characters too: the dictionary's C strings end at a NUL
 _EDGE_PUNCTUATION = re.compile(r"^[^\w']+|[^\w']+$")
 _ALTERNATIVE = re.compile(r"\(\d+\)$")  # the dictionary's second pronunciation of "read" is "read(2)"
+_TAG = re.compile(r"\[\s*([^\[\]]*?)\s*\]")  # an inline gesture tag: "[wave]", "[ raise-up ]"
 
 
 class AlignmentError(ValueError):
@@ -37,7 +41,7 @@ class TranscriptAligner:
 
     def align(self, audio: np.ndarray, rate: int, transcript: str) -> WordTimings:
         """`transcript`'s words with their times in mono float32 `audio` at `rate` Hz."""
-        tokens = _tokens(transcript)
+        tokens, gestures = _tagged_tokens(transcript)
         if not tokens:
             raise AlignmentError("the transcript has no words")
         try:  # before the aligner: it takes seconds for a few thousand words
@@ -53,7 +57,8 @@ class TranscriptAligner:
             times = dict(zip(known, _align(decoder, _pcm16(audio, rate), [tokens[index][1] for index in known])))
         finally:
             self._give_back(decoder)
-        words = tuple(EngineWord(text, *times.get(index, (None, None))) for index, (text, _) in enumerate(tokens))
+        words = tuple(EngineWord(text, *times.get(index, (None, None)), gesture=gestures[index])
+                      for index, (text, _) in enumerate(tokens))
         unknown = [f"word {index} ({text!r})" for index, (text, _) in enumerate(tokens) if index not in times]
         count = f"{len(unknown)} word{'s' if len(unknown) > 1 else ''}"
         notes = (f"the aligner's dictionary cannot pronounce {count} (spelling numbers and names as they sound "
@@ -76,6 +81,32 @@ class TranscriptAligner:
     def _give_back(self, decoder) -> None:
         with self._lock:
             self._idle.append(decoder)
+
+
+def _tagged_tokens(transcript: str) -> tuple[list[tuple[str, str]], list[str | None]]:
+    """The transcript's words as `_tokens` gives them, and each word's inline gesture tag (lower-cased) or
+    None; AlignmentError for a tag with no word after it, or two before one word."""
+    pieces = _TAG.split(transcript)  # text, tag, text, tag, ..., text
+    tokens: list[tuple[str, str]] = []
+    gestures: list[str | None] = []
+    pending: str | None = None
+    for number, piece in enumerate(pieces):
+        if number % 2:
+            if not piece:
+                raise AlignmentError("the transcript has an empty tag []; a tag names a gesture class: [wave]")
+            if pending is not None:
+                raise AlignmentError(f"the transcript's tags [{pending}] and [{piece}] stand before the same word; "
+                                     "a word takes one gesture")
+            pending = piece.lower()
+            continue
+        words = _tokens(piece)
+        for word in words:
+            tokens.append(word)
+            gestures.append(pending)
+            pending = None
+    if pending is not None:
+        raise AlignmentError(f"the transcript ends with the tag [{pending}]; a tag goes before the word it is for")
+    return tokens, gestures
 
 
 def _tokens(transcript: str) -> list[tuple[str, str]]:

@@ -8,6 +8,7 @@ import numpy as np
 
 from bodyformer.constants import AUDIO_RATE, DEFAULT_FRONT_END, FPS, MODE_NAMES, N_MELS, SPEECH_DIM, WORD_DIM
 from bodyformer.speech.front_end import FrontEnd, open_front_end
+from bodyformer.speech.gesture_tags import GestureTags, check_gesture_tags
 from bodyformer.speech.mel import frame_span, log_mel, num_frames
 from bodyformer.speech.modes import DEFAULT_PAUSE, speaking_modes, split_utterances, voice_activity_modes
 from bodyformer.speech.words import Word, validate_words
@@ -38,21 +39,29 @@ class SpeechFeatures:
 
     def word_dicts(self) -> list[dict]:
         """The words the features used, as answers carry them: {word, start, end} in seconds."""
-        return [{"word": w.word, "start": w.start, "end": w.end} for w in self.words]
+        return word_dicts(self.words)
+
+
+def word_dicts(words: tuple[Word, ...] | list[Word]) -> list[dict]:
+    """Words as answers carry them: {word, start, end} in seconds, and `gesture` where a word was tagged."""
+    return [{"word": w.word, "start": w.start, "end": w.end, **({"gesture": w.gesture} if w.gesture else {})}
+            for w in words]
 
 
 class SpeechFeaturizer:
     """Audio (+ word timings) -> SpeechFeatures. Holds the loaded text encoder and PCA.
 
     Either may be None for a featurizer that only serves requests without words. `front_end`
-    names what the model hears of the log-mel (speech.front_end).
+    names what the model hears of the log-mel (speech.front_end). `gesture_tags`: the directions a
+    tagged word gets (speech.gesture_tags); None for a version without them, which refuses tags.
     """
 
     def __init__(self, text_encoder: UtteranceEncoder | None, pca: WordProjection | None,
                  rate: int = AUDIO_RATE, fps: int = FPS, pause: float = DEFAULT_PAUSE,
-                 front_end: str = DEFAULT_FRONT_END):
+                 front_end: str = DEFAULT_FRONT_END, gesture_tags: GestureTags | None = None):
         self.text_encoder = text_encoder
         self.pca = pca
+        self.gesture_tags = gesture_tags
         self.rate = rate
         self.fps = fps
         self.pause = pause
@@ -74,7 +83,7 @@ class SpeechFeaturizer:
 
         `words=None` means no transcript: modes come from voice activity. An empty list means a
         transcript with no words: every frame is not-speaking. Raises WordTimingError for
-        timings that do not fit the audio.
+        timings that do not fit the audio, GestureTagError (one) for a tag this featurizer cannot honour.
         """
         total = num_frames(len(audio), self.rate, self.fps)
         features = np.zeros((total, SPEECH_DIM), dtype=np.float32)
@@ -83,13 +92,15 @@ class SpeechFeaturizer:
             mode, mode_time = voice_activity_modes(audio, self.rate, total, self.fps, self.pause)
             return SpeechFeatures(features, mode, mode_time, self.fps, False, ())
         validate_words(words, len(audio) / self.rate)
+        check_gesture_tags(words, self.gesture_tags)
         if words:
             features[:, N_MELS:] = self._word_columns(words, total)
         mode, mode_time = speaking_modes(words, total, self.fps, self.pause)
         return SpeechFeatures(features, mode, mode_time, self.fps, True, tuple(words))
 
     def _word_columns(self, words: list[Word], total: int) -> np.ndarray:
-        """[T, WORD_DIM]: each frame whose centre lies in a word gets that word's PCA'd vector."""
+        """[T, WORD_DIM]: each frame whose centre lies in a word gets that word's PCA'd vector, or a tagged
+        word its tag's direction (the word is still encoded: it is its neighbours' context)."""
         if self.text_encoder is None or self.pca is None:
             raise ValueError("word timings need a text encoder and a word PCA; this featurizer has none")
         # each utterance is encoded alone, so its words are the context of each other; one batched
@@ -102,5 +113,5 @@ class SpeechFeaturizer:
         columns = np.zeros((total, WORD_DIM), dtype=np.float32)
         for word, vector in zip(words, reduced):
             first, stop = frame_span(word.start, word.end, self.fps, total)
-            columns[first:stop] = vector
+            columns[first:stop] = vector if word.gesture is None else self.gesture_tags.vector(word.gesture)
         return columns

@@ -143,13 +143,19 @@ class WordPCA:
     @classmethod
     def load(cls, path: str | Path) -> WordPCA:
         """Read a basis written by `save`, checking its keys and shapes."""
-        with np.load(path, allow_pickle=False) as data:
-            missing = [k for k in _KEYS if k not in data.files]
-            if missing:
-                raise ValueError(f"{path} is not a WordPCA file: missing {', '.join(missing)}")
-            return cls(
-                mean=data["mean"].astype(np.float32),
-                components=data["components"].astype(np.float32),
-                explained_variance=data["explained_variance"].astype(np.float32),
-                total_variance=float(data["total_variance"]),
-            )
+        data = read_arrays(path, _KEYS, "WordPCA")
+        return cls(
+            mean=data["mean"].astype(np.float32),
+            components=data["components"].astype(np.float32),
+            explained_variance=data["explained_variance"].astype(np.float32),
+            total_variance=float(data["total_variance"]),
+        )
+
+
+def read_arrays(path: str | Path, keys: tuple[str, ...], kind: str) -> dict[str, np.ndarray]:
+    """The arrays `keys` of a pickle-free .npz; ValueError naming the `kind` of file it is not."""
+    with np.load(path, allow_pickle=False) as data:
+        missing = [k for k in keys if k not in data.files]
+        if missing:
+            raise ValueError(f"{path} is not a {kind} file: missing {', '.join(missing)}")
+        return {k: data[k] for k in keys}

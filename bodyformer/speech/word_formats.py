@@ -8,7 +8,7 @@ bodyformer.speech.words.fit_words repairs and reports against the audio. Times m
 
 | name | what it is |
 | --- | --- |
-| json-seconds | `[{"word", "start", "end"}]` or `{"words": [...]}` in seconds ("text" for "word" too) |
+| json-seconds | `[{"word", "start", "end"}]` or `{"words": [...]}` in seconds ("text" for "word" too); a word may carry `"gesture"` |
 | json-milliseconds | the same in milliseconds (never detected: name it) |
 | whisper | openai-whisper's `{"segments": [{"words": [...]}]}` |
 | whisperx | WhisperX: segments' words with `score`, numbers without times; or `word_segments` |
@@ -180,12 +180,25 @@ def _text(index: int, entry: dict[str, Any], keys: tuple[str, ...]) -> str:
     return text.strip()
 
 
+def _gesture(index: int, entry: dict[str, Any]) -> str | None:
+    """A word's gesture tag (`"gesture": "wave"`), lower-cased; None where absent or null. Whether the
+    model knows the class is checked against its version (speech.gesture_tags)."""
+    value = entry.get("gesture")
+    if value is None:
+        return None
+    if not isinstance(value, str) or not value.strip():
+        raise WordTimingError(index, f"word {index}: 'gesture' is a gesture class's name or \"none\"; got {value!r}")
+    return value.strip().lower()
+
+
 def _entries(entries: list[dict], text_keys: tuple[str, ...], start_key: str, end_key: str,
-             per_second: float = 1.0, segment: int = 0, first_index: int = 0) -> list[EngineWord]:
+             per_second: float = 1.0, segment: int = 0, first_index: int = 0, tags: bool = False) -> list[EngineWord]:
+    """`tags`: the entries may carry a gesture tag (the JSON word lists)."""
     if not all(isinstance(entry, dict) for entry in entries):
         raise WordTimingError(None, "word timings: expected a JSON list of word objects")
     return [EngineWord(_text(first_index + i, entry, text_keys), _time(first_index + i, entry, start_key, per_second),
-                       _time(first_index + i, entry, end_key, per_second), segment)
+                       _time(first_index + i, entry, end_key, per_second), segment,
+                       _gesture(first_index + i, entry) if tags else None)
             for i, entry in enumerate(entries)]
 
 
@@ -193,7 +206,7 @@ def _read_seconds_list(document: Any, per_second: float = 1.0) -> list[EngineWor
     entries = document["words"] if isinstance(document, dict) else document
     # ElevenLabs speech-to-text puts the spaces and sound events between words in the same list
     entries = [entry for entry in entries if not isinstance(entry, dict) or entry.get("type") in (None, "word")]
-    return _entries(entries, ("word", "text"), "start", "end", per_second)
+    return _entries(entries, ("word", "text"), "start", "end", per_second, tags=True)
 
 
 def _read_segments(document: dict) -> list[EngineWord]:

@@ -29,6 +29,7 @@ class Word:
     word: str
     start: float
     end: float
+    gesture: str | None = None  # a gesture tag: a class of the model's, or "none" (speech.gesture_tags)
 
 
 @dataclass(frozen=True)
@@ -39,6 +40,7 @@ class EngineWord:
     start: float | None
     end: float | None
     segment: int = 0  # the engine's segment (result, utterance): words are sorted within one
+    gesture: str | None = None  # as Word's
 
 
 @dataclass(frozen=True)
@@ -127,7 +129,7 @@ def fit_words(timings: WordTimings, audio_seconds: float) -> FittedWords:
     """
     check_word_count(len(timings.words), audio_seconds)
     repairs = _Repairs(list(timings.notes))
-    spans = [_Span(index, word.word.strip(), word.start, word.end, word.segment)
+    spans = [_Span(index, word.word.strip(), word.start, word.end, word.segment, word.gesture)
              for index, word in enumerate(timings.words)]
     repairs.add("dropped {count} that had no text", [span for span in spans if not span.word])
     spans = [span for span in spans if span.word]
@@ -137,7 +139,8 @@ def fit_words(timings: WordTimings, audio_seconds: float) -> FittedWords:
     _clip(spans, audio_seconds, repairs)
     _fill(spans, audio_seconds, repairs)
     _split_overlaps(spans, repairs)
-    return FittedWords(timings.format, [Word(span.word, span.start, span.end) for span in spans], repairs.lines)
+    return FittedWords(timings.format, [Word(span.word, span.start, span.end, span.gesture) for span in spans],
+                       repairs.lines)
 
 
 @dataclass
@@ -149,6 +152,7 @@ class _Span:
     start: float | None
     end: float | None
     segment: int
+    gesture: str | None
 
     @property
     def name(self) -> str:
