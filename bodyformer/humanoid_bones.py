@@ -26,27 +26,48 @@ VRM_PARENTS: dict[str, str | None] = {
 REQUIRED_BONES = ("hips", "spine", "head", *(f"{side}{part}" for side in _SIDES for part in
                                              ("UpperArm", "LowerArm", "Hand", "UpperLeg", "LowerLeg", "Foot")))
 
-# Joint names as rigs spell them (lower case, without separators and a "namespace:" prefix):
-# the Bandai Namco rig ("UpperArm_L"), Mixamo and GENEA ("LeftForeArm", "LeftUpLeg", "Spine1").
+# Joint names as rigs spell them (lower case, without separators, a "namespace:" prefix and the
+# family prefixes of _PREFIXES): the Bandai Namco rig ("UpperArm_L"), Mixamo and GENEA ("mixamorig:LeftForeArm",
+# "LeftUpLeg", "Spine1"), Unreal's Mannequin and MetaHuman ("pelvis", "clavicle_l", "lowerarm_l", "calf_l",
+# "ball_l", "neck_01"; spine_01..05 are the chain from the hips to the neck), Character Creator
+# ("CC_Base_L_Upperarm", "CC_Base_Waist", "CC_Base_NeckTwist01") and Blender's ("upper_arm.L", "shin.L").
+_PREFIXES = ("def-", "cc_base_")  # Rigify's deforming bones, Character Creator's
 _LIMB_ALIASES = {"Shoulder": ("shoulder", "clavicle"), "UpperArm": ("upperarm", "arm"),
                  "LowerArm": ("lowerarm", "forearm"), "Hand": ("hand",), "UpperLeg": ("upperleg", "upleg", "thigh"),
-                 "LowerLeg": ("lowerleg", "leg", "shin", "calf"), "Foot": ("foot",), "Toes": ("toes", "toebase", "toe")}
+                 "LowerLeg": ("lowerleg", "leg", "shin", "calf"), "Foot": ("foot",),
+                 "Toes": ("toes", "toebase", "toe", "ball")}
 _ALIASES = {
-    "hips": "hips", "hip": "hips", "pelvis": "hips", "spine": "spine", "chest": "chest", "spine1": "chest",
-    "upperchest": "upperChest", "spine2": "upperChest", "neck": "neck", "head": "head", "jaw": "jaw",
+    "hips": "hips", "hip": "hips", "pelvis": "hips", "spine": "spine", "waist": "spine", "chest": "chest",
+    "spine1": "chest", "upperchest": "upperChest", "spine2": "upperChest", "neck": "neck", "neck01": "neck",
+    "necktwist01": "neck", "head": "head", "jaw": "jaw",
     **{key: f"{side}{part}" for side in _SIDES for part, names in _LIMB_ALIASES.items() for name in names
        for key in (f"{side}{name}", f"{name}{side[0]}", f"{side[0]}{name}")},
 }
 
 
+# Blender's human metarig and Rigify number the spine from the hips up: spine is the hips bone,
+# spine.004 and .005 the neck, spine.006 the head. Read so when a rig has spine.001 and no hips by name.
+_NUMBERED_SPINE = {"spine": "hips", "spine001": "spine", "spine002": "chest", "spine003": "upperChest",
+                   "spine004": "neck", "spine006": "head"}
+
+
+def _name_key(name: str) -> str:
+    key = name.rsplit(":", 1)[-1].lower()
+    key = next((key[len(p):] for p in _PREFIXES if key.startswith(p)), key)
+    return "".join(c for c in key if c.isalnum())
+
+
 def humanoid_bones_from_names(joint_names: tuple[str, ...] | list[str]) -> tuple[str, ...]:
     """Each joint's VRM humanoid bone name by its name, "" where none fits; a bone claimed by two
     joints goes to the first (the one nearer the root, since parents come first)."""
+    keys = [_name_key(name) for name in joint_names]
+    aliases = _ALIASES
+    if "spine001" in keys and not any(_ALIASES.get(k) == "hips" for k in keys):
+        aliases = {**_ALIASES, **_NUMBERED_SPINE}
     taken: set[str] = set()
     bones = []
-    for name in joint_names:
-        key = "".join(c for c in name.rsplit(":", 1)[-1].lower() if c.isalnum())
-        bone = _ALIASES.get(key, "")
+    for key in keys:
+        bone = aliases.get(key, "")
         bones.append("" if bone in taken else bone)
         taken.add(bone)
     return tuple(bones)

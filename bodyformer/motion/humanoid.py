@@ -65,11 +65,13 @@ class NormalizedHumanoid:
     reference_hips: np.ndarray  # [3] where the reference pose puts the hips, the root at the origin
 
     @classmethod
-    def build(cls, skeleton: Skeleton, bones: tuple[str, ...], reference: np.ndarray) -> "NormalizedHumanoid":
+    def build(cls, skeleton: Skeleton, bones: tuple[str, ...], reference: np.ndarray,
+              required: tuple[str, ...] = REQUIRED_BONES) -> "NormalizedHumanoid":
         """reference: local rotations [J, 3, 3] of a natural standing pose facing +Z with Y up
-        (a model's mean pose); ValueError when the rig lacks a required humanoid bone."""
+        (a model's mean pose); ValueError when the rig lacks a `required` humanoid bone (VRM's
+        by default; an avatar needs no legs)."""
         check_humanoid_bones(skeleton.names, bones)
-        missing = [b for b in REQUIRED_BONES if b not in bones]
+        missing = [b for b in required if b not in bones]
         if missing:
             raise ValueError(f"the skeleton has no joint for the required humanoid bones {missing}")
         if next(b for b in bones if b) != "hips":
@@ -82,7 +84,8 @@ class NormalizedHumanoid:
             parent = int(skeleton.parents[j])
             if bone == "hips":
                 up = positions[joint_of["spine"]] - positions[j]
-                left = positions[joint_of["leftUpperLeg"]] - positions[joint_of["rightUpperLeg"]]
+                side = "UpperLeg" if "leftUpperLeg" in joint_of and "rightUpperLeg" in joint_of else "UpperArm"
+                left = positions[joint_of[f"left{side}"]] - positions[joint_of[f"right{side}"]]
                 y = up / np.linalg.norm(up)
                 x = left - np.dot(left, y) * y
                 x /= np.linalg.norm(x)
@@ -111,7 +114,7 @@ class NormalizedHumanoid:
         parents = np.array(parents)
         offsets = tpose[mapped] - np.where(parents[:, None] >= 0, tpose[mapped[np.maximum(parents, 0)]], 0.0)
         hips = bone_index[joint_of["hips"]]
-        # the hips above the ground: the lowest bone of the T-pose (a foot or toe) at height 0
+        # the hips above the ground: the lowest bone of the T-pose (a foot or toe, if any) at height 0
         offsets[hips] = (0.0, tpose[joint_of["hips"], 1] - tpose[mapped, 1].min(), 0.0)
         return cls(mapped, tuple(bones[j] for j in mapped), parents, offsets, tpose_world, tpose_local,
                    positions[joint_of["hips"]])
@@ -126,10 +129,15 @@ class NormalizedHumanoid:
             return None
         return self.offsets[0] + moved
 
+    def world_rotations(self, skeleton: Skeleton, rotations: np.ndarray) -> np.ndarray:
+        """The rig's local rotations [..., J, 3, 3] as normalized world rotations [..., K, 3, 3]: each
+        bone's rotation from the T-pose, the identity in it (what retargeting plays on another rig)."""
+        return global_rotations(skeleton, rotations)[..., self.joints, :, :] \
+            @ np.swapaxes(self.tpose_world[self.joints], -1, -2)
+
     def local_rotations(self, skeleton: Skeleton, rotations: np.ndarray) -> np.ndarray:
         """The rig's local rotations [..., J, 3, 3] as normalized local rotations [..., K, 3, 3]."""
-        world = global_rotations(skeleton, rotations)[..., self.joints, :, :] \
-            @ np.swapaxes(self.tpose_world[self.joints], -1, -2)  # [..., K, 3, 3] normalized world rotations
+        world = self.world_rotations(skeleton, rotations)
         local = world.copy()
         child = self.parents >= 0
         local[..., child, :, :] = np.swapaxes(world[..., self.parents[child], :, :], -1, -2) @ world[..., child, :, :]
