@@ -147,6 +147,7 @@ class DataPlane:
             versions=[VersionInfo(v.version, v.state.value, v.reason)
                       for v in sorted(entry.versions.values(), key=lambda v: v.version)],
             licence=manifest.licence if manifest else "", training_data=manifest.training_data if manifest else "",
+            gestures=list(manifest.gestures) if manifest else [],
             humanoid_bones=list(manifest.humanoid_bones) if manifest else [])
 
     # --- generation ------------------------------------------------------------------------

@@ -17,6 +17,7 @@ from grpc_health.v1.health import aio as health_aio
 from grpc_reflection.v1alpha import reflection
 
 from bodyformer.speech.bounded_json import JsonLimits
+from bodyformer.speech.gesture_tags import tag_name
 from bodyformer.speech.words import EngineWord, Word, WordTimings
 from service.dataplane import DataPlane
 from service.errors import InvalidInput, ServiceError, as_service_error, grpc_code
@@ -58,7 +59,8 @@ def request_words(message, limits: JsonLimits) -> WordTimings | None:
     if message.words_data:
         return parse_words_field(message.words_data, None, message.words_format or None, limits)
     if message.words:
-        return WordTimings("grpc-words", tuple(EngineWord(w.word, w.start, w.end) for w in message.words))
+        return WordTimings("grpc-words", tuple(EngineWord(w.word, w.start, w.end, gesture=tag_name(w.gesture))
+                                               for w in message.words))
     return None
 
 
@@ -149,7 +151,8 @@ async def live_events(requests) -> AsyncIterator[LiveEvent]:
         elif kind == "word":
             if not request.word.word.strip():
                 raise InvalidInput("a word event needs the word's text", "word")
-            yield LiveWord(Word(request.word.word, request.word.start, request.word.end))
+            word = request.word
+            yield LiveWord(Word(word.word, word.start, word.end, tag_name(word.gesture)))
         elif kind == "end":
             yield LiveEnd()
             return

@@ -53,7 +53,8 @@ class MotionHeader:
                              live=END)
     modes: list[str] = _field("speaking mode of each frame: NS, SS or LS (from the words, else voice activity)",
                               live=FRAMES)
-    words: list[dict] = _field("the word timings the features used, in seconds: {word, start, end}", live=END)
+    words: list[dict] = _field("the word timings the features used, in seconds: {word, start, end}, and `gesture` "
+                               "where the word was tagged", live=END)
     words_format: str = _field('the format the word timings were read from ("transcript": aligned by the server); '
                                'empty without words', live=END)
     warnings: list[str] = _field("what was repaired in the word timings, one line each", live=END)

@@ -27,6 +27,7 @@ from typing import TypeVar
 import numpy as np
 
 from bodyformer.speech.audio import AudioError, decode_pcm, pcm_sample_bytes
+from bodyformer.speech.features import word_dicts
 from bodyformer.speech.words import WordTimingError
 from service.admission import check_live_start, waiting_threads
 from service.errors import DeadlineExceeded, InvalidInput, PayloadTooLarge, ShuttingDown, TooManyStreams
@@ -139,7 +140,7 @@ class _LiveStream:
         never repaired) and its audio's length."""
         words = self._generation.words
         return dataclasses.replace(self.header(), has_words=bool(words), words_format=LIVE_WORDS if words else "",
-                                   words=[{"word": w.word, "start": w.start, "end": w.end} for w in words],
+                                   words=word_dicts(words),
                                    audio_seconds=self._received / self._start.sample_rate)
 
     async def answer(self, events: AsyncIterator[LiveEvent], closing: asyncio.Event) -> AsyncIterator[StreamEvent]:

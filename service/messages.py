@@ -108,6 +108,7 @@ class ModelInfo:
     licence: str
     training_data: str
     humanoid_bones: list[str] = field(default_factory=list)  # per joint its VRM 1.0 bone name, "" for none
+    gestures: list[str] = field(default_factory=list)  # the classes a word's gesture tag may name, besides "none"
 
 
 @dataclass(frozen=True)

@@ -19,6 +19,7 @@ import numpy as np
 from bodyformer.speech.align import AlignmentError, TranscriptAligner, words_for_audio
 from bodyformer.speech.audio import AudioError, decode_audio, decode_pcm
 from bodyformer.speech.features import SpeechFeatures
+from bodyformer.speech.gesture_tags import GestureTagError
 from bodyformer.speech.words import WordTimingError
 from service.errors import InvalidInput
 from service.header import MotionHeader, motion_header
@@ -45,6 +46,8 @@ class RequestCore:
             features = model.features(audio, fitted.words if fitted else None)
         except AlignmentError as error:
             raise InvalidInput(str(error), "transcript") from None
+        except GestureTagError as error:  # a tag on a word of the timings, or of the transcript
+            raise InvalidInput(f"gesture: {error}", "transcript" if request.transcript is not None else "words") from None
         except WordTimingError as error:
             raise words_invalid(error) from None
         if len(features.features) == 0:

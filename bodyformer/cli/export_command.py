@@ -3,7 +3,9 @@
 Writes a complete model version directory: ONNX graphs, prior, normalisation, word PCA, reference
 skeleton, manifest and model card. The word PCA and skeleton come from the training corpus
 (the run's own `word_pca.npz` beside the checkpoint, else `<corpus>/word_pca.npz`; the first BVH of
-its train split) unless given one by one.
+its train split) unless given one by one. The gesture tags' directions (gesture_tags.npz) are the run's
+own beside the checkpoint, else those of a corpus with labelled trigger phrases in that word PCA's
+space (data.gesture_directions).
 """
 from __future__ import annotations
 
@@ -70,12 +72,33 @@ def run(args: argparse.Namespace) -> int:
         evaluation={"best_val": state.get("best_val"), "prior": state.get("prior_fit", "learned"),
                     "prior_form": args.prior, "prior_scale": args.prior_scale,
                     **({"style_prior_scale": args.style_prior_scale} if args.style_prior_scale is not None else {})},
-        seed_frames=args.seed_frames,
+        seed_frames=args.seed_frames, gesture_tags=_gesture_tags(args.checkpoint, args.corpus, word_pca),
         **({"licence": args.licence} if args.licence else {}))
     manifest = write_version_dir(model, facts, args.out, prior=prior.scaled(spread))
     print(f"wrote {args.out}: {manifest.name} v{manifest.version}, {manifest.num_joints} joints, "
           f"window {manifest.window_frames} frames")
     return 0
+
+
+def _gesture_tags(checkpoint: Path, corpus: Path | None, word_pca: Path):
+    """The gesture tags' directions the run trained with (<checkpoint dir>/gesture_tags.npz), else the
+    corpus's in `word_pca`'s space; None (and a line saying so) where neither has any."""
+    from bodyformer.speech.gesture_tags import GESTURE_TAGS_FILE, GestureTags
+
+    if (checkpoint.parent / GESTURE_TAGS_FILE).is_file():
+        return GestureTags.load(checkpoint.parent / GESTURE_TAGS_FILE)
+    if corpus is None:
+        return None
+    from bodyformer.data.gesture_directions import gesture_directions
+    from bodyformer.runtime.store import DEFAULT_TEXT_ENCODER, store_path
+    from bodyformer.speech.pca import WordPCA
+    from bodyformer.speech.text_encoder import TextEncoder
+
+    try:
+        return gesture_directions(corpus, TextEncoder.load(store_path() / DEFAULT_TEXT_ENCODER), WordPCA.load(word_pca))
+    except ValueError as error:
+        print(f"no gesture tags: {error}")
+        return None
 
 
 def _prior_spread(scale: float, style_scale: float | None, latent_dim: int, style_dims: int) -> np.ndarray:

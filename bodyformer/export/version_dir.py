@@ -5,7 +5,7 @@ import datetime as dt
 import json
 import os
 import shutil
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +19,7 @@ from bodyformer.nn.model import BodyFormer
 from bodyformer.runtime.manifest import STATED_ELSEWHERE, ModelManifest, Network
 from bodyformer.runtime.prior import Prior
 from bodyformer.runtime.store import DEFAULT_TEXT_ENCODER, store_path
+from bodyformer.speech.gesture_tags import GESTURE_TAGS_FILE, GestureTags
 from bodyformer.speech.modes import DEFAULT_PAUSE
 
 DEMO_LICENCE = "CC BY-NC 4.0 (motion: Bandai Namco Research Motion Dataset)"
@@ -40,6 +41,7 @@ class ModelFacts:
     text_encoder: str = DEFAULT_TEXT_ENCODER
     pause_seconds: float = DEFAULT_PAUSE
     speech_front_end: str = DEFAULT_FRONT_END  # what the model heard of the log-mel in training
+    gesture_tags: GestureTags | None = None  # the training corpus's gesture directions (data.gesture_directions)
 
 
 def checkpoint_facts(state: dict, name: str, word_pca: Path, skeleton: BVH, **provenance) -> ModelFacts:
@@ -159,4 +161,16 @@ def write_version_dir(model: BodyFormer, facts: ModelFacts, directory: str | Pat
         created=dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"), speech_front_end=facts.speech_front_end)
     (directory / "MODEL_CARD.md").write_text(_model_card(manifest, c, model.num_parameters()))
     manifest.save(directory)
+    if facts.gesture_tags is not None:
+        return add_gesture_tags(directory, facts.gesture_tags)
     return ModelManifest.load(directory)  # checks what was written
+
+
+def add_gesture_tags(directory: str | Path, tags: GestureTags) -> ModelManifest:
+    """Write `tags` into a version directory as gesture_tags.npz and name it (and its classes) in the
+    manifest; the manifest as read back."""
+    directory = Path(directory)
+    manifest = ModelManifest.load(directory)
+    tags.save(directory / GESTURE_TAGS_FILE)
+    replace(manifest, gesture_tags=GESTURE_TAGS_FILE, gestures=tags.classes).save(directory)
+    return ModelManifest.load(directory)

@@ -78,7 +78,8 @@ class Network:
 # BodyFormerConfig's fields that are not Network's, and the manifest field or property stating each
 STATED_ELSEWHERE = {"d_model": "latent_dim", "window": "window_frames", "pose_dim": "pose_dim",
                     "speech_dim": "speech_dim"}
-_OPTIONAL = {"training_data", "licence", "evaluation", "created", "humanoid_bones", "speech_front_end"}
+_OPTIONAL = {"training_data", "licence", "evaluation", "created", "humanoid_bones", "speech_front_end",
+             "gesture_tags", "gestures"}
 
 
 @dataclass(frozen=True)
@@ -106,6 +107,10 @@ class ModelManifest:
     humanoid_bones: tuple[str, ...] = ()
     # what the model hears of the log-mel (speech.front_end); manifests written before it had one heard it as computed
     speech_front_end: str = DEFAULT_FRONT_END
+    # the file of the gesture tags' word directions (speech.gesture_tags), "" for a version without them,
+    # and the classes it holds (checked against the file when the model loads)
+    gesture_tags: str = ""
+    gestures: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if not self.humanoid_bones:
@@ -154,6 +159,7 @@ class ModelManifest:
                 "joint_names": tuple(values["joint_names"]),
                 "parents": tuple(int(p) for p in values["parents"]),
                 "humanoid_bones": tuple(values.get("humanoid_bones", ())),
+                "gestures": tuple(values.get("gestures", ())),
                 "graphs": {k: GraphSpec.from_dict(v) for k, v in values["graphs"].items()},
                 "network": Network(**without_retired(values["network"], Network.RETIRED, "this manifest's network")),
             })
@@ -179,7 +185,10 @@ class ModelManifest:
         for graph in ("encoder", "decoder_step"):
             if graph not in self.graphs:
                 raise ModelFileError(path, f"no {graph!r} graph")
-        for name in [g.file for g in self.graphs.values()] + list(REQUIRED_FILES):
+        if bool(self.gesture_tags) != bool(self.gestures):
+            raise ModelFileError(path, "gesture_tags names a file and gestures its classes: give both or neither")
+        for name in [g.file for g in self.graphs.values()] + list(REQUIRED_FILES) + \
+                ([self.gesture_tags] if self.gesture_tags else []):
             if not (directory / name).is_file():
                 raise ModelFileError(directory / name, "missing")
         if self.latent_dim % self.network.n_heads:

@@ -28,6 +28,7 @@ from bodyformer.runtime.step_engine import StepEngine
 from bodyformer.runtime.stepping import Stepper
 from bodyformer.runtime.store import text_encoder_dir
 from bodyformer.speech.features import SpeechFeatures, SpeechFeaturizer
+from bodyformer.speech.gesture_tags import GestureTags
 from bodyformer.speech.pca import WordPCA
 from bodyformer.speech.words import Word
 
@@ -137,9 +138,23 @@ class GestureModel:
                                               "from the model store")
         featurizer = SpeechFeaturizer(TextEncoder.load(encoder_dir, self.threads),
                                       WordPCA.load(self.directory / "word_pca.npz"), m.audio_rate, m.fps,
-                                      m.pause_seconds, m.speech_front_end)
+                                      m.pause_seconds, m.speech_front_end, self._gesture_tags())
         featurizer.compute(np.zeros(m.audio_rate // 2, np.float32), [Word("warm", 0.1, 0.3)])  # librosa's lazy imports
         return featurizer
+
+    def _gesture_tags(self) -> GestureTags | None:
+        """The version's gesture tags, None where its manifest names none."""
+        m = self.manifest
+        if not m.gesture_tags:
+            return None
+        path = self.directory / m.gesture_tags
+        try:
+            tags = GestureTags.load(path)
+        except (OSError, ValueError) as error:
+            raise ModelFileError(path, str(error)) from None
+        if tags.classes != m.gestures:
+            raise ModelFileError(path, f"its classes {list(tags.classes)} are not the manifest's gestures {list(m.gestures)}")
+        return tags
 
     @property
     def featurizer(self) -> SpeechFeaturizer:

@@ -16,6 +16,7 @@ import threading
 import numpy as np
 from scipy.signal import resample_poly
 
+from bodyformer.speech.gesture_tags import tag_name
 from bodyformer.speech.words import EngineWord, FittedWords, WordTimingError, WordTimings, check_word_count, fit_words
 
 ALIGN_RATE = 16_000  # the acoustic model's rate
@@ -97,7 +98,7 @@ def _tagged_tokens(transcript: str) -> tuple[list[tuple[str, str]], list[str | N
             if pending is not None:
                 raise AlignmentError(f"the transcript's tags [{pending}] and [{piece}] stand before the same word; "
                                      "a word takes one gesture")
-            pending = piece.lower()
+            pending = tag_name(piece)
             continue
         words = _tokens(piece)
         for word in words:

@@ -25,6 +25,7 @@ import numpy as np
 from scipy.signal import resample_poly
 
 from bodyformer.speech.features import SpeechFeatures, SpeechFeaturizer, UtteranceEncoder
+from bodyformer.speech.gesture_tags import check_gesture_tag
 from bodyformer.constants import N_MELS
 from bodyformer.speech.mel import hop_length, log_mel, num_frames
 from bodyformer.speech.modes import speaking_modes
@@ -108,7 +109,7 @@ class StreamingSpeech:
         encoder = featurizer.text_encoder
         self._featurizer = SpeechFeaturizer(None if encoder is None else CachedUtteranceEncoder(encoder),
                                             featurizer.pca, featurizer.rate, featurizer.fps, featurizer.pause,
-                                            featurizer.front_end)
+                                            featurizer.front_end, featurizer.gesture_tags)
         self._front_end = self._featurizer.open_front_end()
         self.rate, self.fps = featurizer.rate, featurizer.fps
         self._hop = hop_length(self.rate, self.fps)
@@ -128,8 +129,10 @@ class StreamingSpeech:
 
     def add_word(self, word: Word) -> None:
         """Append a word; WordTimingError (index = its place in the stream) when it cannot follow the
-        words before it, or ends before it starts, or is one more than the stream so far can hold."""
+        words before it, or ends before it starts, or is one more than the stream so far can hold;
+        GestureTagError for a tag the model cannot honour."""
         index = len(self.words)
+        check_gesture_tag(index, word, self._featurizer.gesture_tags)
         if not (np.isfinite(word.start) and np.isfinite(word.end)) or word.start < 0 or word.start >= word.end:
             raise WordTimingError(index, f"word {index} ({word.word!r}) runs from {word.start} to {word.end} s; "
                                          "a word starts at 0 s or later and ends after it starts")
@@ -173,7 +176,7 @@ class StreamingSpeech:
         offset, seconds = start / self.fps, len(audio) / self.rate
         # the range's words, in its own time, cut to it (a word that runs past the range's end
         # has not been heard to its end yet)
-        words = [Word(w.word, max(0.0, w.start - offset), min(seconds, w.end - offset))
+        words = [Word(w.word, max(0.0, w.start - offset), min(seconds, w.end - offset), w.gesture)
                  for w in self.words if w.end > offset and w.start < offset + seconds]
         words = [w for w in words if w.end > w.start]
         ranged = self._featurizer.compute(audio, words if self.words else None, mel)

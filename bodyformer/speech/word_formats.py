@@ -29,6 +29,7 @@ from collections.abc import Callable, Iterator
 from typing import Any
 
 from bodyformer.speech.bounded_json import WORD_LIMITS, JsonLimits, JsonRefused, check_size, load_json
+from bodyformer.speech.gesture_tags import tag_name
 from bodyformer.speech.words import EngineWord, Word, WordTimingError, WordTimings
 
 WORD_FORMATS = ("json-seconds", "json-milliseconds", "whisper", "whisperx", "google-stt", "polly",
@@ -188,7 +189,7 @@ def _gesture(index: int, entry: dict[str, Any]) -> str | None:
         return None
     if not isinstance(value, str) or not value.strip():
         raise WordTimingError(index, f"word {index}: 'gesture' is a gesture class's name or \"none\"; got {value!r}")
-    return value.strip().lower()
+    return tag_name(value)
 
 
 def _entries(entries: list[dict], text_keys: tuple[str, ...], start_key: str, end_key: str,

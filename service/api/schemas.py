@@ -47,6 +47,8 @@ class ModelOut(BaseModel):
     versions: list[VersionStatus]
     licence: str
     training_data: str
+    gestures: list[str] = Field(description='the gesture classes a word\'s `gesture` tag may name (besides "none"); '
+                                            'empty for a version without gesture tags')
 
 
 def model_out(info: ModelInfo) -> ModelOut:
@@ -117,6 +119,7 @@ class WordOut(BaseModel):
     word: str
     start: float
     end: float
+    gesture: str | None = Field(None, description="the word's gesture tag, where it had one")
 
 
 def _answer_model() -> type[BaseModel]:

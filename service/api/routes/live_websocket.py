@@ -2,7 +2,8 @@
 
 In: a JSON text message `{"type": "start", "encoding": "pcm_s16le" | "pcm_f32le", "sample_rate",
 "num_samples", "seed", "temperature", "lookahead_seconds", "chunk_frames"}` first, then binary
-messages of PCM in that encoding and `{"type": "word", "word", "start", "end"}` text messages in any
+messages of PCM in that encoding and `{"type": "word", "word", "start", "end"}` (and optionally `"gesture"`,
+a gesture tag) text messages in any
 order, then `{"type": "end"}`.
 Out, as JSON text, the header's fields as service/header.py gives them to a live stream's events:
 `{"type": "header", model, version, fps, joints, parents, humanoid_bones, seeds}`, then
@@ -21,6 +22,7 @@ import orjson
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
 from bodyformer.speech.bounded_json import JsonRefused, load_json
+from bodyformer.speech.gesture_tags import tag_name
 from bodyformer.speech.words import Word
 from service.errors import InvalidInput, as_service_error, http_status
 from service.logs import RequestContext, request_id
@@ -123,7 +125,10 @@ def _word(event: dict) -> Word:
         raise InvalidInput("a word message needs the word's text", "word")
     if not all(isinstance(t, (int, float)) and not isinstance(t, bool) for t in (start, end)):
         raise InvalidInput(f"a word's start and end are seconds; got {start!r} and {end!r}", "word")
-    return Word(word, float(start), float(end))
+    gesture = event.get("gesture")
+    if gesture is not None and not isinstance(gesture, str):
+        raise InvalidInput(f'a word\'s gesture is a gesture class\'s name or "none"; got {gesture!r}', "word")
+    return Word(word, float(start), float(end), tag_name(gesture or ""))
 
 
 def event_message(event: MotionHeader | FrameChunk | StreamEnd) -> dict:
