@@ -18,6 +18,7 @@ from __future__ import annotations
 import itertools
 import re
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -40,6 +41,16 @@ class Mirror:
     partner: np.ndarray
     outer: np.ndarray
     inner: np.ndarray
+
+    def save(self, path: str | Path) -> None:
+        with open(path, "wb") as f:  # a file object: np.savez would append ".npz" to a bare name
+            np.savez(f, partner=self.partner, outer=self.outer, inner=self.inner)
+
+    @classmethod
+    def load(cls, path: str | Path) -> Mirror:
+        with np.load(path, allow_pickle=False) as data:
+            return cls(data["partner"].astype(np.int64), data["outer"].astype(np.float64),
+                       data["inner"].astype(np.float64))
 
     def rotations(self, local: np.ndarray) -> np.ndarray:
         """Local rotations [..., J, 3, 3] mirrored left for right."""

@@ -76,6 +76,10 @@ class TrainConfig(DictConfig):
     # gesture tag vector instead of its own (speech.gesture_tags: what a word tagged `gesture: CLASS` gets),
     # so a tag asks for its gesture whatever the phrasing
     tagged_words: float = 0.0
+    # this share of training windows, their style partners with them, is mirrored left for right
+    # (motion.mirror, <run>/mirror.npz): the same speech with the other hand, so which hand gestures
+    # is the latent's to choose, as it is a speaker's
+    mirrored: float = 0.0
     # this share of training windows has its log-mel varied as another recording would (gain, tilt,
     # telephone band limit, noise floor: train.data.vary_recording), so real voices are in distribution
     vary_recording: float = 0.0

@@ -9,6 +9,7 @@ import torch
 from torch.utils.data import Dataset
 
 from bodyformer.constants import N_MELS
+from bodyformer.motion.mirror import Mirror
 from bodyformer.speech.mel import MEL_POWER_FLOOR
 from bodyformer.data.windows import NormalisationStats, TrainingWindows, normalisation_stats
 
@@ -31,7 +32,8 @@ class WindowDataset(Dataset):
 
     def __init__(self, speech: np.ndarray, mode: np.ndarray, mode_time: np.ndarray, motion: np.ndarray,
                  gesture: np.ndarray, stats: NormalisationStats, partners: list[np.ndarray] | None = None,
-                 audio_variants: np.ndarray | None = None, tag_class: np.ndarray | None = None):
+                 audio_variants: np.ndarray | None = None, tag_class: np.ndarray | None = None,
+                 mirror: Mirror | None = None):
         self.speech = torch.as_tensor((speech - stats.speech_mean) / stats.speech_std, dtype=torch.float32)
         self.audio_variants = None if audio_variants is None else torch.as_tensor(
             (audio_variants.astype(np.float32) - stats.speech_mean[:N_MELS]) / stats.speech_std[:N_MELS])
@@ -44,6 +46,14 @@ class WindowDataset(Dataset):
         self.partners = partners  # [N] arrays of window indices (recording_partners); needed to draw
         self.draw_partners = False
         self.varied_audio = 0.0
+        self.mirrored = 0.0  # TrainConfig.mirrored: needs `mirror`
+        if mirror is not None:  # the mirror in normalised 6D: x' = (signs * (x std + mean)[source] - mean) / std
+            source, signs = mirror.sixd()
+            self.mirror_source = torch.as_tensor(source)
+            self.mirror_signs = torch.as_tensor(signs.reshape(-1), dtype=torch.float32)
+            self.motion_mean = torch.as_tensor(stats.motion_mean, dtype=torch.float32)
+            self.motion_std = torch.as_tensor(stats.motion_std, dtype=torch.float32)
+        self.mirror = mirror
 
     def __len__(self) -> int:
         return self.speech.shape[0]
@@ -54,12 +64,22 @@ class WindowDataset(Dataset):
         if self.varied_audio > 0 and torch.rand(()).item() < self.varied_audio:
             k = int(torch.randint(len(self.audio_variants), ()).item())
             item["speech"] = torch.cat([self.audio_variants[k, i], self.speech[i, :, N_MELS:]], dim=-1)
+        mirrored = self.mirrored > 0 and torch.rand(()).item() < self.mirrored
+        if mirrored:
+            item["motion"] = self.mirrored_motion(item["motion"])
         if not self.draw_partners:
             return item
         choices = self.partners[i]
         j = int(choices[torch.randint(len(choices), ()).item()])
-        return item | {"partner_motion": self.motion[j], "partner_mode": self.mode[j],
-                       "partner_mode_time": self.mode_time[j]}
+        # a mirrored window's partner is mirrored too: which hand a speaker favours is part of the manner
+        partner = self.mirrored_motion(self.motion[j]) if mirrored else self.motion[j]
+        return item | {"partner_motion": partner, "partner_mode": self.mode[j], "partner_mode_time": self.mode_time[j]}
+
+    def mirrored_motion(self, motion: torch.Tensor) -> torch.Tensor:
+        """Normalised motion [..., T, 6J] mirrored left for right (motion.mirror)."""
+        raw = (motion * self.motion_std + self.motion_mean).unflatten(-1, (-1, 6))  # [..., T, J, 6]
+        mirrored = raw[..., self.mirror_source, :].flatten(-2) * self.mirror_signs
+        return (mirrored - self.motion_mean) / self.motion_std
 
 
 def recording_partners(recording_ids: tuple[str, ...], starts: np.ndarray, length: int) -> list[np.ndarray]:
@@ -189,16 +209,17 @@ def _select(windows: TrainingWindows, keep: np.ndarray) -> TrainingWindows:
                    audio_variants=None if windows.audio_variants is None else windows.audio_variants[:, keep])
 
 
-def _dataset(windows: TrainingWindows, stats: NormalisationStats) -> WindowDataset:
+def _dataset(windows: TrainingWindows, stats: NormalisationStats, mirror: Mirror | None) -> WindowDataset:
     partners = recording_partners(windows.recording_ids, windows.starts, windows.motion.shape[1])
     return WindowDataset(windows.speech, windows.mode, windows.mode_time, windows.motion, windows.gesture, stats,
-                         partners, windows.audio_variants, windows.tag_class)
+                         partners, windows.audio_variants, windows.tag_class, mirror)
 
 
 def training_data(train: TrainingWindows, val: TrainingWindows | None = None, val_fraction: float = 0.1,
-                  seed: int = 0) -> TrainingData:
+                  seed: int = 0, mirror: Mirror | None = None) -> TrainingData:
     """Normalised datasets from the data layer's windows, with statistics of the training windows.
-    Without a validation split, whole recordings are held out, so none is on both sides."""
+    Without a validation split, whole recordings are held out, so none is on both sides. `mirror`: the
+    skeleton's, for TrainConfig.mirrored."""
     if val is None:
         ids = np.asarray(train.recording_ids)
         names = np.unique(ids)
@@ -210,6 +231,6 @@ def training_data(train: TrainingWindows, val: TrainingWindows | None = None, va
     if tuple(val.joint_names) != tuple(train.joint_names):
         raise ValueError("the validation windows have another skeleton than the training windows")
     stats = normalisation_stats(train)
-    return TrainingData(train=_dataset(train, stats), val=_dataset(val, stats), stats=stats,
+    return TrainingData(train=_dataset(train, stats, mirror), val=_dataset(val, stats, mirror), stats=stats,
                         joint_names=list(train.joint_names), parents=[int(p) for p in train.parents],
                         fps=int(train.fps))

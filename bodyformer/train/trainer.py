@@ -112,6 +112,11 @@ class Trainer:
             if data.train.audio_variants is None or not len(data.train.audio_variants):
                 raise ValueError("varied_audio needs windows made with audio_variants > 0")
             data.train.varied_audio = config.varied_audio  # validation hears the corpus as recorded
+        if config.mirrored > 0:
+            if data.train.mirror is None:
+                raise ValueError("mirrored needs the skeleton's mirror (<run>/mirror.npz, made with the windows "
+                                 "of a corpus whose skeleton is left-right symmetric)")
+            data.train.mirrored = config.mirrored  # validation sees the capture as recorded
         self.log = RunLog(self.run_dir, enabled=ddp.is_main)
         if ddp.is_main:
             self.run_dir.mkdir(parents=True, exist_ok=True)

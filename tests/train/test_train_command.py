@@ -110,8 +110,22 @@ def test_train_from_a_built_corpus(tmp_path):
     assert main(["train", "--corpus", str(corpus), "--config", "tiny", "--out", str(run), "--epochs-pretrain", "1",
                  "--epochs", "2", "--threads", "1", "--text-encoder", str(TEXT_ENCODER),
                  "--set", "free_run_every=1", "--set", "free_run_figures=true", "--set", "free_run_samples=2",
-                 "--set", "word_pca_fit=classes"]) == 0
+                 "--set", "word_pca_fit=classes", "--set", "tagged_words=0.5", "--set", "short_windows=0.5",
+                 "--set", "mirrored=0.5"]) == 0
     assert (run / "windows" / "train.npz").exists()
+    # the gesture tags the run trained with, in its word space, for the export to carry
+    from bodyformer.speech.gesture_tags import GestureTags
+    from bodyformer.data.windows import TrainingWindows
+
+    tags = GestureTags.load(run / "gesture_tags.npz")
+    assert tags.classes and tags.vectors.shape == (len(tags.classes), 32)
+    assert (TrainingWindows.load(run / "windows" / "train.npz").tag_class >= 0).any()
+    # and the skeleton's mirror, which the mirrored windows used
+    from bodyformer.motion.mirror import Mirror
+
+    names = load_checkpoint(run / "last.pt")["joint_names"]
+    partner = Mirror.load(run / "mirror.npz").partner
+    assert names[partner[names.index("Hand_L")]] == "Hand_R" and names[partner[names.index("Spine")]] == "Spine"
     # --set reaches the word columns too: the run's words were projected by the class-fitted basis
     assert (run / "word_pca.npz").read_bytes() == (corpus / "word_pca-classes.npz").read_bytes()
     state = load_checkpoint(run / "last.pt")

@@ -254,3 +254,40 @@ def test_tagged_words_hear_their_class_vector_in_a_share_of_the_windows():
     assert 16 < int(hit.sum()) < 48  # about half the windows
     assert torch.equal(tagged[hit][:, 3:5, N_MELS:], vectors[1].expand(int(hit.sum()), 2, 32))
     assert torch.equal(tag_words(speech, tag_class, 0.0, vectors), speech)
+
+
+def test_mirrored_windows_and_their_partners_are_the_capture_mirrored_left_for_right():
+    from pathlib import Path
+
+    from bodyformer.data.windows import TrainingWindows
+    from bodyformer.motion.bvh import read_bvh
+    from bodyformer.motion.mirror import fit_mirror
+    from bodyformer.motion.rotations import matrix_to_sixd
+
+    clip = read_bvh(Path(__file__).resolve().parents[1] / "fixtures" / "data" / "bandai-namco"
+                    / "dataset-2_raise-up-left-hand_normal_001.bvh")
+    rotations = clip.rotations()
+    J, T = rotations.shape[1], 8
+    mirror = fit_mirror(clip.skeleton, rotations)
+    sixd = matrix_to_sixd(rotations).reshape(len(rotations), -1).astype(np.float32)
+    starts = np.arange(0, len(sixd) - T, T)[:6]
+    windows = TrainingWindows(
+        speech=np.random.default_rng(0).normal(size=(len(starts), T, 59)).astype(np.float32),
+        mode=np.zeros((len(starts), T), np.int64), mode_time=np.zeros((len(starts), T), np.float32),
+        motion=np.stack([sixd[s:s + T] for s in starts]), joint_names=clip.skeleton.names,
+        parents=clip.skeleton.parents, fps=20, recording_ids=("a",) * 3 + ("b",) * 3, starts=starts)
+    data = training_data(windows, windows, mirror=mirror)
+    dataset = data.train
+    dataset.mirrored, dataset.draw_partners = 1.0, True
+    item = dataset[0]
+    raw = item["motion"].numpy() * data.stats.motion_std + data.stats.motion_mean
+    source, signs = mirror.sixd()
+    expected = (signs * sixd[starts[0]:starts[0] + T].reshape(T, J, 6)[:, source]).reshape(T, -1)
+    assert np.allclose(raw, expected, atol=1e-4)
+    partner = item["partner_motion"].numpy() * data.stats.motion_std + data.stats.motion_mean
+    assert any(np.allclose(partner, (signs * sixd[s:s + T].reshape(T, J, 6)[:, source]).reshape(T, -1), atol=1e-4)
+               for s in starts[:3])  # a window of the same recording, mirrored with it
+    assert torch.allclose(dataset.mirrored_motion(dataset.mirrored_motion(dataset.motion[0])), dataset.motion[0],
+                          atol=1e-4)
+    dataset.mirrored = 0.0
+    assert torch.equal(dataset[0]["motion"], dataset.motion[0])
