@@ -40,10 +40,13 @@ web/node_modules/.package-lock.json: web/package-lock.json
 
 web-deps: web/node_modules/.package-lock.json
 
-# espeak-ng makes the demo corpus and the speech fixtures; Debian's Chromium runs the page tests.
+# espeak-ng makes the demo corpus and the speech fixtures, with Flite's CMU voices and Festival's HTS
+# voice (bodyformer/data/tts.py); Debian's Chromium runs the page tests.
 system-deps:
-	@command -v espeak-ng >/dev/null && [ -e /usr/include/espeak-ng/speak_lib.h ] || \
-	  { apt-get update -qq && apt-get install -y -qq espeak-ng libespeak-ng-dev >/dev/null; }
+	@command -v espeak-ng >/dev/null && [ -e /usr/include/espeak-ng/speak_lib.h ] && command -v flite >/dev/null && \
+	  command -v festival >/dev/null && [ -d /usr/share/festival/voices/us/cmu_us_slt_arctic_hts ] || \
+	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq espeak-ng libespeak-ng-dev flite festival \
+	    festvox-us-slt-hts >/dev/null; }
 	tests/web/install-browser.sh
 
 serve: venv

@@ -9,11 +9,18 @@ utterance (up to 7 s), and a model cannot learn an end that nothing in the speec
 it held the hand up instead. Every recording
 draws from its own random stream (seed, index), so the corpus is the same for a seed whatever
 the order or number of worker processes.
+
+Demo corpus v13 speaks with Flite's and Festival's voices beside espeak-ng's (data.tts), places
+over forty phrasings a class in families and context sentences (data.lexicon), and can keep an
+earlier corpus's test split as a fixed benchmark (`fixed_test`): its files and labels are copied
+unchanged, and the recordings its plan would have made for test go to `test-phrasings`, which
+holds the new held-out families, contexts and voices.
 """
 from __future__ import annotations
 
 import json
 import multiprocessing
+import shutil
 import time
 from collections import Counter
 from dataclasses import asdict, dataclass, field
@@ -26,8 +33,9 @@ from tqdm import tqdm
 from bodyformer.constants import AUDIO_RATE, FPS
 from bodyformer.data import beats, lexicon
 from bodyformer.data.blend import crossfade
-from bodyformer.data.espeak import Espeak, Utterance, Voice
-from bodyformer.data.genea_reader import SPLITS
+from bodyformer.data.espeak import Utterance, Voice
+from bodyformer.data.genea_reader import LABELS_FILE, PHRASINGS_SPLIT, SPLITS
+from bodyformer.data.tts import APPLIES, Speaker, engine_of
 from bodyformer.data.gesture_clips import LICENCE, ClipLibrary, GestureClip, Motion, load_clips
 from bodyformer.data.idle import idle_motion
 from bodyformer.motion.bvh import BVH, write_bvh
@@ -37,8 +45,13 @@ from bodyformer.speech.words import Word, write_words_tsv
 # Each block of ten recordings: eight for training, one each for validation and test.
 _SPLIT_PATTERN = ("train", "val", "test", "train", "train", "train", "train", "train", "train", "train")
 # Voice names as libespeak-ng's espeak_SetVoiceByName takes them ("en" is British English).
-DEFAULT_VOICES = ("en-us", "en-us+m3", "en-us+f2", "en", "en+f3", "en-gb-x-rp+m1", "en-us+f4", "en+m4")
-HELD_OUT_VOICES = ("en-gb-scotland+f2", "en-029+m2")
+# Flite's and Festival's as engine:voice (data.tts).
+DEFAULT_VOICES = ("en-us", "en-us+m3", "en-us+f2", "en", "en+f3", "en-gb-x-rp+m1", "en-us+f4", "en+m4",
+                  "flite:kal16", "flite:rms", "flite:slt", "festival:cmu_us_slt_arctic_hts")
+HELD_OUT_VOICES = ("en-gb-scotland+f2", "en-029+m2", "flite:awb")
+# A recording's engine is drawn first, by these shares, then one of its voices: espeak-ng has eight
+# voices to Festival's one, and a uniform draw over voices would leave the corpus mostly espeak-ng's.
+ENGINE_SHARES = {"espeak": 0.5, "flite": 0.3, "festival": 0.2}
 HELD_OUT_STYLES = ("dataset-1/giant", "dataset-1/chimpira", "dataset-2/exhausted")
 
 
@@ -49,6 +62,7 @@ class CorpusConfig:
     hours: float = 2.0
     seed: int = 0
     voices: tuple[str, ...] = DEFAULT_VOICES
+    engine_shares: dict[str, float] = field(default_factory=lambda: dict(ENGINE_SHARES))
     held_out_voices: tuple[str, ...] = HELD_OUT_VOICES  # heard only in val and test
     held_out_styles: tuple[str, ...] = HELD_OUT_STYLES  # motion styles seen only in val and test
     recording_seconds: tuple[float, float] = (20.0, 60.0)
@@ -73,6 +87,9 @@ class CorpusConfig:
     max_take: int | None = 10
     pitch: tuple[int, int] = (30, 70)
     workers: int = 1
+    # an earlier corpus whose test split is copied unchanged (a fixed benchmark); the plan's test
+    # recordings then go to `test-phrasings`. None: the test split is built like the others.
+    fixed_test: Path | None = None
 
 
 @dataclass(frozen=True)
@@ -95,6 +112,7 @@ class CorpusSummary:
     source: str
     licence: str = LICENCE
     held_out: dict[str, object] = field(default_factory=dict)
+    voices: dict[str, int] = field(default_factory=dict)  # recordings a voice
     skeleton: dict[str, list] = field(default_factory=dict)
     fps: int = FPS
     audio_rate: int = AUDIO_RATE
@@ -107,8 +125,12 @@ def plan_recordings(config: CorpusConfig) -> list[RecordingPlan]:
     while total < config.hours * 3600:
         index = len(plans)
         seconds = float(rng.uniform(*config.recording_seconds))
-        plans.append(RecordingPlan(id=f"demo_{index:04d}", index=index,
-                                   split=_SPLIT_PATTERN[index % len(_SPLIT_PATTERN)], seconds=seconds))
+        split = _SPLIT_PATTERN[index % len(_SPLIT_PATTERN)]
+        if split == "test" and config.fixed_test is not None:  # the copied test split keeps its own ids
+            plans.append(RecordingPlan(id=f"phrasings_{index:04d}", index=index, split=PHRASINGS_SPLIT,
+                                       seconds=seconds))
+        else:
+            plans.append(RecordingPlan(id=f"demo_{index:04d}", index=index, split=split, seconds=seconds))
         total += seconds
     return plans
 
@@ -116,9 +138,11 @@ def plan_recordings(config: CorpusConfig) -> list[RecordingPlan]:
 def build_corpus(config: CorpusConfig, progress: bool = True) -> CorpusSummary:
     """Write the corpus under `config.out` and return its summary (also in corpus.json)."""
     began = time.perf_counter()
+    Speaker.check(config.voices + config.held_out_voices)
+    fixed = _fixed_test(config) if config.fixed_test is not None else []
     library = load_clips(config.source, max_take=config.max_take)
     plans = plan_recordings(config)
-    for split in SPLITS:
+    for split in {plan.split for plan in plans} | ({"test"} if fixed else set()):
         (config.out / split).mkdir(parents=True, exist_ok=True)
     bar = tqdm(total=len(plans), desc="corpus", unit="rec", disable=not progress)
     if config.workers > 1:
@@ -136,10 +160,11 @@ def build_corpus(config: CorpusConfig, progress: bool = True) -> CorpusSummary:
             records.append(builder.build(plan))
             bar.update()
     bar.close()
+    records += _copy_fixed_test(config, fixed)
     summary = _summarise(config, library, records, time.perf_counter() - began)
     labels = {"recordings": [{k: v for k, v in r.items() if k != "gestures"} for r in records],
               "gestures": [g for r in records for g in r["gestures"]]}
-    (config.out / "labels.json").write_text(json.dumps(labels, indent=1) + "\n")
+    (config.out / LABELS_FILE).write_text(json.dumps(labels, indent=1) + "\n")
     (config.out / "corpus.json").write_text(json.dumps(asdict(summary), indent=1) + "\n")
     return summary
 
@@ -149,7 +174,7 @@ class RecordingBuilder:
 
     def __init__(self, library: ClipLibrary, config: CorpusConfig) -> None:
         self.library, self.config = library, config
-        self.espeak = Espeak()
+        self.speaker = Speaker()
         self.classes = [name for name in lexicon.GESTURE_CLASSES if library.of_class(name)]
         self.idle_clips = [clip for clip in library.clips if clip.hands_down]
         if not self.idle_clips:
@@ -166,9 +191,10 @@ class RecordingBuilder:
         rng = np.random.default_rng([config.seed, plan.index])
         training = plan.split == "train"
         held_voice = not training and rng.random() < config.held_out_probability and bool(config.held_out_voices)
-        voice = Voice(name=_pick(rng, config.held_out_voices if held_voice else config.voices),
+        voice = Voice(name=_pick(rng, config.held_out_voices) if held_voice else _pick_voice(rng, config),
                       rate=int(rng.integers(config.rate_wpm[0], config.rate_wpm[1] + 1)),
                       pitch=int(rng.integers(config.pitch[0], config.pitch[1] + 1)))
+        applied = APPLIES[engine_of(voice.name)]
         styles = [s for s in self.library.styles if s not in config.held_out_styles]
         held_styles = [s for s in self.library.styles if s in config.held_out_styles]
         held_style = not training and bool(held_styles) and rng.random() < config.held_out_probability
@@ -180,7 +206,7 @@ class RecordingBuilder:
         while t < plan.seconds:
             sentences, gesture_at = self._utterance_sentences(rng, training)
             text, phrase_chars = _join(sentences, gesture_at)
-            utterance = self.espeak.synthesize(text, voice, AUDIO_RATE, seed=int(rng.integers(2**31)))
+            utterance = self.speaker.synthesize(text, voice, AUDIO_RATE, seed=int(rng.integers(2**31)))
             placed = None
             if gesture_at is not None:
                 placed = self._choose_gesture(rng, sentences[gesture_at], utterance, phrase_chars, style, training)
@@ -209,7 +235,9 @@ class RecordingBuilder:
         return {
             "id": plan.id, "split": plan.split, "seconds": num_frames / FPS, "frames": num_frames,
             "speaking_seconds": round(sum(u.seconds for _, u, _ in pieces), 3),
-            "voice": voice.name, "rate_wpm": voice.rate, "pitch": voice.pitch, "held_out_voice": held_voice,
+            "voice": voice.name, "engine": engine_of(voice.name),
+            "rate_wpm": voice.rate if "rate" in applied else None,
+            "pitch": voice.pitch if "pitch" in applied else None, "held_out_voice": held_voice,
             "style": style, "held_out_style": held_style, "idle_clip": idle_clip, "words": len(words),
             "gestures": gestures,
         }
@@ -227,8 +255,10 @@ class RecordingBuilder:
                 gesture = _pick(rng, self.classes)
                 held = not training and rng.random() < config.held_out_probability
                 phrase = _pick(rng, lexicon.phrases_for(gesture, held_out=held))
+                held_context = not training and rng.random() < config.held_out_probability
                 # a short utterance is the phrase by itself
-                sentences.append(lexicon.gesture_sentence(rng, gesture, phrase, alone=short))
+                sentences.append(lexicon.gesture_sentence(rng, gesture, phrase, alone=short,
+                                                          held_out_context=held_context))
             else:
                 sentences.append(lexicon.short_neutral_sentence(rng) if short else lexicon.neutral_sentence(rng))
         return sentences, gesture_at
@@ -306,7 +336,9 @@ def _gesture_label(plan: RecordingPlan, placed: dict, utterance_start: float) ->
     clip_end = clip_start + placed["seconds"]
     return {
         "recording": plan.id, "split": plan.split, "class": sentence.gesture, "phrase": sentence.phrase,
-        "held_out": lexicon.is_held_out(sentence.phrase),
+        "held_out": lexicon.is_held_out(sentence.phrase, sentence.gesture),
+        "family": lexicon.family_of(sentence.gesture, sentence.phrase).name, "context": sentence.context,
+        "held_out_context": sentence.context is not None and lexicon.is_held_out_context(sentence.context),
         "phrase_start": round(utterance_start + placed["phrase"][0], 3),
         "phrase_end": round(utterance_start + placed["phrase"][1], 3),
         "stroke_start": round(clip_start + clip.stroke[0] / FPS, 3),
@@ -337,14 +369,66 @@ def _summarise(config: CorpusConfig, library: ClipLibrary, records: list[dict], 
         root=str(config.out), seed=config.seed, hours=hours, speaking_hours=speaking,
         recordings={s: sum(r["split"] == s for r in records) for s in SPLITS}, class_counts=counts,
         build_seconds=round(seconds, 1), source=str(config.source),
-        held_out={"phrases": {c: lexicon.phrases_for(c, held_out=True)[0] for c in lexicon.GESTURE_CLASSES},
-                  "voices": list(config.held_out_voices), "styles": list(config.held_out_styles)},
+        held_out={"families": {c: [f.name for f in lexicon.FAMILIES[c] if f.held_out] for c in lexicon.GESTURE_CLASSES},
+                  "phrases": {c: list(lexicon.phrases_for(c, held_out=True)) for c in lexicon.GESTURE_CLASSES},
+                  "contexts": {c: list(lexicon.contexts_for(c, held_out=True)) for c in lexicon.GESTURE_CLASSES},
+                  "voices": list(config.held_out_voices), "styles": list(config.held_out_styles),
+                  "fixed_test": None if config.fixed_test is None else str(config.fixed_test)},
+        voices=dict(sorted(Counter(r["voice"] for r in records).items())),
         skeleton={"joints": list(library.skeleton.names), "parents": library.skeleton.parents.tolist()},
     )
 
 
 def _pick(rng: np.random.Generator, options):
     return options[int(rng.integers(len(options)))]
+
+
+def _pick_voice(rng: np.random.Generator, config: CorpusConfig) -> str:
+    """A training voice: its engine by `engine_shares` (among the engines `voices` has), then one of
+    that engine's voices."""
+    engines = sorted({engine_of(v) for v in config.voices})
+    shares = np.array([config.engine_shares.get(e, 0.0) for e in engines])
+    if shares.sum() <= 0:
+        raise ValueError(f"engine_shares {config.engine_shares} give none of the voices' engines ({engines}) a share")
+    engine = engines[int(rng.choice(len(engines), p=shares / shares.sum()))]
+    return _pick(rng, [v for v in config.voices if engine_of(v) == engine])
+
+
+def _fixed_test(config: CorpusConfig) -> list[dict]:
+    """The test recordings of `config.fixed_test` with their gestures, checked against this
+    corpus: a benchmark's held-out phrasings, voices and styles must stay out of training here."""
+    source = Path(config.fixed_test)
+    try:
+        labels = json.loads((source / LABELS_FILE).read_text())
+    except (OSError, json.JSONDecodeError) as error:
+        raise ValueError(f"--fixed-test {source}: not a demo corpus with {LABELS_FILE} ({error})") from None
+    records = [dict(r, gestures=[g for g in labels["gestures"] if g["recording"] == r["id"]])
+               for r in labels["recordings"] if r["split"] == "test"]
+    if not records:
+        raise ValueError(f"--fixed-test {source}: its {LABELS_FILE} names no test recordings")
+    for record in records:
+        if record["held_out_voice"] and record["voice"] in config.voices:
+            raise ValueError(f"--fixed-test: {record['id']}'s held-out voice {record['voice']} is a training voice here")
+        if record["held_out_style"] and record["style"] not in config.held_out_styles:
+            raise ValueError(f"--fixed-test: {record['id']}'s style {record['style']} is not held out here")
+        for g in record["gestures"]:
+            if g["phrase"] not in lexicon.PHRASES.get(g["class"], ()) or \
+                    lexicon.is_held_out(g["phrase"], g["class"]) != g["held_out"]:
+                raise ValueError(f"--fixed-test: {g['class']} phrase {g['phrase']!r} (held out: {g['held_out']}) "
+                                 f"is not a phrasing of the same standing in this lexicon")
+        for suffix in (".wav", ".bvh", ".tsv"):
+            if not (source / "test" / f"{record['id']}{suffix}").is_file():
+                raise ValueError(f"--fixed-test: {source / 'test' / (record['id'] + suffix)} is missing")
+    return records
+
+
+def _copy_fixed_test(config: CorpusConfig, records: list[dict]) -> list[dict]:
+    """Copy the fixed test recordings' files byte for byte; their labels as they were."""
+    for record in records:
+        for suffix in (".wav", ".bvh", ".tsv"):
+            shutil.copyfile(Path(config.fixed_test) / "test" / f"{record['id']}{suffix}",
+                            config.out / "test" / f"{record['id']}{suffix}")
+    return records
 
 
 _worker: RecordingBuilder | None = None

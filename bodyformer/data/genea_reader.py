@@ -22,9 +22,12 @@ from bodyformer.speech.audio import decode_audio
 from bodyformer.speech.word_formats import parse_words
 from bodyformer.speech.words import Word
 
-SPLITS = ("train", "val", "test")
+# test-phrasings: the demo corpus v13's held-out phrasings, contexts and voices, beside a test split
+# kept from an earlier corpus as a fixed benchmark; training reads train and val only
+PHRASINGS_SPLIT = "test-phrasings"
+SPLITS = ("train", "val", "test", PHRASINGS_SPLIT)
 SPLIT_ALIASES = {"train": "train", "trn": "train", "training": "train", "val": "val", "valid": "val",
-                 "validation": "val", "dev": "val", "test": "test", "tst": "test"}
+                 "validation": "val", "dev": "val", "test": "test", "tst": "test", PHRASINGS_SPLIT: PHRASINGS_SPLIT}
 LABELS_FILE = "labels.json"  # the demo corpus builder's gesture labels; other corpora have none
 _MODALITY_FOLDERS = {"wav", "audio", "bvh", "motion", "tsv", "json", "transcript", "transcripts",
                      "textgrid", "textgrids", "words"}

@@ -1,7 +1,9 @@
 import json
+import shutil
 from pathlib import Path
 
 import numpy as np
+import pytest
 import soundfile as sf
 
 from bodyformer.constants import AUDIO_RATE, FPS
@@ -43,7 +45,8 @@ def test_words_lie_in_audio_with_energy_and_silent_gaps(corpus):
         for before, after in zip(words, words[1:]):
             if after.start - before.end > 0.3:
                 gap = audio[int((before.end + 0.03) * rate):int((after.start - 0.03) * rate)]
-                assert np.abs(gap).max() < 5e-3, (before, after)
+                # no speech in it: espeak-ng's pauses are digital silence, Flite's a floor near -60 dBFS
+                assert np.sqrt(np.mean(gap ** 2)) < 2e-3, (before, after)
 
 
 def test_bvh_is_20_fps_and_as_long_as_the_audio(corpus, clips_dir):
@@ -136,3 +139,56 @@ def test_root_folded_into_hips_keeps_every_joint_position():
     after = forward_kinematics(skeleton, folded.rotations, folded.translations[:, 0], folded.translations)
     assert skeleton.names[0] == "Hips" and skeleton.num_joints == clip.skeleton.num_joints - 1
     np.testing.assert_allclose(after, before[:, 1:], atol=1e-6)
+
+
+def _built_on_fixed_test(clips: Path, corpus: Path, out: Path) -> Path:
+    from bodyformer.data.corpus_builder import CorpusConfig, build_corpus
+
+    build_corpus(CorpusConfig(source=clips, out=out, hours=0.02, seed=1, recording_seconds=(20.0, 25.0),
+                              fixed_test=corpus), progress=False)
+    return out
+
+
+def test_a_fixed_test_split_is_copied_unchanged_and_new_phrasings_get_their_own_split(corpus, clips_dir, tmp_path):
+    built = _built_on_fixed_test(clips_dir, corpus, tmp_path / "v13")
+    old = sorted(p.name for p in (corpus / "test").iterdir())
+    assert old and sorted(p.name for p in (built / "test").iterdir()) == old
+    for name in old:
+        assert (built / "test" / name).read_bytes() == (corpus / "test" / name).read_bytes(), name
+    labels, old_labels = (json.loads((root / "labels.json").read_text()) for root in (built, corpus))
+    for key in ("recordings", "gestures"):
+        assert [r for r in labels[key] if r["split"] == "test"] == [r for r in old_labels[key] if r["split"] == "test"]
+    phrasings = read_corpus(built, "test-phrasings")
+    assert phrasings and {r.id for r in phrasings}.isdisjoint(r.id for r in read_corpus(built, "test"))
+    trained = read_corpus(built, "train")  # what the training windows read: no held-out split in it
+    assert trained and all(r.split == "train" and "phrasings" not in r.id for r in trained)
+    summary = json.loads((built / "corpus.json").read_text())
+    assert summary["recordings"]["test-phrasings"] == len(phrasings) and summary["held_out"]["fixed_test"] == str(corpus)
+    for gesture in labels["gestures"]:
+        if gesture["split"] == "train":
+            assert not gesture["held_out"] and not gesture.get("held_out_context")
+    for record in labels["recordings"]:
+        if record["split"] == "train":
+            assert not record["held_out_voice"] and record["voice"] not in summary["held_out"]["voices"]
+
+
+def test_a_fixed_test_split_must_keep_its_held_out_phrasings_out_of_training(corpus, clips_dir, tmp_path):
+    changed = tmp_path / "changed"
+    shutil.copytree(corpus, changed)
+    labels = json.loads((changed / "labels.json").read_text())
+    labels["gestures"].append(dict(next(g for g in labels["gestures"]), split="test", held_out=True,
+                                   recording=next(r["id"] for r in labels["recordings"] if r["split"] == "test"),
+                                   phrase="thank you", **{"class": "bow"}))
+    (changed / "labels.json").write_text(json.dumps(labels))
+    with pytest.raises(ValueError, match="'thank you'"):
+        _built_on_fixed_test(clips_dir, changed, tmp_path / "out")
+    with pytest.raises(ValueError, match="test-phrasings"):
+        read_corpus(corpus, "no-such-split")
+
+
+def test_recordings_name_their_voice_engine(corpus):
+    from bodyformer.data.tts import engine_of
+
+    for record in json.loads((corpus / "labels.json").read_text())["recordings"]:
+        assert record["engine"] == engine_of(record["voice"])
+        assert (record["pitch"] is None) == (record["engine"] != "espeak")
