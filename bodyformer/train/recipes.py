@@ -52,6 +52,10 @@ _V10_TUNE = {"free_run_figures": True, "free_run_every": 2, "gesture_weight": 3.
              "motion_dropout_fraction": 0.0, "lr": 3e-4, "warmup_fraction": 0.1, "rollout_windows": 2}
 # demo v12: any voice (issue 39): the level-normalised front-end, and training on recording variants
 _ANY_VOICE = {"speech_front_end": "level-normalised", "audio_variants": 4, "varied_audio": 0.5}
+# demo v13: one default for the open issues: any voice (39), half the windows mirrored so that the latent
+# chooses the hand (39), a quarter of the batches cut short as live streams' bounded windows are (43), and
+# trigger phrases heard as their gesture tags in a third of the windows (41)
+_V13 = _ANY_VOICE | {"mirrored": 0.5, "short_windows": 0.25, "tagged_words": 0.3}
 
 
 def _steps(extra: dict[str, object]) -> tuple[TrainingStep, ...]:
@@ -66,6 +70,8 @@ RECIPES = {recipe.name: recipe for recipe in (
            "demo", 11, _steps({}), ExportStep("styles", 0.3, 1.0)),
     Recipe("demo-v12", "demo v11's recipe hearing any voice: the level-normalised front-end and recording variants",
            "demo", 12, _steps(_ANY_VOICE), ExportStep("styles", 0.3, 1.0), threads=2),
+    Recipe("demo-v13", "demo v12's recipe, mirrored, cut short and tagged: the hand, live windows and gesture tags",
+           "demo", 13, _steps(_V13), ExportStep("styles", 0.3, 1.0), threads=2),
 )}
 
 

@@ -74,4 +74,4 @@ def test_a_recipe_runs_its_steps_into_one_run_and_exports(tmp_path, monkeypatch,
 
 def test_an_unknown_recipe_is_one_line_naming_the_recipes(capsys):
     assert main(["recipe", "demo-v99", "--corpus", "c", "--out", "o"]) == 2
-    assert "no recipe 'demo-v99'; the recipes: demo-v10, demo-v11, demo-v12" in capsys.readouterr().err
+    assert "no recipe 'demo-v99'; the recipes: demo-v10, demo-v11, demo-v12, demo-v13" in capsys.readouterr().err
