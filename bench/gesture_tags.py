@@ -19,7 +19,7 @@ evaluate` trains it), on forward kinematics of the samples on a test recording's
   there anyway).
 - ground truth: the same detection around the start of every trained phrasing of the class in the
   corpus's test split, on the capture itself: the reference the issue holds tags to (at least this,
-  less 10 points).
+  less 10 points); within WINDOW_S as for tags, and in `bodyformer evaluate`'s window.
 - none: for each class, `--sentences` sentences holding a trained phrasing of it, every word of the
   phrase tagged `none`; no gesture: the detector finds none where `bodyformer evaluate` searches
   (SEARCH_BEFORE_S before the phrase to SEARCH_AFTER_S after its start). Untagged: the same without
@@ -100,8 +100,10 @@ class Bench:
         return [self.classifier.detect(positions, lo, hi).label for positions in self.body.positions(rotations)]
 
 
-def ground_truth_rates(classifier: GestureClassifier, test: list[EvaluationRecording]) -> dict[str, float]:
-    """Per class, how often the detector recognises it on the capture around a trained phrasing's start."""
+def ground_truth_rates(classifier: GestureClassifier, test: list[EvaluationRecording], before_s: float,
+                       after_s: float) -> dict[str, float]:
+    """Per class, how often the detector recognises it on the capture in strokes starting from `before_s`
+    before a trained phrasing's start to `after_s` after it."""
     hits: dict[str, list[bool]] = {c: [] for c in GESTURE_CLASSES}
     for recording in test:
         positions = recording.ground_truth_positions
@@ -109,7 +111,7 @@ def ground_truth_rates(classifier: GestureClassifier, test: list[EvaluationRecor
             if label.held_out or label.gesture not in hits:
                 continue
             start = label.phrase_span[0]
-            lo, hi = int((start - WINDOW_S) * FPS), int((start + WINDOW_S) * FPS) + 1
+            lo, hi = int((start - before_s) * FPS), int((start + after_s) * FPS) + 1
             hits[label.gesture].append(classifier.detect(positions, lo, hi).label == label.gesture)
     return {c: float(np.mean(v)) if v else float("nan") for c, v in hits.items()}
 
@@ -135,7 +137,8 @@ def main(argv: list[str] | None = None) -> None:
         classifier = train_classifier(load_split(args.corpus, "train"))
         test = load_split(args.corpus, "test")
         bench = Bench(model, test[0], classifier, args.samples, args.seed)
-        truth = ground_truth_rates(classifier, test)
+        truth = ground_truth_rates(classifier, test, WINDOW_S, WINDOW_S)
+        truth_evaluate = ground_truth_rates(classifier, test, SEARCH_BEFORE_S, SEARCH_AFTER_S)
         espeak = Espeak()
         rng = np.random.default_rng(args.seed)
         rows = {}
@@ -167,7 +170,8 @@ def main(argv: list[str] | None = None) -> None:
                 cue_plain += [label == gesture for label in found]
             rows[gesture] = {"tagged": float(np.mean(tagged)), "tagged_family": float(np.mean(family)),
                              "untagged": float(np.mean(untagged)),
-                             "ground_truth": truth[gesture], "none_tagged_no_gesture": float(np.mean(none_tagged)),
+                             "ground_truth": truth[gesture], "ground_truth_evaluate": truth_evaluate[gesture],
+                             "none_tagged_no_gesture": float(np.mean(none_tagged)),
                              "phrase_untagged_no_gesture": float(np.mean(none_plain)),
                              "phrase_untagged_recognised": float(np.mean(cue_plain)), "count": len(tagged)}
             print(f"{gesture}: {rows[gesture]}", file=sys.stderr)
@@ -175,10 +179,11 @@ def main(argv: list[str] | None = None) -> None:
     print(f"\n{model_dir.parent.name} v{model.manifest.version}: {args.sentences} sentences x {args.samples} samples "
           f"per class, seed {args.seed}; recognised within {WINDOW_S} s of the tagged word\n")
     print("| class | tagged: recognised | tagged: family | untagged: recognised | ground truth, trained phrasings | "
-          "phrase tagged none: no gesture | phrase untagged: no gesture | phrase untagged: recognised |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
-    columns = ("tagged", "tagged_family", "untagged", "ground_truth", "none_tagged_no_gesture", "phrase_untagged_no_gesture",
-               "phrase_untagged_recognised")
+          "ground truth, evaluate's window | phrase tagged none: no gesture | phrase untagged: no gesture | "
+          "phrase untagged: recognised |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    columns = ("tagged", "tagged_family", "untagged", "ground_truth", "ground_truth_evaluate", "none_tagged_no_gesture",
+               "phrase_untagged_no_gesture", "phrase_untagged_recognised")
     for gesture, row in rows.items():
         print(f"| {gesture} | " + " | ".join(f"{100 * row[c]:.0f}%" for c in columns) + " |")
     means = {c: float(np.nanmean([row[c] for row in rows.values()])) for c in columns}
