@@ -20,6 +20,7 @@ from collections.abc import AsyncIterator, Callable, Iterator
 from typing import TypeVar
 
 from service.admission import Deadline, InferencePool, check_parameters
+from service.avatars import Avatars, avatar_header
 from service.errors import ShuttingDown
 from service.live_streams import LiveStreams
 from service.logs import RequestContext
@@ -39,7 +40,8 @@ class DataPlane:
         self.registry = registry
         self.metrics = metrics
         self._pool = InferencePool(settings, metrics)
-        self._core = RequestCore(settings.max_audio_seconds)
+        self.avatars = Avatars(settings.model_store, settings.avatar_limits(), settings.avatar_cache_size)
+        self._core = RequestCore(settings.max_audio_seconds, self.avatars)
         self.live_streams = LiveStreams(settings, registry, metrics)
         self._draining = False
         self._closed = False
@@ -211,6 +213,8 @@ class DataPlane:
                 stop: threading.Event) -> Iterator[StreamEvent]:
         started = time.perf_counter()
         features, header = self._core.prepare(model, ctx.model, request)
+        avatar = self._core.avatar(model, request)
+        header = avatar_header(header, avatar)
         ctx.audio_seconds = round(header.audio_seconds, 3)
         yield header
         chunk_frames = request.chunk_frames or self.settings.stream_chunk_frames
@@ -220,7 +224,8 @@ class DataPlane:
             if stop.is_set():
                 return
             frames += chunk.rotations.shape[1]
-            yield FrameChunk(chunk.start_frame, model.quaternions(chunk.rotations))
+            on_avatar = chunk.rotations if avatar is None else avatar.rotations(chunk.rotations)
+            yield FrameChunk(chunk.start_frame, model.quaternions(on_avatar))
         ctx.frames = frames
         yield StreamEnd(frames, time.perf_counter() - started)
 

@@ -17,7 +17,7 @@ Every field has a scope and a moment (a field's metadata):
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
@@ -73,6 +73,13 @@ def header_fields(moment: str = WHOLE, stream: bool = False) -> tuple[str, ...]:
 
 def field_doc(name: str) -> str:
     return next(f.metadata["doc"] for f in fields(MotionHeader) if f.name == name)
+
+
+def on_avatar(header: MotionHeader, joints: Sequence[str], parents: Sequence[int],
+              humanoid_bones: Sequence[str]) -> MotionHeader:
+    """The header of motion retargeted onto a user's avatar (service.avatars): the avatar's joints, in
+    the order of every frame's rotations, their parents and humanoid bones instead of the model's."""
+    return replace(header, joints=list(joints), parents=list(parents), humanoid_bones=list(humanoid_bones))
 
 
 def header_json(header: MotionHeader, names: Sequence[str]) -> dict[str, Any]:

@@ -7,7 +7,7 @@ import json
 import zipfile
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Literal, get_args
+from typing import TYPE_CHECKING, Literal, get_args
 
 import numpy as np
 import orjson
@@ -18,6 +18,9 @@ from bodyformer.speech.words import Word, WordTimingError, WordTimings
 from service.errors import InvalidInput
 from service.header import FILE_HEADERS, GLTF_EXTRAS, MotionHeader, header_fields, header_json
 from service.registry import ServedModel
+
+if TYPE_CHECKING:
+    from bodyformer.runtime.avatar import AvatarAnimation
 
 Encoding = Literal["container", "pcm_s16le", "pcm_f32le"]  # container: WAV, FLAC, OGG or MP3
 MAX_SEED = 2**31 - 1  # sample i uses seed + i; kept small enough for every client's integers
@@ -43,6 +46,11 @@ class GenerateRequest:
     chunk_frames: int | None = None  # streams only; None: settings.stream_chunk_frames
     timeout: float | None = None  # the client's own deadline in seconds (gRPC); None: settings'
     transcript: str | None = None  # instead of words: a plain transcript the data plane aligns to the audio
+    # your own character (service.avatars): a GLB, VRM or BVH file, or a name baked into the store, and
+    # VRM humanoid bone names -> the avatar's node names, over the bones found
+    avatar: bytes | None = None
+    avatar_name: str | None = None
+    bone_map: dict[str, str] | None = None
 
 
 @dataclass(frozen=True)
@@ -57,6 +65,9 @@ class LiveStart:
     temperature: float = 1.0
     lookahead_seconds: float | None = None  # None: settings.live_lookahead_seconds
     chunk_frames: int | None = None  # None: settings.live_chunk_frames
+    avatar: bytes | None = None  # as GenerateRequest's
+    avatar_name: str | None = None
+    bone_map: dict[str, str] | None = None
 
 
 @dataclass(frozen=True)
@@ -119,11 +130,18 @@ class Motion:
     header: MotionHeader
     rotations: np.ndarray  # [N, T, J, 3, 3] local joint rotations
     model: ServedModel
+    avatar: AvatarAnimation | None = None  # the motion on the request's avatar (service.avatars), else None
+
+    @cached_property
+    def frames(self) -> np.ndarray:
+        """[N, T, B, 3, 3] the rotations every answer carries: the model's joints', or on an avatar the
+        value of each of its nodes."""
+        return self.rotations if self.avatar is None else self.avatar.rotations(self.rotations)
 
     @cached_property
     def quaternions(self) -> np.ndarray:
         """[N, T, J, 4] (w, x, y, z), w >= 0: the rotations both transports send."""
-        return self.model.quaternions(self.rotations)
+        return self.model.quaternions(self.frames)
 
     def json(self) -> bytes:
         """Every sample as REST's JSON answer (and the CLI's --format json): the header's answer fields,
@@ -134,7 +152,9 @@ class Motion:
         return orjson.dumps(body, option=orjson.OPT_SERIALIZE_NUMPY)
 
     def bvh(self, sample: int) -> str:
-        """One sample as BVH text on the model's reference skeleton."""
+        """One sample as BVH text on the model's reference skeleton, or on the avatar's hierarchy."""
+        if self.avatar is not None:
+            return self.avatar.bvh(self.frames[sample])
         return self.model.bvh(self.rotations[sample])
 
     def extras(self) -> dict:
@@ -152,6 +172,10 @@ class Motion:
     def files(self, answer_format: str) -> list[tuple[str, bytes]]:
         """The answer's files with their names: one GLB holding an animation per sample, or a BVH or
         VRMA per sample (the names a zip of several holds)."""
+        if answer_format == "glb" and self.avatar is not None:  # the user's own file, animated
+            seeds = self.header.seeds
+            return [(self.name("glb"), self.avatar.glb(self.frames, [self.model.animation_files.name(s) for s in seeds],
+                                                       [{"seed": s, **self.extras()} for s in seeds]))]
         if answer_format == "glb":
             return [(self.name("glb"), self.model.glb(self.rotations, self.header.seeds, self.extras()))]
         return [(self.name(answer_format, seed), self._sample_file(answer_format, i))
@@ -171,6 +195,9 @@ class Motion:
     def _sample_file(self, answer_format: str, sample: int) -> bytes:
         if answer_format == "bvh":
             return self.bvh(sample).encode()
+        if self.avatar is not None and self.avatar.avatar.kind != "vrm":
+            raise InvalidInput(f"format=vrma plays on VRM avatars, and this avatar is a {self.avatar.avatar.kind.upper()} "
+                               "without a VRM humanoid: ask for format=glb (your own file, animated) or bvh", "format")
         try:
             return self.model.vrma(self.rotations[sample], self.header.seeds[sample], self.extras())
         except ValueError as error:  # a skeleton without the humanoid bones VRM needs

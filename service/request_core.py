@@ -16,14 +16,16 @@ import secrets
 
 import numpy as np
 
+from bodyformer.runtime.avatar import AvatarAnimation
 from bodyformer.speech.align import AlignmentError, TranscriptAligner, words_for_audio
 from bodyformer.speech.audio import AudioError, decode_audio, decode_pcm
 from bodyformer.speech.features import SpeechFeatures
 from bodyformer.speech.gesture_tags import GestureTagError
 from bodyformer.speech.words import WordTimingError
+from service.avatars import Avatars, avatar_header
 from service.errors import InvalidInput
 from service.header import MotionHeader, motion_header
-from service.messages import MAX_SEED, GenerateRequest, Motion, words_invalid
+from service.messages import MAX_SEED, GenerateRequest, LiveStart, Motion, words_invalid
 from service.registry import ServedModel
 
 
@@ -31,8 +33,9 @@ class RequestCore:
     """`max_audio_seconds`: longer audio is refused (None: no limit). Thread-safe: one serves every
     inference thread."""
 
-    def __init__(self, max_audio_seconds: float | None) -> None:
+    def __init__(self, max_audio_seconds: float | None, avatars: Avatars | None = None) -> None:
         self.max_audio_seconds = max_audio_seconds
+        self.avatars = avatars  # None: requests with an avatar are refused
         self._aligner = TranscriptAligner()  # for requests with a transcript instead of word timings
 
     def prepare(self, model: ServedModel, name: str, request: GenerateRequest) -> tuple[SpeechFeatures, MotionHeader]:
@@ -58,9 +61,18 @@ class RequestCore:
 
     def generate(self, model: ServedModel, name: str, request: GenerateRequest) -> Motion:
         """Every sample at once."""
+        avatar = self.avatar(model, request)  # before any work: a bad avatar costs nothing
         features, header = self.prepare(model, name, request)
         generation = model.generate(features, request.num_samples, header.seeds[0], request.temperature)
-        return Motion(header, generation.rotations, model)
+        return Motion(avatar_header(header, avatar), generation.rotations, model, avatar=avatar)
+
+    def avatar(self, model: ServedModel, request: GenerateRequest | LiveStart) -> AvatarAnimation | None:
+        """The model's motion on the request's avatar, None for a request without one."""
+        if self.avatars is None:
+            if request.avatar or request.avatar_name:
+                raise InvalidInput("this server takes no avatars", "avatar")
+            return None
+        return self.avatars.animation(model, request.avatar, request.avatar_name, request.bone_map)
 
     def _decode(self, request: GenerateRequest, rate: int) -> np.ndarray:
         limit = self.max_audio_seconds

@@ -197,11 +197,12 @@ def _subtree(children: list[list[int]], b: int) -> list[int]:
 
 def _canonical_turn(rig: Rig, bones: tuple[str, ...]) -> np.ndarray:
     """The rotation [3, 3] taking the rig's world to the model's: its up (hips to head) to +Y, its left
-    (right upper arm to left) to +X."""
+    (right thigh to left, as NormalizedHumanoid's hips have it; without legs, right upper arm to left) to +X."""
     at = {b: rig.positions[j] for j, b in enumerate(bones) if b}
     up = at["head"] - at["hips"]
     up /= np.linalg.norm(up)
-    left = at["leftUpperArm"] - at["rightUpperArm"]
+    side = "UpperLeg" if "leftUpperLeg" in at and "rightUpperLeg" in at else "UpperArm"
+    left = at[f"left{side}"] - at[f"right{side}"]
     left = left - np.dot(left, up) * up
     left /= np.linalg.norm(left)
     return np.stack([left, up, np.cross(left, up)])  # rows: the rig's axes onto the model's X, Y, Z

@@ -18,7 +18,8 @@ STORE_ENV = "BODYFORMER_MODEL_STORE"
 DEFAULT_MODEL_ENV = "BODYFORMER_DEFAULT_MODEL"
 DEFAULT_ALIAS = "default"
 DEFAULT_TEXT_ENCODER = "text-encoders/all-minilm-l6-v2"  # relative to the store, shared by models
-SHARED_DIRS = {"text-encoders"}  # in the store, but not models
+AVATARS_DIR = "avatars"  # avatars baked into the store: avatars/NAME.glb (service.avatars)
+SHARED_DIRS = {"text-encoders", AVATARS_DIR}  # in the store, but not models
 # A name is one path component of safe characters: no "/", no "..", no leading dot or dash.
 _NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,127}")
 _REF = re.compile(rf"(?P<name>{_NAME.pattern})(?:@(?P<version>[0-9]{{1,9}}))?")

@@ -92,12 +92,19 @@ class GenerateParams(BaseModel):
                                                        "(e.g. json-milliseconds); absent: detected")
     transcript: str | None = Field(None, description="instead of `words`: the plain text spoken, which the server "
                                                      "aligns to the audio")
+    avatar_name: str | None = Field(None, description="instead of an `avatar` file: an avatar baked into the server's "
+                                                      "store (GET /v1/avatars lists them)")
+    bone_map: dict[str, str] | str | None = Field(None, description="with an avatar, JSON: VRM humanoid bone names to "
+                                                                    "the avatar's node names, over the bones found, "
+                                                                    'e.g. {"leftHand": "hand_l"}')
 
 
 class GenerateJSON(GenerateParams):
     """`application/json` body, for clients that cannot send multipart."""
 
     audio_base64: str = Field(description="the audio file (or raw PCM), base64-encoded")
+    avatar_base64: str | None = Field(None, description="your avatar (GLB, VRM or BVH), base64-encoded: the answer "
+                                                        "is on its skeleton")
     words: Any = Field(None, description='word timings: [{"word", "start", "end"}] in seconds, '
                                          '{"words": [...]}, or the text of any supported format')
 
@@ -108,6 +115,9 @@ class GenerateMultipart(GenerateParams):
     audio: bytes = Field(json_schema_extra={"format": "binary"})
     words: bytes | str | None = Field(None, json_schema_extra={"format": "binary"},
                                       description="word timings: a file (JSON, TSV, TextGrid) or JSON text")
+    avatar: bytes | None = Field(None, json_schema_extra={"format": "binary"},
+                                 description="your avatar (GLB, VRM or BVH): the answer is on its skeleton, and "
+                                             "format=glb is your own file with one animation a sample added")
 
 
 class Sample(BaseModel):

@@ -1,0 +1,178 @@
+"""Your own character over the service: an `avatar` upload (or `avatar_name` baked into the store) and the
+answers on its skeleton, JSON, BVH and the user's own GLB with the animations added; and bad avatars
+refused with a 400 (413 for size) that says what is wrong. The avatar here is the service's own GLB answer
+(a skinned skeleton that rests in the T-pose), so the motion on it must equal the model's own; rigs made in
+Blender are tests/runtime/test_avatar_retarget.py's."""
+from __future__ import annotations
+
+import json
+import struct
+
+import numpy as np
+import pytest
+
+import gltfkit
+from bodyformer.motion import forward_kinematics, read_bvh
+from servicekit import multipart
+
+SEED = 3
+
+
+def post(server, speech, avatar: bytes | None = None, **fields):
+    request = multipart(speech, **fields)
+    if avatar is not None:
+        request["files"]["avatar"] = ("me.glb", avatar, "model/gltf-binary")
+    return server.rest.post("/v1/models/default/generate", **request)
+
+
+@pytest.fixture(scope="module")
+def avatar(server, speech) -> bytes:
+    """The model's own skeleton as a GLB (format=glb), with its animation taken out: a user's file."""
+    answer = post(server, speech, format="glb", seed=SEED)
+    assert answer.status_code == 200, answer.text
+    return answer.content
+
+
+def chunks(glb: bytes) -> tuple[dict, bytes]:
+    length = struct.unpack_from("<I", glb, 12)[0]
+    return json.loads(glb[20:20 + length]), glb[28 + length:]
+
+
+def test_on_the_models_own_skeleton_the_motion_is_the_models_own(server, speech, avatar):
+    plain = post(server, speech, seed=SEED).json()
+    answer = post(server, speech, avatar, seed=SEED)
+    assert answer.status_code == 200, answer.text
+    body = answer.json()
+    assert body["joints"] == plain["joints"] and body["parents"] == plain["parents"]
+    assert body["humanoid_bones"] == plain["humanoid_bones"]
+    ours, theirs = np.array(body["samples"][0]["frames"]), np.array(plain["samples"][0]["frames"])
+    # the avatar's nodes rest in the T-pose, the model's BVH rotations are from its own rest: compare where bones go
+    document, _ = chunks(avatar)
+    rest = gltfkit.rest_matrices(gltfkit.load(avatar))[1]
+    assert ours.shape == theirs.shape and np.isfinite(ours).all()
+    bvh = read_bvh(post(server, speech, avatar, seed=SEED, format="bvh").text)
+    model = read_bvh(post(server, speech, seed=SEED, format="bvh").text)
+    assert bvh.skeleton.names == model.skeleton.names
+    at = forward_kinematics(bvh.skeleton, bvh.rotations(), bvh.root_positions(), bvh.translations())
+    expected = forward_kinematics(model.skeleton, model.rotations(), model.root_positions(), model.translations())
+    # the same motion: every joint below the hips where the model puts it relative to them, in centimetres
+    # (joints above the hips, folded into them, stay at rest on an avatar)
+    hips = body["humanoid_bones"].index("hips")
+    np.testing.assert_allclose((at - at[:, hips:hips + 1])[:, hips:], (expected - expected[:, hips:hips + 1])[:, hips:],
+                               atol=1e-3)
+    assert len(document["nodes"]) == len(rest)
+
+
+def test_glb_is_the_users_own_file_with_one_animation_a_sample_added(server, speech, avatar):
+    answer = post(server, speech, avatar, seed=SEED, num_samples=2, format="glb")
+    assert answer.status_code == 200, answer.text
+    before, before_bin = chunks(avatar)
+    after, after_bin = chunks(answer.content)
+    assert after_bin[:len(before_bin)] == before_bin  # every byte of the user's binary kept
+    for key in before:
+        if key not in ("animations", "accessors", "bufferViews", "buffers"):
+            assert after[key] == before[key], key
+        elif key != "buffers":
+            assert after[key][:len(before[key])] == before[key], key
+    names = [a["name"] for a in after["animations"]]
+    assert names == [a["name"] for a in before["animations"]] + ["demo-v1-seed3", "demo-v1-seed4"]
+    gltf = gltfkit.load(answer.content)
+    _, positions = gltfkit.animated_positions(gltf, len(before["animations"]))
+    bvh = read_bvh(post(server, speech, avatar, seed=SEED, format="bvh").text)
+    at = forward_kinematics(bvh.skeleton, bvh.rotations(), bvh.root_positions(), bvh.translations()) / 100
+    np.testing.assert_allclose(positions - positions[:, :1], at - at[:, :1], atol=1e-4)
+
+
+def test_vrma_needs_a_vrm_avatar(server, speech, avatar):
+    answer = post(server, speech, avatar, format="vrma")
+    assert answer.status_code == 400 and answer.json()["field"] == "format"
+    assert "VRM" in answer.json()["detail"] and "format=glb" in answer.json()["detail"]
+
+
+def _with_document(avatar: bytes, change) -> bytes:
+    document, binary = chunks(avatar)
+    change(document)
+    text = json.dumps(document).encode()
+    text += b" " * (-len(text) % 4)
+    return b"".join([struct.pack("<4sII", b"glTF", 2, 28 + len(text) + len(binary)),
+                     struct.pack("<II", len(text), 0x4E4F534A), text, struct.pack("<II", len(binary), 0x004E4942),
+                     binary])
+
+
+def _cycle(document: dict) -> None:
+    document["nodes"][0]["children"] = document["nodes"][0].get("children", []) + [0]
+
+
+def _loop(document: dict) -> None:
+    document["nodes"][3]["children"] = [1]
+    document["nodes"][0]["children"] = [c for c in document["nodes"][0].get("children", []) if c != 1]
+
+
+@pytest.mark.parametrize("damage, says", [
+    (lambda a: a[:len(a) // 2], "truncated"),
+    (lambda a: a[:12] + struct.pack("<I", 10**7) + a[16:], "past the file's end"),
+    (lambda a: _with_document(a, lambda d: d["accessors"][0].update(count=10**6)), "past the end of its bufferView"),
+    (lambda a: _with_document(a, _cycle), "own child"),
+    (lambda a: _with_document(a, _loop), "two parents or is its own child|cycle"),
+    (lambda a: _with_document(a, lambda d: d.pop("skins")), "no skin"),
+    (lambda a: b"solid box\nfacet normal 0 0 1\n", "glTF binary"),
+    (lambda a: _with_document(a, lambda d: [n.update(name=f"thing{k}") for k, n in enumerate(d["nodes"])] and None),
+     None),
+])
+def test_bad_avatars_get_a_400_that_says_what_is_wrong(server, speech, avatar, damage, says):
+    answer = post(server, speech, damage(avatar))
+    if says is None:  # names that say nothing: mapped by the tree's shape instead
+        assert answer.status_code == 200, answer.text
+        return
+    assert answer.status_code == 400, answer.text
+    assert answer.json()["field"] == "avatar"
+    import re
+    assert re.search(says, answer.json()["detail"]), answer.json()["detail"]
+
+
+def test_names_that_say_nothing_map_by_shape_and_bone_map_overrides_with_a_clear_error(server, speech, avatar):
+    def rename(document: dict) -> None:
+        for node in document["nodes"]:
+            node["name"] = {"Hand_L": "paw_left", "Hand_R": "paw_right"}.get(node.get("name"), node.get("name"))
+    answer = post(server, speech, _with_document(avatar, rename))
+    assert answer.status_code == 200, answer.text
+    assert answer.json()["humanoid_bones"][answer.json()["joints"].index("paw_left")] == "leftHand"
+    swapped = post(server, speech, avatar, bone_map=json.dumps({"rightHand": "Hand_L"}))
+    assert swapped.status_code == 400 and swapped.json()["field"] == "avatar"
+    detail = swapped.json()["detail"]
+    assert "no leftHand (by the joints' names and bone_map)" in detail and "rightHand='Hand_L'" in detail, detail
+    wrong = post(server, speech, avatar, bone_map=json.dumps({"leftHand": "nothing"}))
+    assert wrong.status_code == 400 and wrong.json()["field"] == "bone_map" and "'nothing'" in wrong.json()["detail"]
+    not_json = post(server, speech, avatar, bone_map="{leftHand")
+    assert not_json.status_code == 400 and not_json.json()["field"] == "bone_map"
+
+
+def test_limits_on_size_and_nodes_are_settings(make_server, model_store, speech, avatar):
+    small = make_server(model_store, max_avatar_bytes=len(avatar) - 1, max_avatar_nodes=5)
+    answer = post(small, speech, avatar)
+    assert answer.status_code == 413 and answer.json()["field"] == "avatar", answer.text
+    few = make_server(model_store, max_avatar_nodes=5)
+    answer = post(few, speech, avatar)
+    assert answer.status_code == 413 and "nodes; the limit is 5" in answer.json()["detail"]
+
+
+def test_the_default_body_limit_admits_a_64_mib_avatar(server, speech):
+    big = b"glTF" + b"\0" * (64 * 1024 * 1024 - 4)  # refused for what it is, not for its size
+    answer = post(server, speech, big)
+    assert answer.status_code == 400 and answer.json()["field"] == "avatar", answer.text
+    too_big = post(server, speech, big + b"\0")
+    assert too_big.status_code == 413 and too_big.json()["field"] == "avatar"
+
+
+def test_avatars_baked_into_the_store(make_server, store_copy, speech, avatar):
+    (store_copy / "avatars").mkdir()
+    (store_copy / "avatars" / "mannequin.glb").write_bytes(avatar)
+    server = make_server(store_copy)
+    assert server.rest.get("/v1/avatars").json() == {"avatars": ["mannequin"]}
+    assert [m["name"] for m in server.rest.get("/v1/models").json()["models"]] == ["demo"]  # not taken for a model
+    named = post(server, speech, seed=SEED, avatar_name="mannequin")
+    uploaded = post(server, speech, avatar, seed=SEED)
+    assert named.status_code == 200 and named.json()["samples"] == uploaded.json()["samples"]
+    unknown = post(server, speech, avatar_name="nobody")
+    assert unknown.status_code == 400 and unknown.json()["field"] == "avatar_name"
+    assert "mannequin" in unknown.json()["detail"]
