@@ -27,6 +27,9 @@ _OPTIONS = {
     "--request-timeout": ("request_timeout_seconds", float, "deadline per request in seconds (default 120)"),
     "--step-engine": ("step_engine", str, "on: one batched decoder step for all generations (default); off: each alone"),
     "--max-live-streams": ("max_live_streams", int, "live streams at once; beyond: RESOURCE_EXHAUSTED (default 16)"),
+    "--live-encoder-context-frames": ("live_encoder_context_frames", int,
+                                      "frames of a live stream's window for every model, instead of each "
+                                      "manifest's encoder_context_frames (default: the manifest's)"),
     "--log-level": ("log_level", str, "DEBUG, INFO, WARNING (default INFO)"),
 }
 

@@ -17,7 +17,9 @@ across windows. The two modes differ in how the new window takes over:
   `seed_frames // 2` frames (an offset decaying over as many frames: inertialization). A frame is
   decoded once `lookahead` more have arrived, and the window is re-encoded over what has arrived
   whenever the frame about to be decoded would otherwise hear less than that; the decoder continues
-  its cache across those re-encodings (Stepper.set_memory).
+  its cache across those re-encodings (Stepper.set_memory). A model trained for it (the manifest's
+  `encoder_context_frames`, issue 43) decodes a live stream in windows that short, so a re-encoding
+  costs the same at any point of a stream however long the model's own window is.
 
 Both decode through a runtime.stepping.Stepper and yield (first frame, normalised poses [N,t,6J]) for
 frames that are final, at most `chunk_frames` at a time.
@@ -137,8 +139,11 @@ class LiveDecoder(WindowedDecoder):
     """A live stream, decoded as its speech arrives (see the module docstring)."""
 
     def __init__(self, encoder: ort.InferenceSession, decoder: Stepper, eta: np.ndarray, inputs: WindowInputs,
-                 window: int, seed_frames: int, chunk_frames: int, lookahead: int) -> None:
-        super().__init__(encoder, decoder, eta, inputs, window, seed_frames, chunk_frames, forced=seed_frames)
+                 window: int, seed_frames: int, chunk_frames: int, lookahead: int,
+                 context: int | None = None) -> None:
+        """`context`: the frames of a window, if not `window` (the model's)."""
+        super().__init__(encoder, decoder, eta, inputs, window if context is None else context, seed_frames,
+                         chunk_frames, forced=seed_frames)
         self.lookahead = lookahead
 
     def decode(self, ready: int, available: int, total: int | None) -> Iterator[tuple[int, np.ndarray]]:

@@ -79,7 +79,7 @@ class Network:
 STATED_ELSEWHERE = {"d_model": "latent_dim", "window": "window_frames", "pose_dim": "pose_dim",
                     "speech_dim": "speech_dim"}
 _OPTIONAL = {"training_data", "licence", "evaluation", "created", "humanoid_bones", "speech_front_end",
-             "gesture_tags", "gestures"}
+             "gesture_tags", "gestures", "encoder_context_frames"}
 
 
 @dataclass(frozen=True)
@@ -107,6 +107,9 @@ class ModelManifest:
     humanoid_bones: tuple[str, ...] = ()
     # what the model hears of the log-mel (speech.front_end); manifests written before it had one heard it as computed
     speech_front_end: str = DEFAULT_FRONT_END
+    # the frames a live stream's window holds, so its encoder hears at most that many a chunk, for a model
+    # trained on windows that short (issue 43; runtime.decoding.LiveDecoder); None: window_frames
+    encoder_context_frames: int | None = None
     # the file of the gesture tags' word directions (speech.gesture_tags), "" for a version without them,
     # and the classes it holds (checked against the file when the model loads)
     gesture_tags: str = ""
@@ -182,6 +185,10 @@ class ModelManifest:
             raise ModelFileError(path, f"version {self.version} is not the directory name {directory.name!r}")
         if not 0 <= self.seed_frames < self.window_frames:
             raise ModelFileError(path, f"seed_frames {self.seed_frames} not in [0, window_frames)")
+        context = self.encoder_context_frames
+        if context is not None and (type(context) is not int or not self.seed_frames < context <= self.window_frames):
+            raise ModelFileError(path, f"encoder_context_frames {context!r} is not a whole number in "
+                                       f"(seed_frames, window_frames] = ({self.seed_frames}, {self.window_frames}]")
         for graph in ("encoder", "decoder_step"):
             if graph not in self.graphs:
                 raise ModelFileError(path, f"no {graph!r} graph")
@@ -212,7 +219,11 @@ class ModelManifest:
             raise ModelFileError(path, f"encoder input 'speech' is {speech[-1]} wide; the feature layout {self.speech_dim}")
 
     def to_dict(self) -> dict:
-        return asdict(self)
+        """The manifest as written; without an encoder context, as before there could be one."""
+        values = asdict(self)
+        if values["encoder_context_frames"] is None:
+            del values["encoder_context_frames"]
+        return values
 
     def save(self, directory: str | Path) -> Path:
         path = Path(directory) / MANIFEST_FILE

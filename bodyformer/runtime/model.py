@@ -59,13 +59,22 @@ def _load_npz(path: Path, keys: tuple[str, ...]) -> dict[str, np.ndarray]:
 
 
 class GestureModel:
-    def __init__(self, directory: str | Path, threads: int = 1, step_engine: bool = True) -> None:
+    def __init__(self, directory: str | Path, threads: int = 1, step_engine: bool = True,
+                 encoder_context_frames: int | None = None) -> None:
         """`step_engine`: batch the decoder steps of all this model's generations (runtime.step_engine),
-        where the version has decoder_batch.onnx; off, each generation steps alone."""
+        where the version has decoder_batch.onnx; off, each generation steps alone.
+        `encoder_context_frames`: the frames of a live stream's window, instead of the manifest's (None: its
+        own), to try a bounded encoder cost on a model trained without one (runtime.decoding.LiveDecoder)."""
         self.directory = Path(directory)
         self.threads = threads
         self.step_engine = step_engine
         self.manifest = ModelManifest.load(self.directory)
+        m = self.manifest
+        context = self.encoder_context_frames = (m.encoder_context_frames if encoder_context_frames is None
+                                                 else encoder_context_frames)
+        if context is not None and not m.seed_frames < context <= m.window_frames:
+            raise ValueError(f"an encoder context of {context} frames is not in (seed_frames, window_frames] = "
+                             f"({m.seed_frames}, {m.window_frames}]")
         self._encoder = self._decoder = self._engine = None
         self._featurizer: SpeechFeaturizer | None = None
 
@@ -205,7 +214,8 @@ class GestureModel:
                      chunk_frames: int, lookahead: int) -> LiveDecoder:
         """The decoding state of a live stream whose encoder inputs come from `inputs` as speech arrives;
         a frame is decoded once `lookahead` frames past it have arrived."""
-        return LiveDecoder(*self._decoder_arguments(inputs, num_samples, seed, temperature, chunk_frames), lookahead)
+        return LiveDecoder(*self._decoder_arguments(inputs, num_samples, seed, temperature, chunk_frames), lookahead,
+                           context=self.encoder_context_frames)
 
     def generate_stream(self, features: SpeechFeatures, num_samples: int = 1, seed: int = 0,
                         temperature: float = 1.0, chunk_frames: int = 20) -> Iterator[MotionChunk]:

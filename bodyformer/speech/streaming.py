@@ -27,8 +27,8 @@ from scipy.signal import resample_poly
 from bodyformer.speech.features import SpeechFeatures, SpeechFeaturizer, UtteranceEncoder
 from bodyformer.speech.gesture_tags import check_gesture_tag
 from bodyformer.constants import N_MELS
-from bodyformer.speech.mel import hop_length, log_mel, num_frames
-from bodyformer.speech.modes import speaking_modes
+from bodyformer.speech.mel import frame_span, hop_length, log_mel, num_frames
+from bodyformer.speech.modes import speaking_modes, split_utterances
 from bodyformer.speech.words import Word, WordTimingError, check_word_count
 
 _CACHED_UTTERANCES = 64  # a window holds a few dozen utterances at most
@@ -120,6 +120,7 @@ class StreamingSpeech:
         self.samples = 0  # samples at the model's rate so far
         self._mel = np.zeros((0, N_MELS), np.float32)  # after the front-end, of frames [_audio_start // hop, ...), each computed once
         self.words: list[Word] = []
+        self._settled = 0  # the words before this one touch no frame a range may still ask for (_settle_words)
         self.ended = False
 
     def add_audio(self, audio: np.ndarray) -> None:
@@ -156,6 +157,24 @@ class StreamingSpeech:
         """Frames whose every sample has arrived (and the last, partial one once the stream ended)."""
         return num_frames(self.samples, self.rate, self.fps) if self.ended else self.samples // self._hop
 
+    def _settle_words(self, start: int) -> list[Word]:
+        """The words that may still touch frames from `start` on: from the first word of the latest
+        utterance whose first frame is at or before `start` and whose words before have all ended by
+        then. Ranges never move back, and frames from `start` on get the same modes and words without
+        the utterances before it (an utterance owns only the frames of its span, and the mode segment
+        a frame is in begins at that utterance's first frame at the earliest), so a long stream's
+        features cost the same at minute 9 as at minute 1."""
+        known, pause, settle = self.words[self._settled:], self._featurizer.pause, 0
+        for utterance in split_utterances(known, pause)[1:]:
+            first = known[utterance[0]]
+            end = max(known[i].end for i in utterance)
+            # the words before it end `pause` or more before it starts (split_utterances)
+            if frame_span(first.start, end, self.fps, start + 1)[0] > start or first.start - pause > start / self.fps:
+                break
+            settle = utterance[0]
+        self._settled += settle
+        return known[settle:]
+
     def features(self, start: int, stop: int) -> SpeechFeatures:
         """Features of frames [start, stop) (stop <= available_frames); audio before `start` is
         forgotten, so ranges must not move back."""
@@ -174,15 +193,16 @@ class StreamingSpeech:
         if len(mel) < stop - start:  # the partial last frame: heard without moving the front-end on
             mel = np.concatenate([mel, self._front_end.peek(log_mel(audio[len(mel) * self._hop:], self.rate, self.fps))])
         offset, seconds = start / self.fps, len(audio) / self.rate
+        known = self._settle_words(start)
         # the range's words, in its own time, cut to it (a word that runs past the range's end
         # has not been heard to its end yet)
         words = [Word(w.word, max(0.0, w.start - offset), min(seconds, w.end - offset), w.gesture)
-                 for w in self.words if w.end > offset and w.start < offset + seconds]
+                 for w in known if w.end > offset and w.start < offset + seconds]
         words = [w for w in words if w.end > w.start]
         ranged = self._featurizer.compute(audio, words if self.words else None, mel)
         if not self.words:
             return ranged
         # every word known so far, at its own times: words sent ahead of their audio (a TTS engine knows its
         # text) make an utterance LS from its start, as a whole clip's modes do
-        mode, mode_time = speaking_modes(self.words, stop, self.fps, self._featurizer.pause)
+        mode, mode_time = speaking_modes(known, stop, self.fps, self._featurizer.pause)
         return SpeechFeatures(ranged.features, mode[start:], mode_time[start:], self.fps, True, tuple(words))

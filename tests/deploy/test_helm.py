@@ -18,6 +18,7 @@ VARIANTS = {
     "pvc-existing": ["--set", "modelStore.source=pvc", "--set", "modelStore.pvc.existingClaim=models"],
     "no-autoscaling": ["--set", "autoscaling.enabled=false", "--set", "podDisruptionBudget.enabled=false"],
     "service-monitor": ["--set", "metrics.serviceMonitor.enabled=true"],
+    "live-streams-hpa": ["--set", "autoscaling.liveStreams.enabled=true"],
 }
 
 
@@ -90,6 +91,12 @@ def test_scaling_disruption_and_scraping():
     assert hpa["apiVersion"] == "autoscaling/v2"
     assert hpa["spec"]["scaleTargetRef"]["name"] == deployment(docs)["metadata"]["name"]
     assert "replicas" not in deployment(docs)["spec"]  # the HPA owns it
+    assert [m["resource"]["name"] for m in hpa["spec"]["metrics"]] == ["cpu"]  # without the Prometheus adapter
+    (on_streams,) = by_kind(documents(helm_template(*VARIANTS["live-streams-hpa"])), "HorizontalPodAutoscaler")
+    cpu, streams = on_streams["spec"]["metrics"]  # CPU stays: the HPA scales to the larger of the two
+    assert cpu["resource"]["name"] == "cpu"
+    assert streams["pods"]["metric"]["name"] == "bodyformer_live_streams_open"  # the service's gauge
+    assert streams["pods"]["target"] == {"type": "AverageValue", "averageValue": "12"}
     assert len(by_kind(docs, "PodDisruptionBudget")) == 1
     annotations = deployment(docs)["spec"]["template"]["metadata"]["annotations"]
     assert annotations["prometheus.io/scrape"] == "true"

@@ -205,3 +205,82 @@ def test_manifests_name_a_known_front_end_or_none(model_dir, tmp_path):
     (copy / "model.json").write_text(json.dumps({**values, "speech_front_end": "loud"}))
     with pytest.raises(ModelFileError, match="speech_front_end 'loud'"):
         ModelManifest.load(copy)
+
+
+def long_speech(speech, copies=4):
+    """The fixture laid end to end: several windows of the random model, and many utterances."""
+    audio, rate, words = speech
+    seconds = len(audio) / rate
+    return (np.tile(audio, copies), rate,
+            [Word(w.word, w.start + k * seconds, w.end + k * seconds) for k in range(copies) for w in words])
+
+
+class _RecordedEncoder:
+    """The model's encoder session, noting how many frames each run heard."""
+
+    def __init__(self, session) -> None:
+        self._session, self.frames = session, []
+
+    def run(self, names, feeds):
+        self.frames.append(feeds["speech"].shape[1])
+        return self._session.run(names, feeds)
+
+
+def streamed(model, audio, rate, words, **kwargs) -> np.ndarray:
+    return np.concatenate([chunk.rotations for chunk, _, _ in stream(model, audio, rate, words, **kwargs)], axis=1)
+
+
+def test_an_encoder_context_of_the_whole_window_is_todays_decoding(model_dir, speech):
+    """A model whose manifest has no encoder context decodes live in its own windows, as it always did,
+    and a context of the whole window changes nothing."""
+    audio, rate, words = long_speech(speech)
+    plain, whole = GestureModel(model_dir), GestureModel(model_dir, encoder_context_frames=32)
+    for model in (plain, whole):
+        model.load()
+    assert plain.encoder_context_frames is None
+    assert "encoder_context_frames" not in plain.manifest.to_dict()  # manifests are written as before
+    assert streamed(plain, audio, rate, words, num_samples=2).tobytes() == \
+        streamed(whole, audio, rate, words, num_samples=2).tobytes()
+
+
+def test_with_an_encoder_context_a_chunk_encodes_a_bounded_window(model_dir, speech):
+    audio, rate, words = long_speech(speech)
+    model = GestureModel(model_dir, encoder_context_frames=16)
+    model.load()
+    recorded = model._encoder = _RecordedEncoder(model._encoder)
+    rotations = streamed(model, audio, rate, words, num_samples=2)
+    assert max(recorded.frames) == 16
+    assert rotations.shape[1] == -(-len(audio) * 20 // rate)
+    assert streamed(model, audio, rate, words, num_samples=2).tobytes() == rotations.tobytes()
+    assert len(decoding_window_starts(rotations.shape[1], 16, model.manifest.seed_frames)) > 10
+
+
+def test_an_encoder_context_outside_the_window_is_refused(model_dir, tmp_path):
+    for wrong in (8, 33):  # the seed frames (a window must move on), more than the model's window
+        with pytest.raises(ValueError, match=f"encoder context of {wrong} frames"):
+            GestureModel(model_dir, encoder_context_frames=wrong)
+    copy = tmp_path / "random" / "1"
+    shutil.copytree(model_dir, copy)
+    values = json.loads((copy / "model.json").read_text())
+    (copy / "model.json").write_text(json.dumps({**values, "encoder_context_frames": 12}))
+    assert GestureModel(copy).encoder_context_frames == 12
+    assert GestureModel(copy, encoder_context_frames=20).encoder_context_frames == 20
+    for wrong in (8, 33, 12.5, "12"):
+        (copy / "model.json").write_text(json.dumps({**values, "encoder_context_frames": wrong}))
+        with pytest.raises(ModelFileError, match="encoder_context_frames"):
+            ModelManifest.load(copy)
+
+
+def test_a_long_streams_modes_are_the_whole_clips_as_its_ranges_move_on(model, speech):
+    """The utterances a range has passed are left out of its modes' sums, which leaves the modes
+    of every range those of all the words at once."""
+    audio, rate, words = long_speech(speech, copies=6)
+    live = StreamingSpeech(model.featurizer, rate)
+    live.add_audio(audio)
+    for word in words:
+        live.add_word(word)
+    whole = model.features(audio, words)
+    for start in range(0, live.available_frames - 20, 7):
+        ranged = live.features(start, start + 20)
+        assert np.array_equal(ranged.mode, whole.mode[start:start + 20])
+        assert np.array_equal(ranged.mode_time, whole.mode_time[start:start + 20])

@@ -99,6 +99,14 @@ autoscaling:
   minReplicas: 2
   maxReplicas: 10
   targetCPUUtilizationPercentage: 70
+  # Scale on the live streams open a replica (bodyformer_live_streams_open), through the Prometheus
+  # adapter (docs/deployment.md has its rule), beside CPU. Off by default: without the adapter the metric
+  # cannot be read, and the HPA then never scales down. averageValue: streams a replica, a share of its
+  # max_live_streams (bodyformer_live_streams_limit) below the limit, so new replicas are up before it.
+  liveStreams:
+    enabled: false
+    metric: bodyformer_live_streams_open
+    averageValue: 12
 
 podDisruptionBudget:
   enabled: true
