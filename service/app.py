@@ -23,7 +23,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.types import ASGIApp, Receive, Scope, Send
 
 from service.api.deps import invalid_input
-from service.api.routes import generate, health, live_websocket, metrics, models, repository
+from service.api.routes import avatars, generate, health, live_websocket, metrics, models, repository
 from service.dataplane import DataPlane
 from service.errors import InvalidInput, PayloadTooLarge, ServiceError, TooManyRequests, Unauthorized, as_service_error, http_status
 from service.grpc_server import GrpcServer
@@ -49,8 +49,8 @@ def create_app(settings: Settings, model_factory=None) -> FastAPI:
     app = FastAPI(title="BodyFormer gesture service", version="1", lifespan=_lifespan,
                   summary="Speech in, 3D body gestures out (REST; gRPC on its own port)")
     app.state.settings, app.state.dataplane, app.state.grpc_port = settings, dataplane, None
-    for router in (generate.router, live_websocket.router, models.router, health.router, repository.router,
-                   metrics.router):
+    for router in (generate.router, live_websocket.router, models.router, avatars.router, health.router,
+                   repository.router, metrics.router):
         app.include_router(router)
     # the try-it page (built from web/) under /ui, so that no API path falls through to it
     app.mount("/ui", StaticFiles(directory=STATIC_DIR, html=True), name="web")
@@ -59,7 +59,7 @@ def create_app(settings: Settings, model_factory=None) -> FastAPI:
     app.add_exception_handler(ServiceError, _service_error)
     app.add_exception_handler(RequestValidationError, _validation_error)
     app.add_exception_handler(StarletteHTTPException, _http_error)
-    app.add_middleware(_BodyLimit, limit=settings.max_request_bytes)
+    app.add_middleware(_BodyLimit, limit=settings.max_body_bytes)  # the audio's limit and an avatar's
     app.middleware("http")(_request_context)  # added last: outermost, so it logs every answer
     return app
 

@@ -10,10 +10,12 @@ from pathlib import Path
 from pydantic import Field, SecretStr
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from bodyformer.runtime.avatar import AvatarLimits
 from bodyformer.runtime.store import project_store
 from bodyformer.speech.bounded_json import WORD_LIMITS, JsonLimits
 
 MIB = 1024 * 1024
+AVATAR_LIMITS = AvatarLimits()
 
 
 class Settings(BaseSettings):
@@ -48,6 +50,13 @@ class Settings(BaseSettings):
     max_words_bytes: int = Field(WORD_LIMITS.max_bytes, gt=0)
     max_json_depth: int = Field(WORD_LIMITS.max_depth, gt=0, le=200)  # json.loads recurses once a level
     max_json_items: int = Field(WORD_LIMITS.max_items, gt=0)  # array items and object members
+    # Users' avatars (service.avatars): an upload's size (the request body limit admits it beside the
+    # audio), a GLB's nodes (5,000 admits a MetaHuman with its face), a BVH's joints, and how many
+    # parsed avatars (and their retargetings) are kept by content hash.
+    max_avatar_bytes: int = Field(AVATAR_LIMITS.max_bytes, gt=0)
+    max_avatar_nodes: int = Field(AVATAR_LIMITS.max_nodes, gt=0)
+    max_avatar_bvh_joints: int = Field(AVATAR_LIMITS.max_bvh_joints, gt=0)
+    avatar_cache_size: int = Field(16, gt=0)
 
     # Inference runs on this many threads, off the event loop; each onnxruntime session gets
     # `onnx_threads` intra-op threads, and numpy's BLAS as many, so the two multiply to the cores used.
@@ -75,6 +84,15 @@ class Settings(BaseSettings):
     # On SIGTERM: readiness goes false, then in-flight requests and streams get this long.
     shutdown_grace_seconds: float = Field(30.0, ge=0)
     log_level: str = "INFO"
+
+    @property
+    def max_body_bytes(self) -> int:
+        """A whole REST body or gRPC message: the request's own limit, and an avatar beside it (base64
+        in a JSON body is 4/3 its size)."""
+        return self.max_request_bytes + self.max_avatar_bytes * 4 // 3 + 4
+
+    def avatar_limits(self) -> AvatarLimits:
+        return AvatarLimits(self.max_avatar_bytes, self.max_avatar_nodes, self.max_avatar_bvh_joints)
 
     def json_limits(self, max_bytes: int | None = None) -> JsonLimits:
         """The limits on one client document of at most `max_bytes` (None: a words document's)."""
