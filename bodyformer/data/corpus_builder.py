@@ -10,7 +10,7 @@ it held the hand up instead. Every recording
 draws from its own random stream (seed, index), so the corpus is the same for a seed whatever
 the order or number of worker processes.
 
-Demo corpus v13 speaks with Flite's and Festival's voices beside espeak-ng's (data.tts), places
+Demo corpus v4 (built for demo v13 into corpus/demo-v13) speaks with Flite's and Festival's voices beside espeak-ng's (data.tts), places
 over forty phrasings a class in families and context sentences (data.lexicon), and can keep an
 earlier corpus's test split as a fixed benchmark (`fixed_test`): its files and labels are copied
 unchanged, and the recordings its plan would have made for test go to `test-phrasings`, which

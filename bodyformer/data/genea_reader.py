@@ -22,7 +22,7 @@ from bodyformer.speech.audio import decode_audio
 from bodyformer.speech.word_formats import parse_words
 from bodyformer.speech.words import Word
 
-# test-phrasings: the demo corpus v13's held-out phrasings, contexts and voices, beside a test split
+# test-phrasings: demo corpus v4's held-out phrasings, contexts and voices, beside a test split
 # kept from an earlier corpus as a fixed benchmark; training reads train and val only
 PHRASINGS_SPLIT = "test-phrasings"
 SPLITS = ("train", "val", "test", PHRASINGS_SPLIT)

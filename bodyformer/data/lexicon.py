@@ -2,15 +2,16 @@
 
 Each gesture class has over forty phrasings in families: one family a way of saying it ("hi ...",
 "good morning ...", "welcome ..."), its members the template's synonyms and paraphrases. Whole
-families are held out of training (demo corpus v13; v2 to v12 held out one phrase a class), so a
+families are held out of training (demo corpus v4; v2 and v3 held out one phrase a class), so a
 test asks whether the model generalises from the words' meaning rather than from a sound it
-heard. The family of each class that holds the phrase v12 held out stays held out, so that v12's
+heard. The family of each class that holds the phrase v3 held out stays held out, so that v3's
 test split keeps its meaning as a benchmark.
 
 A phrase is spoken alone, before or after a neutral clause, or inside a context sentence of its
 class ("Hi folks, great to see all of you here."): a user's speech puts a trigger inside longer
-sentences, and v12, which never heard that, missed it. Some contexts are held out too. Neutral
-sentences and contexts hold none of the phrases, so only the phrases predict a gesture.
+sentences, and demo v11, trained on corpus v3, which never had them, missed it there. Some contexts
+are held out too. Neutral sentences and contexts hold none of the phrases, so only the phrases
+predict a gesture.
 """
 from __future__ import annotations
 
@@ -44,8 +45,8 @@ def _expand(*templates: str) -> tuple[str, ...]:
 
 
 _F = Family
-# The families of each class. The first held-out family of a class holds the phrase demo corpus v12
-# held out (its last phrase then); every other v12 phrase is in a trained family.
+# The families of each class. The first held-out family of a class holds the phrase demo corpus v3
+# held out (its last phrase then); every other v3 phrase is in a trained family.
 FAMILIES: dict[str, tuple[Family, ...]] = {
     "bow": (
         _F("thanks", _expand("thank you", "thank you {very much|so much|all|again}", "thanks a {lot|million}",
@@ -201,7 +202,7 @@ _CLAUSES = ("we talked about the numbers", "the office opened early", "the coffe
             "we cleaned the tables", "the story made sense", "the music was soft")
 _SHORT = ("okay", "alright", "not bad", "let me think", "hmm", "interesting", "probably", "fair enough",
           "right", "well, maybe", "I suppose", "sounds fine")
-# How a gesture sentence places its phrase (demo corpus v13 added "context")
+# How a gesture sentence places its phrase (demo corpus v4 added "context")
 PLACEMENTS = ("alone", "first", "after", "context")
 _PLACEMENT_WEIGHTS = (0.15, 0.25, 0.25, 0.35)
 
