@@ -20,7 +20,8 @@ def main() -> None:
     scene.render.fps, scene.render.fps_base = fps, 1.0
     bpy.ops.import_scene.gltf(filepath=path)
     armatures = [o for o in scene.objects if o.type == "ARMATURE"]
-    result = {"armatures": len(armatures), "fps": scene.render.fps / scene.render.fps_base, "actions": {}}
+    result = {"armatures": len(armatures), "fps": scene.render.fps / scene.render.fps_base, "actions": {},
+              "meshes": sorted(o.name for o in scene.objects if o.type == "MESH")}
     if armatures:
         armature = armatures[0]
         result["bones"] = [b.name for b in armature.data.bones]
