@@ -48,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
     print(f"corpus: {summary.root} (seed {summary.seed}, from {summary.source})")
     for split in summary.hours:
         counts = ", ".join(f"{name} {n}" for name, n in summary.class_counts[split].items()) or "none"
-        print(f"  {split:5s} {summary.recordings[split]:4d} recordings  {summary.hours[split]:.3f} h "
+        print(f"  {split:14s} {summary.recordings[split]:4d} recordings  {summary.hours[split]:.3f} h "
               f"({summary.speaking_hours[split]:.3f} h speaking)  gestures: {counts}")
     print(f"  voices (recordings): {', '.join(f'{v} {n}' for v, n in summary.voices.items())}")
     print(f"  built in {summary.build_seconds:.1f} s; licence: {summary.licence}")
