@@ -107,3 +107,10 @@ class Avatars:
             while len(self._animations) > self._capacity:
                 self._animations.popitem(last=False)
         return animation
+
+
+def avatar_fields(avatar: bytes | None, avatar_name: str | None, bone_map: str | dict | None) -> dict:
+    """A GenerateRequest's or LiveStart's avatar fields from a transport's (empty is absent)."""
+    if avatar_name is not None and not isinstance(avatar_name, str):
+        raise InvalidInput(f"avatar_name must be a name; got {avatar_name!r}", "avatar_name")
+    return {"avatar": avatar or None, "avatar_name": avatar_name or None, "bone_map": parse_bone_map(bone_map)}

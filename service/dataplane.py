@@ -42,7 +42,7 @@ class DataPlane:
         self._pool = InferencePool(settings, metrics)
         self.avatars = Avatars(settings.model_store, settings.avatar_limits(), settings.avatar_cache_size)
         self._core = RequestCore(settings.max_audio_seconds, self.avatars)
-        self.live_streams = LiveStreams(settings, registry, metrics)
+        self.live_streams = LiveStreams(settings, registry, metrics, self.avatars)
         self._draining = False
         self._closed = False
         self._listeners: list[Callable[[], None]] = []

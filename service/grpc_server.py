@@ -19,6 +19,7 @@ from grpc_reflection.v1alpha import reflection
 from bodyformer.speech.bounded_json import JsonLimits
 from bodyformer.speech.gesture_tags import tag_name
 from bodyformer.speech.words import EngineWord, Word, WordTimings
+from service.avatars import avatar_fields
 from service.dataplane import DataPlane
 from service.errors import InvalidInput, ServiceError, as_service_error, grpc_code
 from service.header import END, MotionHeader, header_fields
@@ -45,6 +46,7 @@ def to_request(message, context: grpc.aio.ServicerContext, limits: JsonLimits) -
     return GenerateRequest(
         model=message.model or "default", audio=message.audio,
         words=request_words(message, limits), transcript=message.transcript or None,
+        **avatar_fields(message.avatar, message.avatar_name, message.bone_map),
         num_samples=message.num_samples or 1,
         seed=message.seed if message.HasField("seed") else None,
         temperature=message.temperature if message.HasField("temperature") else 1.0,
@@ -136,6 +138,7 @@ class GestureServicer(pb_grpc.GestureServiceServicer):
 def to_live_start(message) -> LiveStart:
     return LiveStart(
         model=message.model or "default", encoding=_ENCODINGS.get(message.encoding, f"enum value {message.encoding}"),
+        **avatar_fields(message.avatar, message.avatar_name, message.bone_map),
         sample_rate=message.sample_rate or None, num_samples=message.num_samples or 1,
         seed=message.seed if message.HasField("seed") else None,
         temperature=message.temperature if message.HasField("temperature") else 1.0,
@@ -264,7 +267,7 @@ class GrpcServer:
     def __init__(self, dataplane: DataPlane, settings: Settings) -> None:
         self.dataplane = dataplane
         self.settings = settings
-        limit = settings.max_request_bytes + 256 * 1024  # the audio plus room for words and parameters
+        limit = settings.max_body_bytes + 256 * 1024  # the audio and an avatar, with room for words and parameters
         self.server = grpc.aio.server(interceptors=[ServiceInterceptor()], options=[
             ("grpc.max_receive_message_length", limit),
             ("grpc.max_send_message_length", settings.grpc_max_send_bytes),

@@ -30,6 +30,7 @@ from bodyformer.speech.audio import AudioError, decode_pcm, pcm_sample_bytes
 from bodyformer.speech.features import word_dicts
 from bodyformer.speech.words import WordTimingError
 from service.admission import check_live_start, waiting_threads
+from service.avatars import Avatars, avatar_header
 from service.errors import DeadlineExceeded, InvalidInput, PayloadTooLarge, ShuttingDown, TooManyStreams
 from service.header import MotionHeader, motion_header
 from service.logs import RequestContext
@@ -46,8 +47,9 @@ LIVE_WORDS = "live-words"  # the words_format of a live stream's word events
 class LiveStreams:
     """The server's live streams: their slots, their decoding threads, and their ends on shutdown."""
 
-    def __init__(self, settings: Settings, registry: Registry, metrics: Metrics) -> None:
+    def __init__(self, settings: Settings, registry: Registry, metrics: Metrics, avatars: Avatars | None = None) -> None:
         self.settings, self.registry, self.metrics = settings, registry, metrics
+        self.avatars = avatars  # None: a start's avatar is refused
         self._executor = ThreadPoolExecutor(waiting_threads(settings, settings.max_live_streams),
                                             thread_name_prefix="live")
         self._lock = threading.Lock()
@@ -124,6 +126,10 @@ class _LiveStream:
         self._generation = model.live(start.sample_rate, start.num_samples, self._seed, start.temperature,
                                       start.lookahead_seconds or s.live_lookahead_seconds,
                                       start.chunk_frames or s.live_chunk_frames)
+        self._avatar = streams.avatars.animation(model, start.avatar, start.avatar_name, start.bone_map) \
+            if streams.avatars else None  # frames in the avatar's joint order
+        if streams.avatars is None and (start.avatar or start.avatar_name):
+            raise InvalidInput("this server takes no avatars", "avatar")
         self._sample_bytes = pcm_sample_bytes(start.encoding)
         self._partial = b""  # the start of a sample whose other bytes come in the next chunk
         self._received = 0  # samples at the source rate
@@ -131,7 +137,10 @@ class _LiveStream:
         self._work: Future | None = None
 
     def header(self) -> MotionHeader:
-        """What the start knows; the rest comes with the frames and the end."""
+        """What the start knows (on an avatar, its joints); the rest comes with the frames and the end."""
+        return avatar_header(self._model_header(), self._avatar)
+
+    def _model_header(self) -> MotionHeader:
         return motion_header(self._ctx.model, self._model.manifest,
                              [self._seed + i for i in range(self._start.num_samples)])
 
@@ -182,7 +191,8 @@ class _LiveStream:
                 raise InvalidInput(f"the audio ends inside a sample: {len(self._partial)} bytes of a "
                                    f"{self._sample_bytes}-byte sample", "audio")
             generation.end()
-        chunks = [FrameChunk(c.start_frame, self._model.quaternions(c.rotations), c.mode_names())
+        chunks = [FrameChunk(c.start_frame, self._model.quaternions(
+                c.rotations if self._avatar is None else self._avatar.rotations(c.rotations)), c.mode_names())
                   for c in generation.advance()]
         self._compute += time.perf_counter() - started
         return chunks

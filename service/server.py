@@ -29,5 +29,6 @@ def run(settings: Settings) -> None:
     app = create_app(settings)
     limit_blas_threads(settings.onnx_threads)  # after create_app has imported numpy and scipy
     config = uvicorn.Config(app, host=settings.host, port=settings.port, log_config=None, access_log=False,
-                            lifespan="on", timeout_graceful_shutdown=math.ceil(settings.shutdown_grace_seconds))
+                            lifespan="on", timeout_graceful_shutdown=math.ceil(settings.shutdown_grace_seconds),
+                            ws_max_size=settings.max_body_bytes)  # a live start's avatar file is one message
     _Server(config, app.state.dataplane.begin_shutdown).run()

@@ -8,6 +8,10 @@ one document), `.glb` one glTF binary with an animation per sample, `.bvh` or `.
 Any other OUT is a folder (made if missing), which gets the answer's files under the names the
 service gives them: `demo-v11-seed0.bvh`, `demo-v11-seed1.bvh`, ... (the names in its zip of
 several), `demo-v11-2-samples.glb`, `demo-v11-seed0.json`.
+
+Your own character (issue 40): `--avatar FILE` (GLB, VRM or BVH) or `--avatar-name NAME` (the store's
+avatars/NAME.glb), with `--bone-map JSON`: the answer is on the avatar's skeleton, and `--format glb`
+is the avatar's own file with one animation a sample added.
 """
 from __future__ import annotations
 
@@ -34,14 +38,22 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--format", choices=FORMATS, default="bvh",
                         help="json: REST's JSON answer; glb: glTF 2.0 binary; vrma: VRM Animation 1.0 (humanoid bones)")
     parser.add_argument("--threads", type=int, default=1, help="onnxruntime intra-op threads")
+    character = parser.add_mutually_exclusive_group()
+    character.add_argument("--avatar", type=Path, metavar="FILE",
+                           help="your avatar (GLB, VRM or BVH): the answer is on its skeleton")
+    character.add_argument("--avatar-name", help="an avatar baked into the store (model_store/avatars/NAME.glb)")
+    parser.add_argument("--bone-map", metavar="JSON",
+                        help='VRM humanoid bone names to the avatar\'s node names, e.g. \'{"leftHand": "hand_l"}\'')
     parser.add_argument("-o", "--out", type=Path, required=True,
                         help="the answer's file (OUT.json, OUT.glb, OUT.bvh or OUT.vrma for one sample), or a "
                              "folder for the answer's files under the service's names")
 
 
 def run(args: argparse.Namespace) -> int:
+    from bodyformer.runtime.avatar import AvatarLimits
     from bodyformer.runtime.model import GestureModel
-    from service.errors import InvalidInput
+    from service.avatars import Avatars, avatar_fields
+    from service.errors import ServiceError
     from service.messages import GenerateRequest, parse_words_field
     from service.request_core import RequestCore
 
@@ -53,15 +65,18 @@ def run(args: argparse.Namespace) -> int:
         words = parse_words_field(args.words.read_bytes(), args.words.name, args.words_format) if args.words else None
         request = GenerateRequest(model=args.model, audio=args.audio.read_bytes(), words=words,
                                   num_samples=args.num_samples, seed=args.seed, temperature=args.temperature,
-                                  transcript=args.transcript)
+                                  transcript=args.transcript,
+                                  **avatar_fields(args.avatar.read_bytes() if args.avatar else None, args.avatar_name,
+                                                  args.bone_map))
         name = Path(os.path.abspath(directory)).parent.name  # the store's name for it, the registry's: its folder
-        motion = RequestCore(max_audio_seconds=None).generate(model, name, request)
+        avatars = Avatars(Path(directory).parent.parent, AvatarLimits(), cache_size=1)  # the model's store
+        motion = RequestCore(max_audio_seconds=None, avatars=avatars).generate(model, name, request)
         print_repairs(motion.header.warnings)
         if args.format == "json":
             files = [(motion.name("json"), motion.json())]
         else:
             files = motion.files(args.format)
-    except InvalidInput as error:  # the service's message for the same mistake
+    except ServiceError as error:  # the service's message for the same mistake
         raise CommandError(error.detail) from None
     if one_file:
         files = [(args.out.name, files[0][1])]

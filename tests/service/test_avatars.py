@@ -176,3 +176,58 @@ def test_avatars_baked_into_the_store(make_server, store_copy, speech, avatar):
     unknown = post(server, speech, avatar_name="nobody")
     assert unknown.status_code == 400 and unknown.json()["field"] == "avatar_name"
     assert "mannequin" in unknown.json()["detail"]
+
+
+def test_grpc_unary_stream_and_live_answer_on_the_avatar(server, speech, avatar):
+    import io
+
+    import grpc
+    import soundfile as sf
+
+    from livekit import LiveTimes, collect, live_requests, rotations
+    from servicekit import grpc_request
+
+    rest = post(server, speech, avatar, seed=SEED).json()
+    stub = server.stub()
+    unary = stub.Generate(grpc_request(speech, avatar=avatar, seed=SEED, format="glb"))
+    assert unary.file == post(server, speech, avatar, seed=SEED, format="glb").content
+    stream = list(stub.GenerateStream(grpc_request(speech, avatar=avatar, seed=SEED)))
+    assert list(stream[0].header.joints) == rest["joints"] and list(stream[0].header.parents) == rest["parents"]
+    frames = [f for m in stream[1:] if m.WhichOneof("event") == "chunk" for f in m.chunk.frames]
+    np.testing.assert_allclose(rotations(frames), np.array(rest["samples"][0]["frames"]), atol=2e-6)
+    audio, rate = sf.read(io.BytesIO(speech.wav), dtype="int16")
+    header, samples, _ = collect(stub, live_requests(audio, rate, speech.words, LiveTimes(rate), real_time=False,
+                                                     seed=SEED, avatar=avatar))
+    assert list(header.joints) == rest["joints"] and list(header.humanoid_bones) == rest["humanoid_bones"]
+    assert rotations(samples[0]).shape[1] == len(rest["joints"])
+    with pytest.raises(grpc.RpcError) as refused:
+        stub.Generate(grpc_request(speech, avatar=avatar[:100]))
+    assert refused.value.code() == grpc.StatusCode.INVALID_ARGUMENT and "truncated" in refused.value.details()
+
+
+def test_the_websocket_takes_the_avatar_after_its_start(server, speech, avatar):
+    import asyncio
+    import io
+
+    import soundfile as sf
+    from websockets.asyncio.client import connect
+
+    audio, rate = sf.read(io.BytesIO(speech.wav), dtype="int16")
+
+    async def stream() -> list[dict]:
+        async with connect(f"ws://127.0.0.1:{server.port}/v1/models/default/live") as socket:
+            await socket.send(json.dumps({"type": "start", "encoding": "pcm_s16le", "sample_rate": rate, "seed": SEED,
+                                          "avatar": True}))
+            await socket.send(avatar)
+            await socket.send(audio.astype("<i2").tobytes())
+            await socket.send(json.dumps({"type": "end"}))
+            return [json.loads(m) async for m in socket]
+
+    messages = asyncio.run(stream())
+    header = messages[0]
+    assert header["type"] == "header", header
+    rest = post(server, speech, avatar, seed=SEED).json()
+    assert header["joints"] == rest["joints"]
+    frames = [m for m in messages if m["type"] == "frames"]
+    assert frames and np.array(frames[0]["samples"]).shape[2] == len(rest["joints"])
+    assert messages[-1]["type"] == "end"

@@ -4,7 +4,9 @@ In: a JSON text message `{"type": "start", "encoding": "pcm_s16le" | "pcm_f32le"
 "num_samples", "seed", "temperature", "lookahead_seconds", "chunk_frames"}` first, then binary
 messages of PCM in that encoding and `{"type": "word", "word", "start", "end"}` (and optionally `"gesture"`,
 a gesture tag) text messages in any
-order, then `{"type": "end"}`.
+order, then `{"type": "end"}`. Your own character: `"avatar_name"` (and `"bone_map"`) in the start, or
+`"avatar": true` there and the avatar file (GLB, VRM or BVH) as the next, binary, message; frames then
+come in the avatar's joint order, which the header names.
 Out, as JSON text, the header's fields as service/header.py gives them to a live stream's events:
 `{"type": "header", model, version, fps, joints, parents, humanoid_bones, seeds}`, then
 `{"type": "frames", "start_frame", "samples", "modes"}` (per sample, per frame, per joint a quaternion
@@ -15,6 +17,7 @@ and closes with code 4000 + that status (4400, 4429, ...).
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 from collections.abc import AsyncIterator
 
@@ -24,6 +27,7 @@ from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 from bodyformer.speech.bounded_json import JsonRefused, load_json
 from bodyformer.speech.gesture_tags import tag_name
 from bodyformer.speech.words import Word
+from service.avatars import avatar_fields
 from service.errors import InvalidInput, as_service_error, http_status
 from service.logs import RequestContext, request_id
 from service.header import END, FRAMES, HEADER, MotionHeader, header_fields, header_json
@@ -44,7 +48,10 @@ async def live(websocket: WebSocket, model: str) -> None:
                          method="WEBSOCKET /v1/models/{model}/live")
     dataplane = websocket.app.state.dataplane
     try:
-        start = to_live_start(model, await _json_message(websocket, "start"))
+        message = await _json_message(websocket, "start")
+        start = to_live_start(model, message)
+        if message.get("avatar") is True:
+            start = dataclasses.replace(start, avatar=await _avatar_message(websocket))
         async for event in dataplane.generate_live(start, live_events(websocket), ctx):
             await websocket.send_text(orjson.dumps(event_message(event), option=orjson.OPT_SERIALIZE_NUMPY).decode())
     except WebSocketDisconnect:  # the client went away: nothing to answer
@@ -61,6 +68,16 @@ async def live(websocket: WebSocket, model: str) -> None:
     await websocket.close()
 
 
+async def _avatar_message(websocket: WebSocket) -> bytes:
+    """The avatar file a start with "avatar": true is followed by, as one binary message."""
+    message = await websocket.receive()
+    if message["type"] == "websocket.disconnect":
+        raise WebSocketDisconnect(message.get("code", 1000))
+    if message.get("bytes") is None:
+        raise InvalidInput('a start with "avatar": true is followed by the avatar file as one binary message', "avatar")
+    return message["bytes"]
+
+
 def to_live_start(model: str, message: dict) -> LiveStart:
     """A start message as a LiveStart; InvalidInput naming a field of the wrong type."""
     if message.get("type") != "start":
@@ -75,7 +92,8 @@ def to_live_start(model: str, message: dict) -> LiveStart:
             raise InvalidInput(f"{name} must be a {kind.__name__}; got {value!r}", name)
         values[name] = kind(value)
     return LiveStart(model=model, encoding=values.pop("encoding", "pcm_f32le"),
-                     sample_rate=values.pop("sample_rate", None), **values)
+                     sample_rate=values.pop("sample_rate", None),
+                     **avatar_fields(None, message.get("avatar_name"), message.get("bone_map")), **values)
 
 
 async def live_events(websocket: WebSocket) -> AsyncIterator[LiveEvent]:
