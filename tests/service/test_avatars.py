@@ -151,9 +151,12 @@ def test_limits_on_size_and_nodes_are_settings(make_server, model_store, speech,
     small = make_server(model_store, max_avatar_bytes=len(avatar) - 1, max_avatar_nodes=5)
     answer = post(small, speech, avatar)
     assert answer.status_code == 413 and answer.json()["field"] == "avatar", answer.text
-    few = make_server(model_store, max_avatar_nodes=5)
+    few = make_server(model_store, max_avatar_nodes=5, max_avatar_bvh_joints=5)
     answer = post(few, speech, avatar)
     assert answer.status_code == 413 and "nodes; the limit is 5" in answer.json()["detail"]
+    rig = post(few, speech, format="bvh").content
+    answer = post(few, speech, rig)
+    assert answer.status_code == 413 and "joints; the limit is 5" in answer.json()["detail"]
 
 
 def test_the_default_body_limit_admits_a_64_mib_avatar(server, speech):
@@ -231,3 +234,46 @@ def test_the_websocket_takes_the_avatar_after_its_start(server, speech, avatar):
     frames = [m for m in messages if m["type"] == "frames"]
     assert frames and np.array(frames[0]["samples"]).shape[2] == len(rest["joints"])
     assert messages[-1]["type"] == "end"
+
+
+def _vrm(avatar: bytes, version: str) -> bytes:
+    """The avatar with its names made meaningless and a VRM humanoid (1.0's VRMC_vrm, or 0.x's VRM) naming its bones."""
+    from bodyformer.humanoid_bones import humanoid_bones_from_names
+
+    def change(document: dict) -> None:
+        bones = humanoid_bones_from_names([n.get("name", "") for n in document["nodes"]])
+        for k, node in enumerate(document["nodes"]):
+            node["name"] = f"J_{k}"
+        mapped = {bone: k for k, bone in enumerate(bones) if bone}
+        if version == "1.0":
+            document["extensions"] = {"VRMC_vrm": {"specVersion": "1.0", "humanoid": {
+                "humanBones": {bone: {"node": k} for bone, k in mapped.items()}}}}
+        else:
+            document["extensions"] = {"VRM": {"humanoid": {"humanBones": [{"bone": b, "node": k} for b, k in mapped.items()]}}}
+    return _with_document(avatar, change)
+
+
+@pytest.mark.parametrize("version", ["1.0", "0.x"])
+def test_vrm_avatars_map_by_their_humanoid_and_take_vrma(server, speech, avatar, version):
+    vrm = _vrm(avatar, version)
+    named = post(server, speech, avatar, seed=SEED).json()
+    answer = post(server, speech, vrm, seed=SEED)
+    assert answer.status_code == 200, answer.text
+    assert answer.json()["humanoid_bones"] == named["humanoid_bones"] and answer.json()["joints"][1] == "J_1"
+    np.testing.assert_allclose(answer.json()["samples"][0]["frames"], named["samples"][0]["frames"], atol=1e-6)
+    vrma = post(server, speech, vrm, seed=SEED, format="vrma")
+    assert vrma.status_code == 200 and vrma.content == post(server, speech, seed=SEED, format="vrma").content
+
+
+def test_a_bvh_avatar_answers_on_its_hierarchy(server, speech):
+    rig = post(server, speech, seed=1, format="bvh").text.replace("Hand_L", "LeftHand").replace("Hand_R", "RightHand")
+    request = multipart(speech, seed=SEED, format="bvh")
+    request["files"]["avatar"] = ("me.bvh", rig.encode(), "text/plain")
+    answer = server.rest.post("/v1/models/default/generate", **request)
+    assert answer.status_code == 200, answer.text
+    bvh, source = read_bvh(answer.text), read_bvh(rig)
+    assert bvh.skeleton.names == source.skeleton.names and "LeftHand" in bvh.skeleton.names
+    np.testing.assert_allclose(bvh.skeleton.offsets, source.skeleton.offsets, atol=1e-4)
+    request["data"]["format"] = "glb"
+    glb = server.rest.post("/v1/models/default/generate", **request)
+    assert glb.status_code == 200 and [n.name for n in gltfkit.load(glb.content).nodes] == list(source.skeleton.names)
