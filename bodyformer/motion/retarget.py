@@ -245,6 +245,17 @@ class Retargeter:
             model_neck = [model_spine[-1], *([m_of["neck"]] if model_top == "neck" else [])]
             self._blend([j_of["neck"], *self._rig_path("neck", "head")[:-1]], model_neck)
         self.curl = self._finger_curls()
+        # the joints that keep their T-pose relative to their parent (fingers curled), by depth
+        driven = set(np.flatnonzero(self.source >= 0).tolist()) | {j for j, *_ in self.blends}
+        self._kept_local = self.humanoid.tpose_local[1:].copy()
+        for j, curl in self.curl.items():
+            self._kept_local[j] = curl @ self._kept_local[j]
+        depth = np.zeros(len(self.bones), dtype=int)
+        for j, p in enumerate(self.rig.parents.tolist()):
+            depth[j] = depth[p] + 1 if p >= 0 else 0
+        kept = [j for j in range(len(self.bones)) if j not in driven]
+        self._kept = [(np.array(level), self.rig.parents[np.array(level)])
+                      for d in sorted({depth[j] for j in kept}) for level in [[j for j in kept if depth[j] == d]]]
 
     def _rig_path(self, top: str, bone: str) -> list[int]:
         return _path(self.rig, self.bones.index(top), self.bones.index(bone))
@@ -291,21 +302,20 @@ class Retargeter:
         """The model's local rotations [..., J, 3, 3] -> the rig's node rotations [..., B, 3, 3] (the
         value to set on each node, rest included)."""
         normalized = self.model.world_rotations(self.model_skeleton, rotations)  # [..., K, 3, 3]
-        tpose_world, tpose_local = self.humanoid.tpose_world[1:], self.humanoid.tpose_local[1:]
-        lead = normalized.shape[:-3]
-        world = np.empty((*lead, len(self.bones), 3, 3))
-        blended = {j: (lo, hi, w) for j, lo, hi, w in self.blends}
-        q = matrix_to_quaternion(normalized)
-        for j, p in enumerate(self.rig.parents.tolist()):
-            if j in blended:
-                lo, hi, w = blended[j]
-                world[..., j, :, :] = quaternion_to_matrix(slerp(q[..., lo, :], q[..., hi, :], w)) @ tpose_world[j]
-            elif self.source[j] >= 0:
-                world[..., j, :, :] = normalized[..., self.source[j], :, :] @ tpose_world[j]
-            else:
-                local = tpose_local[j] if j not in self.curl else self.curl[j] @ tpose_local[j]
-                parent = world[..., p, :, :] if p >= 0 else self.turn
-                world[..., j, :, :] = parent @ local
+        tpose_world = self.humanoid.tpose_world[1:]
+        world = np.empty((*normalized.shape[:-3], len(self.bones), 3, 3))
+        mapped = np.flatnonzero(self.source >= 0)
+        world[..., mapped, :, :] = normalized[..., self.source[mapped], :, :] @ tpose_world[mapped]
+        if self.blends:
+            joints, lower, upper, weights = (np.array(c) for c in zip(*self.blends))
+            chain = np.unique(np.concatenate([lower, upper]))  # the model bones blended, as quaternions
+            q = matrix_to_quaternion(normalized[..., chain, :, :])
+            lower, upper = np.searchsorted(chain, lower), np.searchsorted(chain, upper)
+            world[..., joints, :, :] = quaternion_to_matrix(slerp(q[..., lower, :], q[..., upper, :], weights)) \
+                @ tpose_world[joints]
+        for joints, parents in self._kept:  # a level of the tree at a time, parents first
+            parent = np.where((parents < 0)[:, None, None], self.turn, world[..., np.maximum(parents, 0), :, :])
+            world[..., joints, :, :] = parent @ self._kept_local[joints]
         # back to node values: under a parent joint its local rotation, at a top the rig's own world
         local = np.empty_like(world)
         top = self.rig.parents < 0
