@@ -19,6 +19,8 @@ import time
 from collections.abc import AsyncIterator, Callable, Iterator
 from typing import TypeVar
 
+import numpy as np
+
 from service.admission import Deadline, InferencePool, check_parameters
 from service.avatars import Avatars, avatar_header
 from service.errors import ShuttingDown
@@ -150,7 +152,8 @@ class DataPlane:
                       for v in sorted(entry.versions.values(), key=lambda v: v.version)],
             licence=manifest.licence if manifest else "", training_data=manifest.training_data if manifest else "",
             gestures=list(manifest.gestures) if manifest else [],
-            humanoid_bones=list(manifest.humanoid_bones) if manifest else [])
+            humanoid_bones=list(manifest.humanoid_bones) if manifest else [],
+            styles=[{"name": s["name"], "description": s["description"]} for s in manifest.styles] if manifest else [])
 
     # --- generation ------------------------------------------------------------------------
     async def generate(self, request: GenerateRequest, ctx: RequestContext,
@@ -212,22 +215,27 @@ class DataPlane:
     def _stream(self, model: ServedModel, request: GenerateRequest, ctx: RequestContext,
                 stop: threading.Event) -> Iterator[StreamEvent]:
         started = time.perf_counter()
-        features, header = self._core.prepare(model, ctx.model, request)
+        features, header, direction = self._core.prepare(model, ctx.model, request)
         avatar = self._core.avatar(model, request)
         header = avatar_header(header, avatar)
         ctx.audio_seconds = round(header.audio_seconds, 3)
         yield header
         chunk_frames = request.chunk_frames or self.settings.stream_chunk_frames
-        frames = 0
+        frames, tail = 0, None
         for chunk in model.generate_stream(features, request.num_samples, header.seeds[0],
-                                           request.temperature, chunk_frames):
+                                           request.temperature, chunk_frames, direction):
             if stop.is_set():
                 return
             frames += chunk.rotations.shape[1]
+            # the last frames so far, as many as a continuation token holds
+            tail = chunk.rotations if tail is None else np.concatenate([tail, chunk.rotations], axis=1)
+            tail = tail[:, -model.continuation_frames:]
             on_avatar = chunk.rotations if avatar is None else avatar.rotations(chunk.rotations)
             yield FrameChunk(chunk.start_frame, model.quaternions(on_avatar))
         ctx.frames = frames
-        yield StreamEnd(frames, time.perf_counter() - started)
+        latents = model.latents(request.num_samples, header.seeds[0], request.temperature, direction)
+        yield StreamEnd(frames, time.perf_counter() - started,
+                        continuations=tuple(model.continuation_tokens(tail, latents)))
 
     def _start(self, request: GenerateRequest, ctx: RequestContext) -> tuple[Lease, Deadline]:
         """Check, then lease: (lease, deadline). Nothing is held if this raises."""

@@ -51,7 +51,14 @@ def to_request(message, context: grpc.aio.ServicerContext, limits: JsonLimits) -
         seed=message.seed if message.HasField("seed") else None,
         temperature=message.temperature if message.HasField("temperature") else 1.0,
         encoding=encoding, sample_rate=message.sample_rate or None,
-        chunk_frames=message.chunk_frames or None, timeout=context.time_remaining())
+        chunk_frames=message.chunk_frames or None, timeout=context.time_remaining(), **direction_fields(message),
+        end_pose=message.end_pose or None)
+
+
+def direction_fields(message) -> dict:
+    """A GenerateRequest's or LiveStart's continue_from, style and style_strength (issue 41)."""
+    return {"continue_from": message.continue_from or None, "style": message.style or None,
+            "style_strength": message.style_strength if message.HasField("style_strength") else 1.0}
 
 
 def request_words(message, limits: JsonLimits) -> WordTimings | None:
@@ -70,6 +77,7 @@ def model_message(info: ModelInfo):
     values = asdict(info)
     values["limits"] = pb.Limits(**values["limits"])
     values["versions"] = [pb.VersionStatus(**v) for v in values["versions"]]
+    values["styles"] = [pb.Style(**v) for v in values["styles"]]
     return pb.ModelInfo(**values)
 
 
@@ -92,15 +100,19 @@ def header_values(header: MotionHeader, names: tuple[str, ...]) -> dict:
 def generate_response(motion: Motion):
     header = motion.header
     return pb.GenerateResponse(**header_values(header, header_fields()), samples=[
-        pb.Sample(seed=seed, frames=frames(motion.quaternions[i], 0, header.fps))
+        pb.Sample(seed=seed, frames=frames(motion.quaternions[i], 0, header.fps), style=header.styles[i],
+                  continuation=motion.continuations[i])
         for i, seed in enumerate(header.seeds)])
 
 
 def file_response(motion: Motion, answer_format: str):
-    """format bvh, glb or vrma: the answer as a file, as REST sends it; no frames."""
+    """format bvh, glb or vrma: the answer as a file, as REST sends it; samples without frames."""
     answer = motion.file(answer_format)
-    return pb.GenerateResponse(**header_values(motion.header, header_fields()), file=answer.content,
-                               file_name=answer.name)
+    header = motion.header
+    return pb.GenerateResponse(**header_values(header, header_fields()), file=answer.content,
+                               file_name=answer.name, samples=[
+                                   pb.Sample(seed=seed, style=header.styles[i], continuation=motion.continuations[i])
+                                   for i, seed in enumerate(header.seeds)])
 
 
 class GestureServicer(pb_grpc.GestureServiceServicer):
@@ -142,7 +154,8 @@ def to_live_start(message) -> LiveStart:
         sample_rate=message.sample_rate or None, num_samples=message.num_samples or 1,
         seed=message.seed if message.HasField("seed") else None,
         temperature=message.temperature if message.HasField("temperature") else 1.0,
-        lookahead_seconds=message.lookahead_seconds or None, chunk_frames=message.chunk_frames or None)
+        lookahead_seconds=message.lookahead_seconds or None, chunk_frames=message.chunk_frames or None,
+        **direction_fields(message))
 
 
 async def live_events(requests) -> AsyncIterator[LiveEvent]:
@@ -182,7 +195,7 @@ async def stream_responses(events: AsyncIterator[StreamEvent]):
             later = header_values(event.header, header_fields(END)) if event.header is not None else {}
             yield pb.GenerateStreamResponse(status=pb.StreamStatus(
                 code=grpc.StatusCode.OK.value[0], message="OK", frames=event.frames,
-                compute_seconds=event.compute_seconds, **later))
+                compute_seconds=event.compute_seconds, continuations=event.continuations, **later))
 
 
 class ServiceInterceptor(grpc.aio.ServerInterceptor):

@@ -59,6 +59,8 @@ class MotionHeader:
                                'empty without words', live=END)
     warnings: list[str] = _field("what was repaired in the word timings, one line each", live=END)
     seeds: list[int] = _field("seeds[i] is sample i's seed (a whole answer: each sample's `seed`)", STREAM)
+    styles: list[str] = _field("styles[i] is the style sample i drew, \"\" where the model names none "
+                               "(a whole answer: each sample's `style`)", STREAM)
     total_frames: int = _field("frames each sample has", STREAM, live=None)
     audio_seconds: float = _field("the audio's length in seconds", STREAM, live=END)
 
@@ -88,7 +90,8 @@ def header_json(header: MotionHeader, names: Sequence[str]) -> dict[str, Any]:
 
 
 def motion_header(model: str, manifest: ModelManifest, seeds: list[int], audio_seconds: float = 0.0,
-                  features: SpeechFeatures | None = None, fitted: FittedWords | None = None) -> MotionHeader:
+                  features: SpeechFeatures | None = None, fitted: FittedWords | None = None,
+                  styles: Sequence[str] = ()) -> MotionHeader:
     """The header of a generation on `manifest`'s model version (`model`: the store's name for it):
     a whole clip's from its features and fitted words, or without `features` a live stream's at its
     start, which knows no frame, mode or word yet."""
@@ -100,4 +103,5 @@ def motion_header(model: str, manifest: ModelManifest, seeds: list[int], audio_s
         modes=[] if features is None else features.mode_names(),
         words=[] if features is None else features.word_dicts(),
         words_format=fitted.format if fitted else "", warnings=list(fitted.warnings) if fitted else [],
-        seeds=list(seeds), total_frames=frames, audio_seconds=audio_seconds)
+        seeds=list(seeds), styles=list(styles) or [""] * len(seeds), total_frames=frames,
+        audio_seconds=audio_seconds)

@@ -37,6 +37,7 @@ from service.logs import RequestContext
 from service.messages import MAX_SEED, FrameChunk, LiveAudio, LiveEnd, LiveEvent, LiveStart, LiveWord, StreamEnd, StreamEvent
 from service.metrics import Metrics
 from service.registry import Registry, ServedModel
+from service.request_core import direction_of, directed
 from service.settings import Settings
 
 T = TypeVar("T")
@@ -123,9 +124,11 @@ class _LiveStream:
         s = streams.settings
         self._streams, self._start, self._model, self._ctx = streams, start, model, ctx
         self._seed = start.seed if start.seed is not None else secrets.randbelow(MAX_SEED - start.num_samples)
-        self._generation = model.live(start.sample_rate, start.num_samples, self._seed, start.temperature,
-                                      start.lookahead_seconds or s.live_lookahead_seconds,
-                                      start.chunk_frames or s.live_chunk_frames)
+        direction = direction_of(model, start)
+        self._generation = directed(lambda: model.live(
+            start.sample_rate, start.num_samples, self._seed, start.temperature,
+            start.lookahead_seconds or s.live_lookahead_seconds, start.chunk_frames or s.live_chunk_frames, direction))
+        self._tail: np.ndarray | None = None  # the last frames sent, as many as a continuation token holds
         self._avatar = streams.avatars.animation(model, start.avatar, start.avatar_name, start.bone_map) \
             if streams.avatars else None  # frames in the avatar's joint order
         if streams.avatars is None and (start.avatar or start.avatar_name):
@@ -142,7 +145,8 @@ class _LiveStream:
 
     def _model_header(self) -> MotionHeader:
         return motion_header(self._ctx.model, self._model.manifest,
-                             [self._seed + i for i in range(self._start.num_samples)])
+                             [self._seed + i for i in range(self._start.num_samples)],
+                             styles=self._generation.latents.styles)
 
     def _complete_header(self) -> MotionHeader:
         """The header at the end: the words the stream used (as sent: a live stream's words are checked,
@@ -168,7 +172,9 @@ class _LiveStream:
                 self._ctx.frames = frames
                 self._ctx.audio_seconds = round(self._received / self._start.sample_rate, 3)
                 self._ctx.compute_seconds = round(self._compute, 4)
-                yield StreamEnd(frames, self._compute, self._complete_header())
+                tokens = () if self._tail is None else \
+                    tuple(self._model.continuation_tokens(self._tail, self._generation.latents))
+                yield StreamEnd(frames, self._compute, self._complete_header(), tokens)
                 return
 
     async def _step(self, event: LiveEvent) -> list[FrameChunk]:
@@ -191,9 +197,12 @@ class _LiveStream:
                 raise InvalidInput(f"the audio ends inside a sample: {len(self._partial)} bytes of a "
                                    f"{self._sample_bytes}-byte sample", "audio")
             generation.end()
-        chunks = [FrameChunk(c.start_frame, self._model.quaternions(
-                c.rotations if self._avatar is None else self._avatar.rotations(c.rotations)), c.mode_names())
-                  for c in generation.advance()]
+        chunks = []
+        for c in generation.advance():
+            chunks.append(FrameChunk(c.start_frame, self._model.quaternions(
+                c.rotations if self._avatar is None else self._avatar.rotations(c.rotations)), c.mode_names()))
+            tail = c.rotations if self._tail is None else np.concatenate([self._tail, c.rotations], axis=1)
+            self._tail = tail[:, -self._model.continuation_frames:]
         self._compute += time.perf_counter() - started
         return chunks
 

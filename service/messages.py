@@ -28,6 +28,7 @@ MAX_SEED = 2**31 - 1  # sample i uses seed + i; kept small enough for every clie
 AnswerFormat = Literal["json", "bvh", "glb", "vrma"]
 FORMATS: tuple[str, ...] = get_args(AnswerFormat)
 _MEDIA_TYPES = {"bvh": "text/plain; charset=utf-8", "glb": "model/gltf-binary", "vrma": "model/gltf-binary"}
+CONTINUATION_HEADER = "X-Continuation"
 JSON_DECIMALS = 6  # quaternion components: float32 holds ~7 significant digits (REST's and the WebSocket's JSON)
 
 
@@ -51,6 +52,12 @@ class GenerateRequest:
     avatar: bytes | None = None
     avatar_name: str | None = None
     bone_map: dict[str, str] | None = None
+    # directing (issue 41, runtime.direction): a previous sample's continuation token to start from,
+    # a style by name and how strongly, and "start" to end at the model's start pose
+    continue_from: str | None = None
+    style: str | None = None
+    style_strength: float = 1.0
+    end_pose: str | None = None
 
 
 @dataclass(frozen=True)
@@ -68,6 +75,9 @@ class LiveStart:
     avatar: bytes | None = None  # as GenerateRequest's
     avatar_name: str | None = None
     bone_map: dict[str, str] | None = None
+    continue_from: str | None = None  # as GenerateRequest's
+    style: str | None = None
+    style_strength: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -120,6 +130,7 @@ class ModelInfo:
     training_data: str
     humanoid_bones: list[str] = field(default_factory=list)  # per joint its VRM 1.0 bone name, "" for none
     gestures: list[str] = field(default_factory=list)  # the classes a word's gesture tag may name, besides "none"
+    styles: list[dict] = field(default_factory=list)  # {name, description}: what `style` may name
 
 
 @dataclass(frozen=True)
@@ -130,6 +141,7 @@ class Motion:
     header: MotionHeader
     rotations: np.ndarray  # [N, T, J, 3, 3] local joint rotations
     model: ServedModel
+    continuations: tuple[str, ...] = ()  # continuations[i]: sample i's token (runtime.direction)
     avatar: AvatarAnimation | None = None  # the motion on the request's avatar (service.avatars), else None
 
     @cached_property
@@ -148,7 +160,8 @@ class Motion:
         then `samples`, each with its seed and quaternion frames."""
         quaternions = rounded_quaternions(self.quaternions)
         body = {**header_json(self.header, header_fields()),
-                "samples": [{"seed": seed, "frames": quaternions[i]} for i, seed in enumerate(self.header.seeds)]}
+                "samples": [{"seed": seed, "style": self.header.styles[i], "continuation": self.continuations[i],
+                             "frames": quaternions[i]} for i, seed in enumerate(self.header.seeds)]}
         return orjson.dumps(body, option=orjson.OPT_SERIALIZE_NUMPY)
 
     def bvh(self, sample: int) -> str:
@@ -211,14 +224,16 @@ class AnswerFile:
     name: str
 
 
-def file_headers(header: MotionHeader) -> dict[str, str]:
+def file_headers(header: MotionHeader, continuations: tuple[str, ...] = ()) -> dict[str, str]:
     """What a file answer (BVH, GLB, VRMA, zip) cannot say itself, as HTTP headers: the word timings'
-    format and repairs, whenever the request had word timings or a transcript. The warnings are a
+    format and repairs, whenever the request had word timings or a transcript, and a one-sample answer's
+    continuation token (X-Continuation; several samples' come in JSON or gRPC). The warnings are a
     JSON list with non-ASCII escaped, as a header value must be."""
+    headers = {CONTINUATION_HEADER: continuations[0]} if len(continuations) == 1 else {}
     if not header.words_format:
-        return {}
+        return headers
     values = {"words_format": header.words_format, "warnings": json.dumps(header.warnings)}
-    return {FILE_HEADERS[name]: values[name] for name in FILE_HEADERS}
+    return headers | {FILE_HEADERS[name]: values[name] for name in FILE_HEADERS}
 
 
 def rounded_quaternions(quaternions: np.ndarray) -> np.ndarray:
@@ -249,6 +264,7 @@ class StreamEnd:
     frames: int
     compute_seconds: float
     header: MotionHeader | None = None  # a live stream's, complete: what its header could not know yet
+    continuations: tuple[str, ...] = ()  # continuations[i]: sample i's token
 
 
 StreamEvent = MotionHeader | FrameChunk | StreamEnd

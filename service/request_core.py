@@ -5,8 +5,9 @@ lease), and `bodyformer generate` runs it in its own process, so every way in de
 word timings, computes the features, builds the header and samples the same way, and gives the
 same bytes for the same request and seed:
 
-  decode audio -> fit the word timings to it (or align the transcript) -> features -> header ->
-  sample (all at once, or in chunks for a stream).
+  decode audio -> fit the word timings to it (or align the transcript) -> features -> direction
+  (continuation, style, end pose: runtime.direction) -> header -> sample (all at once, or in chunks
+  for a stream) -> each sample's continuation token.
 
 Client mistakes are InvalidInput naming the field.
 """
@@ -17,6 +18,7 @@ import secrets
 import numpy as np
 
 from bodyformer.runtime.avatar import AvatarAnimation
+from bodyformer.runtime.direction import END_POSES, Direction, DirectionError
 from bodyformer.speech.align import AlignmentError, TranscriptAligner, words_for_audio
 from bodyformer.speech.audio import AudioError, decode_audio, decode_pcm
 from bodyformer.speech.features import SpeechFeatures
@@ -38,9 +40,11 @@ class RequestCore:
         self.avatars = avatars  # None: requests with an avatar are refused
         self._aligner = TranscriptAligner()  # for requests with a transcript instead of word timings
 
-    def prepare(self, model: ServedModel, name: str, request: GenerateRequest) -> tuple[SpeechFeatures, MotionHeader]:
+    def prepare(self, model: ServedModel, name: str, request: GenerateRequest
+                ) -> tuple[SpeechFeatures, MotionHeader, Direction]:
         """Decode, fit the word timings to the audio (or align the transcript to it), compute the
-        features: (features, header). `name` is the store's name for the model."""
+        features, read the direction: (features, header, direction). `name` is the store's name for
+        the model."""
         manifest = model.manifest
         audio = self._decode(request, manifest.audio_rate)
         seconds = len(audio) / manifest.audio_rate
@@ -57,14 +61,17 @@ class RequestCore:
             raise InvalidInput(f"audio is {seconds:.3f} s long: shorter than one motion frame", "audio")
         seed = request.seed if request.seed is not None else secrets.randbelow(MAX_SEED - request.num_samples)
         seeds = [seed + i for i in range(request.num_samples)]
-        return features, motion_header(name, manifest, seeds, seconds, features, fitted)
+        direction = direction_of(model, request)
+        styles = directed(lambda: model.latents(request.num_samples, seed, request.temperature, direction)).styles
+        return features, motion_header(name, manifest, seeds, seconds, features, fitted, styles), direction
 
     def generate(self, model: ServedModel, name: str, request: GenerateRequest) -> Motion:
-        """Every sample at once."""
+        """Every sample at once, each with its continuation token."""
         avatar = self.avatar(model, request)  # before any work: a bad avatar costs nothing
-        features, header = self.prepare(model, name, request)
-        generation = model.generate(features, request.num_samples, header.seeds[0], request.temperature)
-        return Motion(avatar_header(header, avatar), generation.rotations, model, avatar=avatar)
+        features, header, direction = self.prepare(model, name, request)
+        generation = model.generate(features, request.num_samples, header.seeds[0], request.temperature, direction)
+        tokens = model.continuation_tokens(generation.rotations, generation.latents)
+        return Motion(avatar_header(header, avatar), generation.rotations, model, tuple(tokens), avatar=avatar)
 
     def avatar(self, model: ServedModel, request: GenerateRequest | LiveStart) -> AvatarAnimation | None:
         """The model's motion on the request's avatar, None for a request without one."""
@@ -82,3 +89,21 @@ class RequestCore:
             return decode_pcm(request.audio, request.encoding, request.sample_rate, rate, limit)
         except AudioError as error:
             raise InvalidInput(str(error), "audio") from None
+
+
+def direction_of(model: ServedModel, request: GenerateRequest | LiveStart) -> Direction:
+    """A request's direction on `model`: its continuation token read and checked against the model
+    version; InvalidInput naming the field at fault."""
+    end_pose = getattr(request, "end_pose", None)
+    if end_pose is not None and end_pose not in END_POSES:
+        raise InvalidInput(f"end_pose {end_pose!r} is not one of {', '.join(END_POSES)}", "end_pose")
+    continuation = directed(lambda: model.continuation(request.continue_from)) if request.continue_from else None
+    return Direction(continuation, request.style, request.style_strength, end_pose)
+
+
+def directed(call):
+    """`call()`, its DirectionError as InvalidInput naming the field."""
+    try:
+        return call()
+    except DirectionError as error:
+        raise InvalidInput(str(error), error.field) from None

@@ -14,6 +14,7 @@ from bodyformer.motion.rotations import matrix_to_sixd
 from bodyformer.nn.config import TINY, BodyFormerConfig
 from bodyformer.nn.model import BodyFormer
 from bodyformer.runtime.manifest import ModelManifest
+from bodyformer.runtime.prior import Prior
 from bodyformer.speech.pca import WordPCA
 
 # the skeleton export_random_model uses unless given one (Bandai Namco, CC BY-NC 4.0)
@@ -28,10 +29,12 @@ def random_model(config: BodyFormerConfig = TINY, skeleton: str | Path | None = 
 
 
 def export_random_model(directory: str | Path, config: BodyFormerConfig = TINY, skeleton: str | Path | None = None,
-                        name: str = "random", seed: int = 0, speech_front_end: str = "log-mel") -> ModelManifest:
+                        name: str = "random", seed: int = 0, speech_front_end: str = "log-mel",
+                        prior: Prior | None = None, styles: tuple[dict, ...] = (), style_dims: int = 0) -> ModelManifest:
     """A loadable version directory (`directory` = <store>/<name>/<version>) with random weights: the
     joints of a real BVH (`skeleton`, default a Bandai Namco fixture) with pose_dim set from them, a
-    random word PCA and unit-scale normalisation."""
+    random word PCA and unit-scale normalisation; `prior` (default the model's Gaussian) with the
+    manifest's named `styles` and `style_dims` where given."""
     model = random_model(config, skeleton, seed)
     source = read_bvh(skeleton or FIXTURE_SKELETON)
     joint_names = source.skeleton.names
@@ -46,8 +49,9 @@ def export_random_model(directory: str | Path, config: BodyFormerConfig = TINY, 
         normalisation={"speech_mean": np.zeros(SPEECH_DIM), "speech_std": np.ones(SPEECH_DIM),
                        "motion_mean": rest_sixd, "motion_std": np.full(6 * len(joint_names), 0.2)},
         training_data="none: random weights for tests", licence="test model, not for use",
-        seed_frames=max(2, config.window // 4), speech_front_end=speech_front_end)
+        seed_frames=max(2, config.window // 4), speech_front_end=speech_front_end, styles=styles,
+        style_dims=style_dims)
     try:
-        return write_version_dir(model, facts, directory)
+        return write_version_dir(model, facts, directory, prior=prior)
     finally:
         pca_path.unlink()

@@ -50,12 +50,13 @@ def run(args: argparse.Namespace) -> int:
     from bodyformer.train.checkpoint import load_model, run_word_pca
 
     model, state = load_model(args.checkpoint)
+    styles: tuple[dict, ...] = ()
     spread = _prior_spread(args.prior_scale, args.style_prior_scale, model.config.d_model,
                            state.get("train_config", {}).get("style_dims", 0))
     if args.prior == "gaussian":
         prior = model_prior(model)
     elif args.prior == "styles":
-        prior = _styles_prior(model, state, args.checkpoint.parent / "windows" / "train.npz")
+        prior, styles = _styles_prior(model, state, args.checkpoint.parent / "windows" / "train.npz", args.corpus)
     elif "posterior_mixture" not in state:
         raise CommandError(f"{args.checkpoint} holds no posterior_mixture (trained before 2026-12-17, or with "
                            "prior_fit=learned): export it with --prior gaussian")
@@ -72,7 +73,8 @@ def run(args: argparse.Namespace) -> int:
         evaluation={"best_val": state.get("best_val"), "prior": state.get("prior_fit", "learned"),
                     "prior_form": args.prior, "prior_scale": args.prior_scale,
                     **({"style_prior_scale": args.style_prior_scale} if args.style_prior_scale is not None else {})},
-        seed_frames=args.seed_frames, gesture_tags=_gesture_tags(args.checkpoint, args.corpus, word_pca),
+        seed_frames=args.seed_frames, style_dims=state.get("train_config", {}).get("style_dims", 0), styles=styles,
+        gesture_tags=_gesture_tags(args.checkpoint, args.corpus, word_pca),
         **({"licence": args.licence} if args.licence else {}))
     manifest = write_version_dir(model, facts, args.out, prior=prior.scaled(spread))
     print(f"wrote {args.out}: {manifest.name} v{manifest.version}, {manifest.num_joints} joints, "
@@ -115,14 +117,19 @@ def _prior_spread(scale: float, style_scale: float | None, latent_dim: int, styl
     return spread
 
 
-def _styles_prior(model, state: dict, windows_file: Path):
+def _styles_prior(model, state: dict, windows_file: Path, corpus: Path | None):
+    """(the recording mixture, its styles named by the corpus's labels.json where --corpus has one)."""
     from bodyformer.export.posteriors import run_window_posteriors
+    from bodyformer.export.styles import named_styles
     from bodyformer.runtime.prior import recording_mixture_prior
 
     if not windows_file.is_file():
         raise CommandError(f"{windows_file}: missing; --prior styles needs the windows the run trained on, which "
                            "bodyformer train keeps in <run>/windows/ beside its checkpoints")
     try:
-        return recording_mixture_prior(*run_window_posteriors(model, state, windows_file))
+        mu, logvar, recordings = run_window_posteriors(model, state, windows_file)
+        labels = corpus / "labels.json" if corpus is not None else None
+        styles = named_styles(recordings, labels) if labels is not None and labels.is_file() else ()
+        return recording_mixture_prior(mu, logvar, recordings), styles
     except ValueError as error:
         raise CommandError(str(error)) from None

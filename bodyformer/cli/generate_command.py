@@ -9,6 +9,10 @@ Any other OUT is a folder (made if missing), which gets the answer's files under
 service gives them: `demo-v11-seed0.bvh`, `demo-v11-seed1.bvh`, ... (the names in its zip of
 several), `demo-v11-2-samples.glb`, `demo-v11-seed0.json`.
 
+Directing (issue 41): `--continue-from PREVIOUS.json` (a JSON answer this command wrote, sample
+`--continue-sample`) starts from where that sample ended, keeping its style; `--style NAME`
+(`--style-strength`), `--end-pose start`.
+
 Your own character (issue 40): `--avatar FILE` (GLB, VRM or BVH) or `--avatar-name NAME` (the store's
 avatars/NAME.glb), with `--bone-map JSON`: the answer is on the avatar's skeleton, and `--format glb`
 is the avatar's own file with one animation a sample added.
@@ -16,6 +20,7 @@ is the avatar's own file with one animation a sample added.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 from pathlib import Path
 
@@ -38,6 +43,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--format", choices=FORMATS, default="bvh",
                         help="json: REST's JSON answer; glb: glTF 2.0 binary; vrma: VRM Animation 1.0 (humanoid bones)")
     parser.add_argument("--threads", type=int, default=1, help="onnxruntime intra-op threads")
+    parser.add_argument("--continue-from", type=Path, metavar="PREVIOUS.json",
+                        help="a JSON answer (--format json) to go on from: its sample's last frames and style")
+    parser.add_argument("--continue-sample", type=int, default=0, help="which sample of --continue-from (default 0)")
+    parser.add_argument("--style", help="draw from this style's part of the prior (the model's `styles`)")
+    parser.add_argument("--style-strength", type=float, default=1.0,
+                        help="0 to 1: how far each draw moves from the whole prior towards --style")
+    parser.add_argument("--end-pose", choices=("start",), help="start: end at the model's start pose")
     character = parser.add_mutually_exclusive_group()
     character.add_argument("--avatar", type=Path, metavar="FILE",
                            help="your avatar (GLB, VRM or BVH): the answer is on its skeleton")
@@ -65,7 +77,8 @@ def run(args: argparse.Namespace) -> int:
         words = parse_words_field(args.words.read_bytes(), args.words.name, args.words_format) if args.words else None
         request = GenerateRequest(model=args.model, audio=args.audio.read_bytes(), words=words,
                                   num_samples=args.num_samples, seed=args.seed, temperature=args.temperature,
-                                  transcript=args.transcript,
+                                  transcript=args.transcript, continue_from=_continuation(args),
+                                  style=args.style, style_strength=args.style_strength, end_pose=args.end_pose,
                                   **avatar_fields(args.avatar.read_bytes() if args.avatar else None, args.avatar_name,
                                                   args.bone_map))
         name = Path(os.path.abspath(directory)).parent.name  # the store's name for it, the registry's: its folder
@@ -86,6 +99,23 @@ def run(args: argparse.Namespace) -> int:
         (folder / name).write_bytes(content)
         print(folder / name)
     return 0
+
+
+def _continuation(args: argparse.Namespace) -> str | None:
+    """--continue-from's sample's continuation token; CommandError naming what is wrong with the file."""
+    if args.continue_from is None:
+        return None
+    try:
+        samples = json.loads(args.continue_from.read_text())["samples"]
+        return samples[args.continue_sample]["continuation"]
+    except OSError as error:
+        raise CommandError(f"--continue-from {args.continue_from}: {error.strerror}") from None
+    except (ValueError, KeyError, TypeError):
+        raise CommandError(f"--continue-from {args.continue_from}: not a JSON answer of this command (--format json) "
+                           "with samples and their continuations") from None
+    except IndexError:
+        raise CommandError(f"--continue-sample {args.continue_sample}: {args.continue_from} has "
+                           f"{len(samples)} samples") from None
 
 
 def _one_file(out: Path, answer_format: str, num_samples: int) -> bool:

@@ -42,6 +42,8 @@ class ModelFacts:
     pause_seconds: float = DEFAULT_PAUSE
     speech_front_end: str = DEFAULT_FRONT_END  # what the model heard of the log-mel in training
     gesture_tags: GestureTags | None = None  # the training corpus's gesture directions (data.gesture_directions)
+    style_dims: int = 0  # the latent's style half (TrainConfig.style_dims)
+    styles: tuple[dict, ...] = ()  # the prior's named styles (export.styles), for a recording mixture
 
 
 def checkpoint_facts(state: dict, name: str, word_pca: Path, skeleton: BVH, **provenance) -> ModelFacts:
@@ -158,7 +160,8 @@ def write_version_dir(model: BodyFormer, facts: ModelFacts, directory: str | Pat
         latent_dim=c.d_model, text_encoder=facts.text_encoder, pause_seconds=facts.pause_seconds, graphs=graphs,
         network=Network(**{k: v for k, v in c.to_dict().items() if k not in STATED_ELSEWHERE}),
         training_data=facts.training_data, licence=facts.licence, evaluation=dict(facts.evaluation or {}),
-        created=dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"), speech_front_end=facts.speech_front_end)
+        created=dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"), speech_front_end=facts.speech_front_end,
+        style_dims=facts.style_dims, styles=facts.styles)
     (directory / "MODEL_CARD.md").write_text(_model_card(manifest, c, model.num_parameters()))
     manifest.save(directory)
     if facts.gesture_tags is not None:

@@ -21,12 +21,18 @@ across windows. The two modes differ in how the new window takes over:
   `encoder_context_frames`, issue 43) decodes a live stream in windows that short, so a re-encoding
   costs the same at any point of a stream however long the model's own window is.
 
+A generation may start from a `Prefix` (runtime.direction's continuation: the last frames of an
+earlier answer): the first window then begins that many frames before frame 0, over the prefix's
+own speech inputs, teacher-forced over all of them as a live take-over is, and its jump faded out
+the same way; the prefix's frames are never yielded.
+
 Both decode through a runtime.stepping.Stepper and yield (first frame, normalised poses [N,t,6J]) for
 frames that are final, at most `chunk_frames` at a time.
 """
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 
 import numpy as np
 import onnxruntime as ort
@@ -36,6 +42,20 @@ from bodyformer.runtime.stepping import Stepper
 # (start, stop) -> the encoder's inputs for frames [start, stop): normalised speech [1,t,S],
 # mode [1,t] int64, mode_time [1,t] float32
 WindowInputs = Callable[[int, int], tuple[np.ndarray, np.ndarray, np.ndarray]]
+
+
+@dataclass(frozen=True)
+class Prefix:
+    """Frames decoded before frame 0 (a continuation's): their poses and the encoder's inputs for them."""
+
+    poses: np.ndarray  # [N,K,P] normalised
+    speech: np.ndarray  # [1,K,S] normalised
+    mode: np.ndarray  # [1,K] int64
+    mode_time: np.ndarray  # [1,K] float32
+
+    @property
+    def frames(self) -> int:
+        return self.poses.shape[1]
 
 
 def decoding_window_starts(num_frames: int, window: int, seed_frames: int) -> list[int]:
@@ -52,16 +72,26 @@ class WindowedDecoder:
     """What both modes share: one generation's poses, windows and encodings, decoded through a Stepper."""
 
     def __init__(self, encoder: ort.InferenceSession, decoder: Stepper, eta: np.ndarray, inputs: WindowInputs,
-                 window: int, seed_frames: int, chunk_frames: int, forced: int) -> None:
-        """`forced`: the frames at the start of the overlap fed as already sent; the rest crossfade."""
+                 window: int, seed_frames: int, chunk_frames: int, forced: int, prefix: Prefix | None = None) -> None:
+        """`forced`: the frames at the start of the overlap fed as already sent; the rest crossfade.
+        `prefix`: frames the generation continues from (see the module docstring)."""
         self._encoder, self._decoder, self._eta, self._inputs = encoder, decoder, eta, inputs
         self.window, self.seed_frames, self.chunk_frames = window, seed_frames, chunk_frames
         self._blend = seed_frames // 2  # frames of a fade
         self._forced = forced
         self._poses = np.zeros((len(eta), window, decoder.prev_pose.shape[1]), np.float32)  # [N,W,P]: this window's
         self._offset = np.zeros_like(self._poses[:, 0])  # sent minus the new window's own last forced pose
-        self.start = 0  # the current window's first frame
-        self.frame = 0  # the next frame to decode
+        self._prefix = prefix
+        lead = 0 if prefix is None else prefix.frames
+        if prefix is not None:
+            if not 0 < lead < window:
+                raise ValueError(f"a prefix of {lead} frames does not fit a window of {window}")
+            self._poses[:, :lead] = prefix.poses
+        self._lead = lead  # the first window starts this many frames before frame 0
+        # the current window's frames fed as already sent, then crossfaded, then with the jump fading out
+        self._force_end = self._cross_end = self._fade_end = 0
+        self.start = -lead  # the current window's first frame
+        self.frame = -lead  # the next frame to decode
         self.emitted = 0  # frames handed out so far
         self._encoded = 0  # the current encoding covers frames [start, _encoded)
         self._mode = self._mode_time = np.zeros((1, 0))
@@ -73,15 +103,24 @@ class WindowedDecoder:
     def _begin_window(self, start: int, encodable: int) -> None:
         """Move to the window from frame `start` (its overlap with the one before already decoded) and
         encode its frames below `encodable`."""
-        if start > 0:
+        if start > -self._lead:
             hop = start - self.start
             self._poses[:, :self.seed_frames] = self._poses[:, hop:]
+            self._force_end, self._cross_end = self._forced, self.seed_frames
+        else:  # the first window: only a prefix is carried into it
+            self._force_end = self._cross_end = self._lead
+        self._fade_end = self._cross_end + self._blend if self._cross_end else 0
         self.start = self.frame = start
         self._encode(encodable)
         self._decoder.start(self._cross, self._eta)
 
     def _encode(self, stop: int) -> None:
-        speech, self._mode, self._mode_time = self._inputs(self.start, stop)
+        speech, self._mode, self._mode_time = self._inputs(max(self.start, 0), stop)
+        if self.start < 0:  # the first window of a generation with a prefix: its frames first
+            lead = self._prefix
+            speech, self._mode, self._mode_time = (np.concatenate([a[:, self.start + lead.frames:], b], axis=1)
+                                                   for a, b in ((lead.speech, speech), (lead.mode, self._mode),
+                                                                (lead.mode_time, self._mode_time)))
         self._cross = self._encoder.run(None, {"speech": speech, "mode": self._mode, "mode_time": self._mode_time})
         self._encoded = stop
 
@@ -95,14 +134,14 @@ class WindowedDecoder:
         """The decoder made the current frame's poses [N,6J]: keep them, or the pose already sent."""
         k = self.frame - self.start
         self.frame += 1
-        if self.start > 0 and k < self._forced:  # a seed frame: feed the pose already sent
+        if k < self._force_end:  # a seed frame: feed the pose already sent
             self._offset = self._poses[:, k] - pose
             self._decoder.force(self._poses[:, k])
-        elif self.start > 0 and k < self.seed_frames:  # (clips) fade from the previous window's frames
-            a = (k - self._forced + 1) / (self._blend + 1)
+        elif k < self._cross_end:  # (clips) fade from the previous window's frames
+            a = (k - self._force_end + 1) / (self._blend + 1)
             self._poses[:, k] = (1 - a) * self._poses[:, k] + a * pose
-        elif self.start > 0 and k < self.seed_frames + self._blend:  # fade the take-over's jump out
-            a = (k - self.seed_frames + 1) / (self._blend + 1)
+        elif k < self._fade_end:  # fade the take-over's jump out
+            a = (k - self._cross_end + 1) / (self._blend + 1)
             self._poses[:, k] = pose + (1 - a) * self._offset
         else:
             self._poses[:, k] = pose
@@ -118,13 +157,14 @@ class ClipDecoder(WindowedDecoder):
     """A whole clip, each window crossfading into the next (see the module docstring)."""
 
     def __init__(self, encoder: ort.InferenceSession, decoder: Stepper, eta: np.ndarray, inputs: WindowInputs,
-                 window: int, seed_frames: int, chunk_frames: int) -> None:
+                 window: int, seed_frames: int, chunk_frames: int, prefix: Prefix | None = None) -> None:
         super().__init__(encoder, decoder, eta, inputs, window, seed_frames, chunk_frames,
-                         forced=seed_frames - seed_frames // 2)
+                         forced=seed_frames - seed_frames // 2, prefix=prefix)
 
     def decode(self, total: int) -> Iterator[tuple[int, np.ndarray]]:
         """Every frame of a clip of `total` frames, in chunks of at most `chunk_frames`."""
-        for start in decoding_window_starts(total, self.window, self.seed_frames):
+        for start in decoding_window_starts(total + self._lead, self.window, self.seed_frames):
+            start -= self._lead
             end = min(start + self.window, total)
             self._begin_window(start, end)
             final = end if end == total else end - self._blend  # the rest waits for the next window's crossfade
@@ -139,11 +179,12 @@ class LiveDecoder(WindowedDecoder):
     """A live stream, decoded as its speech arrives (see the module docstring)."""
 
     def __init__(self, encoder: ort.InferenceSession, decoder: Stepper, eta: np.ndarray, inputs: WindowInputs,
-                 window: int, seed_frames: int, chunk_frames: int, lookahead: int,
+                 window: int, seed_frames: int, chunk_frames: int, lookahead: int, prefix: Prefix | None = None,
                  context: int | None = None) -> None:
         """`context`: the frames of a window, if not `window` (the model's)."""
         super().__init__(encoder, decoder, eta, inputs, window if context is None else context, seed_frames,
-                         chunk_frames, forced=seed_frames)
+                         chunk_frames, forced=seed_frames,
+                         prefix=prefix)
         self.lookahead = lookahead
 
     def decode(self, ready: int, available: int, total: int | None) -> Iterator[tuple[int, np.ndarray]]:
@@ -152,7 +193,7 @@ class LiveDecoder(WindowedDecoder):
         if self._encoded == 0:  # the first window, once there is a frame to decode
             if ready == 0:
                 return
-            self._begin_window(0, min(self.window, available))
+            self._begin_window(-self._lead, min(self.window - self._lead, available))
         while True:
             stop = self.start + self.window
             last = total is not None and stop >= total

@@ -19,17 +19,21 @@ from bodyformer.speech.streaming import StreamingSpeech
 from bodyformer.speech.words import Word
 
 if TYPE_CHECKING:
+    from bodyformer.runtime.decoding import Prefix
+    from bodyformer.runtime.direction import Latents
     from bodyformer.runtime.model import GestureModel, MotionChunk
 
 
 class LiveGeneration:
-    def __init__(self, model: GestureModel, source_rate: int, num_samples: int, seed: int, temperature: float,
-                 lookahead_seconds: float, chunk_frames: int) -> None:
+    def __init__(self, model: GestureModel, source_rate: int, latents: Latents, lookahead_seconds: float,
+                 chunk_frames: int, prefix: Prefix | None = None) -> None:
+        """`latents`: each sample's eta and style (GestureModel.latents); `prefix`: the frames a
+        continuation starts from."""
         self._model = model
+        self.latents = latents
         self.speech = StreamingSpeech(model.featurizer, source_rate)
         self.lookahead = round(lookahead_seconds * model.manifest.fps)  # frames
-        self._decoder = model.live_decoder(self._inputs, num_samples, seed, temperature, chunk_frames,
-                                           self.lookahead)
+        self._decoder = model.live_decoder(self._inputs, latents.eta, chunk_frames, self.lookahead, prefix)
         self._modes = np.zeros(0, np.int8)  # per frame, the mode of the latest encoding before it was decoded
 
     def _inputs(self, start: int, stop: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -79,7 +79,7 @@ class Network:
 STATED_ELSEWHERE = {"d_model": "latent_dim", "window": "window_frames", "pose_dim": "pose_dim",
                     "speech_dim": "speech_dim"}
 _OPTIONAL = {"training_data", "licence", "evaluation", "created", "humanoid_bones", "speech_front_end",
-             "gesture_tags", "gestures", "encoder_context_frames"}
+             "gesture_tags", "gestures", "encoder_context_frames", "style_dims", "styles"}
 
 
 @dataclass(frozen=True)
@@ -114,6 +114,12 @@ class ModelManifest:
     # and the classes it holds (checked against the file when the model loads)
     gesture_tags: str = ""
     gestures: tuple[str, ...] = ()
+    # the latent's last style_dims are its style half (trained on another window of the same recording:
+    # what a recording keeps); 0: no split is known (versions exported before it was written)
+    style_dims: int = 0
+    # the styles the prior's components are named by (issue 41): {name, description, components: [k, ...]},
+    # none for versions exported before styles had names
+    styles: tuple[dict, ...] = ()
 
     def __post_init__(self) -> None:
         if not self.humanoid_bones:
@@ -163,6 +169,7 @@ class ModelManifest:
                 "parents": tuple(int(p) for p in values["parents"]),
                 "humanoid_bones": tuple(values.get("humanoid_bones", ())),
                 "gestures": tuple(values.get("gestures", ())),
+                "styles": tuple(values.get("styles", ())),
                 "graphs": {k: GraphSpec.from_dict(v) for k, v in values["graphs"].items()},
                 "network": Network(**without_retired(values["network"], Network.RETIRED, "this manifest's network")),
             })

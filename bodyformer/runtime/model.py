@@ -18,7 +18,9 @@ import numpy as np
 
 from bodyformer.constants import MODE_NAMES
 from bodyformer.motion.bvh import BVH, read_bvh
-from bodyformer.runtime.decoding import ClipDecoder, LiveDecoder, WindowInputs
+from bodyformer.motion.rotations import matrix_to_sixd
+from bodyformer.runtime.decoding import ClipDecoder, LiveDecoder, Prefix, WindowInputs
+from bodyformer.runtime.direction import Continuation, ContinuationError, Direction, DirectionError, Latents, end_weights
 from bodyformer.runtime.live_generation import LiveGeneration
 from bodyformer.runtime.manifest import ModelFileError, ModelManifest
 from bodyformer.runtime.output import AnimationFiles, sixd_to_rotations, to_bvh, to_quaternions
@@ -38,6 +40,7 @@ class Generation:
     rotations: np.ndarray  # [N, T, J, 3, 3] float32 local joint rotations
     seeds: tuple[int, ...]  # sample i used seed + i
     fps: int
+    latents: Latents | None = None  # what each sample drew (its continuation's latent, its style)
 
 
 @dataclass(frozen=True)
@@ -117,11 +120,37 @@ class GestureModel:
         self._featurizer = self._open_featurizer()
         self._encoder = create_session(d / m.graphs["encoder"].file, self.threads)
         self._decoder = create_session(d / m.graphs["decoder_step"].file, self.threads, profile_prefix)
+        self._silence, self.start_pose = self._start_frames()
         if self.step_engine and "decoder_batch" in m.graphs:
             n = m.network
             self._engine = StepEngine(create_session(d / m.graphs["decoder_batch"].file, self.threads),
                                       n.n_decoder_layers, n.n_heads, m.head_dim, m.window_frames, m.pose_dim,
                                       m.latent_dim, self._decoder if self.growing_cache else None)
+
+    def _start_frames(self) -> tuple[Prefix, np.ndarray]:
+        """(a continuation's prefix inputs: the speech of silence over the frames a token holds, with
+        no poses yet; the start pose [P] normalised: what the decoder makes first from that silence at
+        the prior's mean latent, the pose end_pose=start returns to)."""
+        m = self.manifest
+        frames = self.continuation_frames
+        silence = self.features(np.zeros(frames * m.audio_rate // m.fps, np.float32), None)
+        speech = self.normalised_speech(silence)[None, :frames]
+        mode = silence.mode.astype(np.int64)[None, :frames]
+        mode_time = silence.mode_time.astype(np.float32)[None, :frames]
+        cross = self._encoder.run(None, {"speech": speech, "mode": mode, "mode_time": mode_time})
+        stepper = StepDecoder(self._decoder, 1, m.network.n_decoder_layers, m.network.n_heads, m.head_dim,
+                              m.window_frames, m.pose_dim, m.latent_dim, self.growing_cache)
+        poses: list[np.ndarray] = []
+        stepper.start(cross, self.prior.mu[None])
+        stepper.run(mode[0, :1], mode_time[0, :1], lambda pose: poses.append(pose[0].copy()))
+        stepper.release()
+        return Prefix(np.zeros((1, 0, m.pose_dim), np.float32), speech, mode, mode_time), poses[0]
+
+    @property
+    def continuation_frames(self) -> int:
+        """The last frames a continuation token holds: as many as a clip window's take-over forces."""
+        m = self.manifest
+        return max(1, m.seed_frames - m.seed_frames // 2)
 
     def unload(self) -> None:
         self._encoder = self._decoder = self._featurizer = self._engine = None
@@ -187,6 +216,69 @@ class GestureModel:
         """[N, d]: sample i from its own generator seeded seed + i (runtime.prior)."""
         return self.prior.sample(num_samples, seed, temperature)
 
+    @property
+    def style_names(self) -> tuple[str, ...]:
+        return tuple(style["name"] for style in self.manifest.styles)
+
+    def latents(self, num_samples: int, seed: int, temperature: float, direction: Direction | None = None) -> Latents:
+        """Each sample's eta and the style it drew: from the prior (the named style's part of it, by
+        `style_strength`), then with a continuation's style half (its whole latent where the version
+        names no style half) unless a style is asked for. DirectionError naming the field at fault."""
+        direction = direction or Direction()
+        m = self.manifest
+        names = self.style_names
+        components = None
+        if direction.style is not None:
+            if not names:
+                raise DirectionError(f"{m.name} v{m.version} has no named styles (its export predates them); "
+                                     "leave `style` out, or use a version that lists `styles`", "style")
+            if direction.style not in names:
+                raise DirectionError(f"style {direction.style!r} is not one of this model's: {', '.join(names)}",
+                                     "style")
+            components = np.asarray(m.styles[names.index(direction.style)]["components"])
+        if not 0 <= direction.style_strength <= 1:
+            raise DirectionError(f"style_strength {direction.style_strength} is not between 0 and 1", "style_strength")
+        eta, drawn = self.prior.draw(num_samples, seed, temperature, components, direction.style_strength)
+        owner = {k: style["name"] for style in m.styles for k in style["components"]}
+        styles = [owner.get(int(k), "") for k in drawn]
+        kept = direction.continuation
+        if kept is not None and direction.style is None:
+            split = m.latent_dim - (m.style_dims or m.latent_dim)  # the style half's first dimension
+            eta[:, split:] = kept.latent[split:]
+            styles = [kept.style] * num_samples
+        return Latents(eta.astype(np.float32), tuple(styles))
+
+    def continuation(self, token: str) -> Continuation:
+        """A continuation token read and checked against this version; ContinuationError otherwise."""
+        m = self.manifest
+        kept = Continuation.decode(token)
+        if (kept.model, kept.version) != (m.name, m.version):
+            raise ContinuationError(f"the token is from {kept.model} v{kept.version}; this request runs on "
+                                    f"{m.name} v{m.version}: continue on the model version that made it")
+        if kept.poses.shape[1] != m.pose_dim or len(kept.latent) != m.latent_dim or \
+                not 0 < len(kept.poses) <= self.continuation_frames:
+            raise ContinuationError("the token's frames or latent do not fit this model version")
+        return kept
+
+    def continuation_tokens(self, tail: np.ndarray, latents: Latents) -> list[str]:
+        """Each sample's continuation token from its last frames' rotations tail [N,t,J,3,3] (those beyond
+        `continuation_frames` are dropped) and its latent."""
+        n, m = self._norm, self.manifest
+        tail = tail[:, -self.continuation_frames:]
+        sixd = matrix_to_sixd(tail).reshape(*tail.shape[:2], -1)  # [N,t,6J]
+        poses = ((sixd - n["motion_mean"]) / n["motion_std"]).astype(np.float32)
+        return [Continuation(m.name, m.version, poses[i], latents.eta[i], latents.styles[i]).encode()
+                for i in range(len(poses))]
+
+    def _prefix(self, direction: Direction | None, num_samples: int) -> Prefix | None:
+        """The frames a continuation starts from, as every sample's decoding prefix."""
+        kept = direction.continuation if direction is not None else None
+        if kept is None:
+            return None
+        K, silence = len(kept.poses), self._silence
+        poses = np.repeat(kept.poses[None], num_samples, axis=0)  # [N,K,P]
+        return Prefix(poses, silence.speech[:, -K:], silence.mode[:, -K:], silence.mode_time[:, -K:])
+
     def step_decoder(self, num_samples: int) -> Stepper:
         """A stepper for `num_samples` samples over this model's window: rows of the step engine where
         there is one, else a StepDecoder of their own."""
@@ -196,30 +288,31 @@ class GestureModel:
         return StepDecoder(self._require()[1], num_samples, m.network.n_decoder_layers, m.network.n_heads,
                            m.head_dim, m.window_frames, m.pose_dim, m.latent_dim, self.growing_cache)
 
-    def _decoder_arguments(self, inputs: WindowInputs, num_samples: int, seed: int, temperature: float,
-                           chunk_frames: int) -> tuple:
-        """What a ClipDecoder and a LiveDecoder both take, for one generation fed by `inputs`."""
-        if num_samples < 1 or chunk_frames < 1:
+    def _decoder_arguments(self, inputs: WindowInputs, eta: np.ndarray, chunk_frames: int) -> tuple:
+        """What a ClipDecoder and a LiveDecoder both take, for one generation of eta [N,d] fed by `inputs`."""
+        if len(eta) < 1 or chunk_frames < 1:
             raise ValueError("num_samples and chunk_frames must be at least 1")
         m = self.manifest
-        return (self._require()[0], self.step_decoder(num_samples), self.sample_eta(num_samples, seed, temperature),
-                inputs, m.window_frames, m.seed_frames, chunk_frames)
+        return (self._require()[0], self.step_decoder(len(eta)), eta, inputs, m.window_frames, m.seed_frames,
+                chunk_frames)
 
-    def clip_decoder(self, inputs: WindowInputs, num_samples: int, seed: int, temperature: float,
-                     chunk_frames: int) -> ClipDecoder:
+    def clip_decoder(self, inputs: WindowInputs, eta: np.ndarray, chunk_frames: int,
+                     prefix: Prefix | None = None) -> ClipDecoder:
         """The decoding state of a whole clip whose encoder inputs come from `inputs`."""
-        return ClipDecoder(*self._decoder_arguments(inputs, num_samples, seed, temperature, chunk_frames))
+        return ClipDecoder(*self._decoder_arguments(inputs, eta, chunk_frames), prefix)
 
-    def live_decoder(self, inputs: WindowInputs, num_samples: int, seed: int, temperature: float,
-                     chunk_frames: int, lookahead: int) -> LiveDecoder:
+    def live_decoder(self, inputs: WindowInputs, eta: np.ndarray, chunk_frames: int, lookahead: int,
+                     prefix: Prefix | None = None) -> LiveDecoder:
         """The decoding state of a live stream whose encoder inputs come from `inputs` as speech arrives;
         a frame is decoded once `lookahead` frames past it have arrived."""
-        return LiveDecoder(*self._decoder_arguments(inputs, num_samples, seed, temperature, chunk_frames), lookahead,
+        return LiveDecoder(*self._decoder_arguments(inputs, eta, chunk_frames), lookahead, prefix,
                            context=self.encoder_context_frames)
 
     def generate_stream(self, features: SpeechFeatures, num_samples: int = 1, seed: int = 0,
-                        temperature: float = 1.0, chunk_frames: int = 20) -> Iterator[MotionChunk]:
-        """Decode and yield MotionChunks of at most `chunk_frames` frames as they are made."""
+                        temperature: float = 1.0, chunk_frames: int = 20,
+                        direction: Direction | None = None) -> Iterator[MotionChunk]:
+        """Decode and yield MotionChunks of at most `chunk_frames` frames as they are made, directed by
+        `direction` (runtime.direction: its continuation, style and end pose)."""
         self._require()
         T = len(features.features)
         if T == 0:
@@ -231,17 +324,24 @@ class GestureModel:
         def inputs(start: int, stop: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             return speech[:, start:stop], mode[:, start:stop], mode_time[:, start:stop]
 
-        decoder = self.clip_decoder(inputs, num_samples, seed, temperature, chunk_frames)
+        eta = self.latents(num_samples, seed, temperature, direction).eta
+        decoder = self.clip_decoder(inputs, eta, chunk_frames, self._prefix(direction, num_samples))
+        pull = end_weights(self.manifest.fps, T) if direction is not None and direction.end_pose == "start" else None
         try:
             for start, poses in decoder.decode(T):
+                if pull is not None:  # end_pose=start: the last second drawn to the start pose
+                    w = pull[start:start + poses.shape[1], None]
+                    poses = (1 - w) * poses + w * self.start_pose
                 yield self.motion_chunk(start, poses)
         finally:
             decoder.close()
 
     def live(self, source_rate: int, num_samples: int = 1, seed: int = 0, temperature: float = 1.0,
-             lookahead_seconds: float = 0.5, chunk_frames: int = 20) -> LiveGeneration:
-        """A generation fed audio (mono float32 at `source_rate`) and words as they arrive."""
-        return LiveGeneration(self, source_rate, num_samples, seed, temperature, lookahead_seconds, chunk_frames)
+             lookahead_seconds: float = 0.5, chunk_frames: int = 20, direction: Direction | None = None) -> LiveGeneration:
+        """A generation fed audio (mono float32 at `source_rate`) and words as they arrive, continuing
+        and styled as `direction` says (its end pose needs the whole clip: live streams ignore it)."""
+        return LiveGeneration(self, source_rate, self.latents(num_samples, seed, temperature, direction),
+                              lookahead_seconds, chunk_frames, self._prefix(direction, num_samples))
 
     def motion_chunk(self, start: int, poses: np.ndarray) -> MotionChunk:
         """Normalised poses [N,t,6J] (the decoder's own space) from frame `start` as rotations."""
@@ -249,12 +349,12 @@ class GestureModel:
         return MotionChunk(start, sixd_to_rotations(sixd))
 
     def generate(self, features: SpeechFeatures, num_samples: int = 1, seed: int = 0,
-                 temperature: float = 1.0) -> Generation:
-        """N whole sequences: rotations [N, T, J, 3, 3]."""
+                 temperature: float = 1.0, direction: Direction | None = None) -> Generation:
+        """N whole sequences: rotations [N, T, J, 3, 3], and what each sample drew."""
         chunks = [c.rotations for c in self.generate_stream(features, num_samples, seed, temperature,
-                                                            chunk_frames=self.manifest.window_frames)]
+                                                            self.manifest.window_frames, direction)]
         return Generation(np.concatenate(chunks, axis=1), tuple(seed + i for i in range(num_samples)),
-                          self.manifest.fps)
+                          self.manifest.fps, self.latents(num_samples, seed, temperature, direction))
 
     # --- postprocess --------------------------------------------------------------------------------
 

@@ -49,19 +49,37 @@ class Prior:
 
     def sample(self, num_samples: int, seed: int, temperature: float) -> np.ndarray:
         """[N,d] float32: sample i from its own generator seeded seed + i."""
+        return self.draw(num_samples, seed, temperature)[0]
+
+    def draw(self, num_samples: int, seed: int, temperature: float, style: np.ndarray | None = None,
+             strength: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+        """(eta [N,d] float32, the mixture component each sample drew [N], -1 for a Gaussian). `style`: a
+        mixture's components of one style (issue 41's style=NAME); each sample then also draws one of
+        them after its noise, and its draw moves from the whole mixture's component towards that one
+        by `strength` (the means interpolated, the noise the same), so 0 is the whole prior and 1 the
+        style's part alone. Without `style`, the same numbers `sample` always drew."""
         t = np.float32(temperature)
-        rows = []
+        rows, drawn = [], []
         for i in range(num_samples):
             rng = np.random.default_rng(seed + i)
             if self.scale_tril is not None:
                 rows.append(self.mu + t * (self.scale_tril @ rng.standard_normal(len(self.mu))))
+                drawn.append(-1)
             elif self.component_mu is None:
                 rows.append(self.mu + t * self.std * rng.standard_normal(len(self.mu)))
+                drawn.append(-1)
             else:
                 k = int(rng.integers(len(self.component_mu)))
-                draw = self.component_mu[k] + self.component_std[k] * rng.standard_normal(len(self.mu))
-                rows.append(self.mu + t * (draw - self.mu))
-        return np.stack(rows).astype(np.float32)
+                noise = rng.standard_normal(len(self.mu))
+                mu, std = self.component_mu[k], self.component_std[k]
+                if style is not None:
+                    chosen = int(style[rng.integers(len(style))])
+                    mu = mu + strength * (self.component_mu[chosen] - mu)
+                    std = std + strength * (self.component_std[chosen] - std)
+                    k = chosen if strength >= 0.5 else k
+                rows.append(self.mu + t * (mu + std * noise - self.mu))
+                drawn.append(k)
+        return np.stack(rows).astype(np.float32), np.asarray(drawn)
 
     def scaled(self, scale: float | np.ndarray) -> "Prior":
         """The prior with its spread about mu multiplied by `scale` (what temperature `scale` samples):

@@ -29,6 +29,11 @@ class VersionStatus(BaseModel):
     reason: str
 
 
+class Style(BaseModel):
+    name: str
+    description: str = Field(description="one line on what the style looks like")
+
+
 class ModelOut(BaseModel):
     model_config = ConfigDict(protected_namespaces=())
 
@@ -49,6 +54,8 @@ class ModelOut(BaseModel):
     training_data: str
     gestures: list[str] = Field(description='the gesture classes a word\'s `gesture` tag may name (besides "none"); '
                                             'empty for a version without gesture tags')
+    styles: list[Style] = Field(description="the styles `style` may name; empty for a version exported before "
+                                            "styles had names")
 
 
 def model_out(info: ModelInfo) -> ModelOut:
@@ -97,6 +104,15 @@ class GenerateParams(BaseModel):
     bone_map: dict[str, str] | str | None = Field(None, description="with an avatar, JSON: VRM humanoid bone names to "
                                                                     "the avatar's node names, over the bones found, "
                                                                     'e.g. {"leftHand": "hand_l"}')
+    continue_from: str | None = Field(None, description="a previous answer's `samples[i].continuation` (or its "
+                                                        "X-Continuation header): start from that sample's last frames, "
+                                                        "keeping its style")
+    style: str | None = Field(None, description="draw from this style's part of the prior: a name of the model's "
+                                                "`styles`")
+    style_strength: float = Field(1.0, description="0 to 1: how far each draw moves from the whole prior towards "
+                                                   "`style`")
+    end_pose: Literal["start"] | None = Field(None, description="start: end at the model's start pose, so the clip "
+                                                                "can be cut and looped there")
 
 
 class GenerateJSON(GenerateParams):
@@ -122,6 +138,9 @@ class GenerateMultipart(GenerateParams):
 
 class Sample(BaseModel):
     seed: int
+    style: str = Field(description='the style the sample drew; "" where the model names none')
+    continuation: str = Field(description="send it as the next request's `continue_from` to go on from this "
+                                          "sample's last frame")
     frames: list[list[list[float]]] = Field(description="[frame][joint] -> quaternion [w, x, y, z]")
 
 

@@ -21,7 +21,7 @@ from service.header import END, FILE_HEADERS, FRAMES, HEADER, MotionHeader, head
 from servicekit import grpc_request, multipart
 
 SEED, SAMPLES = 4, 2
-STREAM_ONLY = {"seeds", "total_frames", "audio_seconds"}
+STREAM_ONLY = {"seeds", "styles", "total_frames", "audio_seconds"}
 
 
 @pytest.fixture(scope="module")
@@ -108,8 +108,9 @@ def test_grpc_stream_header_carries_every_field(server, speech, answer):
 
 def _live_expectations(answer, speech) -> dict:
     """What a live stream of the same speech, its words sent as spoken, knows at each moment."""
-    return {**{name: answer[name] for name in header_fields(HEADER) if name != "seeds"},
-            "seeds": [s["seed"] for s in answer["samples"]], "has_words": True, "words": speech.words,
+    return {**{name: answer[name] for name in header_fields(HEADER) if name not in ("seeds", "styles")},
+            "seeds": [s["seed"] for s in answer["samples"]], "styles": [s["style"] for s in answer["samples"]],
+            "has_words": True, "words": speech.words,
             "words_format": "live-words", "warnings": [], "audio_seconds": speech.seconds}
 
 

@@ -51,11 +51,12 @@ async def generate(model: str, request: Request, dataplane: DataPlaneDep, ctx: C
         model=model, audio=audio, words=words, num_samples=params.num_samples, seed=params.seed,
         temperature=params.temperature, encoding=params.encoding, sample_rate=params.sample_rate,
         avatar=avatar, avatar_name=params.avatar_name, bone_map=parse_bone_map(params.bone_map),
-        transcript=params.transcript)
+        transcript=params.transcript, continue_from=params.continue_from, style=params.style,
+        style_strength=params.style_strength, end_pose=params.end_pose)
     encode = _encode_json if params.format == "json" else partial(_encode_file, answer_format=params.format)
-    (content, media_type, filename), header = await dataplane.generate(
-        generate_request, ctx, lambda motion: (encode(motion), motion.header))
-    headers = file_headers(header)
+    (content, media_type, filename), motion = await dataplane.generate(
+        generate_request, ctx, lambda motion: (encode(motion), motion))
+    headers = file_headers(motion.header, motion.continuations if filename else ())
     if filename:
         headers["Content-Disposition"] = f'attachment; filename="{filename}"'
     return Response(content, media_type=media_type, headers=headers)

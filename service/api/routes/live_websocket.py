@@ -37,7 +37,8 @@ router = APIRouter(prefix="/v1/models", tags=["live"])
 (FRAMES_FIELD,) = header_fields(FRAMES)  # modes: each frames message's own
 MESSAGE_BYTES = 64 * 1024  # a text message: a start, a word or the end is under 1 KB
 _START_FIELDS = {"encoding": str, "sample_rate": int, "num_samples": int, "seed": int, "temperature": float,
-                 "lookahead_seconds": float, "chunk_frames": int}
+                 "lookahead_seconds": float, "chunk_frames": int, "continue_from": str, "style": str,
+                 "style_strength": float}
 
 
 @router.websocket("/{model}/live")
@@ -158,4 +159,5 @@ def event_message(event: MotionHeader | FrameChunk | StreamEnd) -> dict:
                 "samples": rounded_quaternions(event.quaternions),  # [N][t][J][4]
                 **({FRAMES_FIELD: event.modes} if event.modes is not None else {})}
     later = header_json(event.header, header_fields(END)) if event.header is not None else {}
-    return {"type": "end", "frames": event.frames, "compute_seconds": round(event.compute_seconds, 4), **later}
+    return {"type": "end", "frames": event.frames, "compute_seconds": round(event.compute_seconds, 4), **later,
+            "continuations": list(event.continuations)}
