@@ -186,7 +186,9 @@ def _check_buffers(document: dict, binary_length: int) -> None:
     """Every buffer, view and accessor within what holds it (only sizes: nothing is decoded)."""
     buffers = _list(document, "buffers")
     for b, buffer in enumerate(buffers):
-        if "uri" in buffer and b == 0 or "uri" not in buffer and b > 0:
+        # EXT_meshopt_compression's fallback buffer holds no data (its views' compressed bytes do)
+        fallback = (buffer.get("extensions") or {}).get("EXT_meshopt_compression", {}).get("fallback", False)
+        if "uri" in buffer and b == 0 or "uri" not in buffer and b > 0 and not fallback:
             raise AvatarError("the GLB refers to files beside it; pack everything into the .glb")
         length = _int(buffer, "byteLength", 0, f"buffer {b}")
         if b == 0 and length > binary_length:

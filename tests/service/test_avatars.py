@@ -277,3 +277,30 @@ def test_a_bvh_avatar_answers_on_its_hierarchy(server, speech):
     request["data"]["format"] = "glb"
     glb = server.rest.post("/v1/models/default/generate", **request)
     assert glb.status_code == 200 and [n.name for n in gltfkit.load(glb.content).nodes] == list(source.skeleton.names)
+
+
+def test_compressed_meshes_pass_through_untouched_and_json_bodies_carry_the_avatar(server, speech, avatar):
+    """A meshopt-style fallback buffer (no data of its own) and a Draco-style accessor (no bufferView)
+    are the user's: kept as they came. A JSON body sends the avatar in base64."""
+    import base64
+
+    def compress(document: dict) -> None:
+        document["buffers"].append({"byteLength": 64, "extensions": {"EXT_meshopt_compression": {"fallback": True}}})
+        document["bufferViews"].append({"buffer": 1, "byteLength": 64, "extensions": {"EXT_meshopt_compression": {
+            "buffer": 0, "byteLength": 16, "byteStride": 4, "count": 16, "mode": "ATTRIBUTES"}}})
+        document["accessors"].append({"componentType": 5126, "count": 3, "type": "VEC3",
+                                      "extensions": {"KHR_draco_mesh_compression": {}}})
+        document["extensionsUsed"] = ["EXT_meshopt_compression", "KHR_draco_mesh_compression"]
+    compressed = _with_document(avatar, compress)
+    answer = post(server, speech, compressed, format="glb")
+    assert answer.status_code == 200, answer.text
+    before, after = chunks(compressed)[0], chunks(answer.content)[0]
+    assert after["buffers"][1] == before["buffers"][1] and after["extensionsUsed"] == before["extensionsUsed"]
+    assert after["bufferViews"][:len(before["bufferViews"])] == before["bufferViews"]
+    body = {"audio_base64": base64.b64encode(speech.wav).decode(), "words": speech.words, "seed": SEED,
+            "avatar_base64": base64.b64encode(avatar).decode()}
+    as_json = server.rest.post("/v1/models/default/generate", json=body)
+    assert as_json.status_code == 200, as_json.text
+    assert as_json.json()["samples"] == post(server, speech, avatar, seed=SEED).json()["samples"]
+    bad = server.rest.post("/v1/models/default/generate", json={**body, "avatar_base64": "not base64!"})
+    assert bad.status_code == 400 and bad.json()["field"] == "avatar_base64"
