@@ -163,7 +163,7 @@ def live_round(server: Server, streams: int, pcm: np.ndarray, rate: int, words: 
         try:
             _, status = read_responses(gesture_pb2_grpc.GestureServiceStub(channel).GenerateLive(
                 live_requests(pcm, rate, words, times, seed=index, lookahead_seconds=LOOKAHEAD),
-                timeout=seconds + 30), times)
+                timeout=seconds + 15), times)
             skipped = len(times.frames) != status.frames or max(times.frames) != status.frames - 1
         except grpc.RpcError as error:  # late past its deadline, or refused: its p95 over the frames it got
             skipped = True

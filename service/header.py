@@ -63,6 +63,10 @@ class MotionHeader:
                                "(a whole answer: each sample's `style`)", STREAM)
     total_frames: int = _field("frames each sample has", STREAM, live=None)
     audio_seconds: float = _field("the audio's length in seconds", STREAM, live=END)
+    # the one field with a default: headers built before it was one (a test's, an avatar's) need not name it
+    frames_skipped: int = field(default=0, metadata={
+        "doc": "frames a live stream skipped, neither decoded nor sent, to catch up after it fell behind its audio "
+               "(0: none; always 0 but live)", "scope": STREAM, "live": END})
 
 
 def header_fields(moment: str = WHOLE, stream: bool = False) -> tuple[str, ...]:

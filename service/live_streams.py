@@ -16,6 +16,7 @@ order, one decoding call per event, so audio sent faster than real time queues i
 from __future__ import annotations
 
 import asyncio
+import math
 import dataclasses
 import secrets
 import threading
@@ -138,6 +139,8 @@ class _LiveStream:
         self._received = 0  # samples at the source rate
         self._compute = 0.0
         self._work: Future | None = None
+        self._clock = LagClock()
+        self._behind = False  # more than live_max_lag_seconds behind: events are taken in, not decoded
 
     def header(self) -> MotionHeader:
         """What the start knows (on an avatar, its joints); the rest comes with the frames and the end."""
@@ -154,12 +157,16 @@ class _LiveStream:
         words = self._generation.words
         return dataclasses.replace(self.header(), has_words=bool(words), words_format=LIVE_WORDS if words else "",
                                    words=word_dicts(words),
-                                   audio_seconds=self._received / self._start.sample_rate)
+                                   audio_seconds=self._received / self._start.sample_rate,
+                                   frames_skipped=self._generation.frames_skipped)
 
     async def answer(self, events: AsyncIterator[LiveEvent], closing: asyncio.Event) -> AsyncIterator[StreamEvent]:
         idle = self._streams.settings.live_idle_timeout_seconds
         while True:
+            asked = time.monotonic()
             event = await _next_event(events, closing, idle)
+            if time.monotonic() - asked > _WAITED_SECONDS:  # nothing was queued: the stream is not behind
+                self._clock.caught_up(self._received / self._start.sample_rate)
             if event is _CLOSING:
                 for chunk in await self._step(LiveEnd()):
                     yield chunk
@@ -197,6 +204,9 @@ class _LiveStream:
                 raise InvalidInput(f"the audio ends inside a sample: {len(self._partial)} bytes of a "
                                    f"{self._sample_bytes}-byte sample", "audio")
             generation.end()
+        if self._falls_behind():  # taking events in costs little; decoding them would fall further behind
+            self._compute += time.perf_counter() - started
+            return []
         chunks = []
         for c in generation.advance():
             chunks.append(FrameChunk(c.start_frame, self._model.quaternions(
@@ -205,6 +215,17 @@ class _LiveStream:
             self._tail = tail[:, -self._model.continuation_frames:]
         self._compute += time.perf_counter() - started
         return chunks
+
+    def _falls_behind(self) -> bool:
+        """Whether the stream is more than live_max_lag_seconds behind its audio's real time; back within
+        it, it first skips to the present (LiveGeneration.skip_to_present)."""
+        lag = self._clock.lag(self._received / self._start.sample_rate)
+        if lag > self._streams.settings.live_max_lag_seconds and not self._generation.speech.ended:
+            self._behind = True
+        elif self._behind:
+            self._behind = False
+            self._generation.skip_to_present()
+        return self._behind
 
     def _decode(self, data: bytes) -> np.ndarray:
         data = self._partial + data
@@ -231,6 +252,28 @@ class _LiveStream:
             finish()
         else:
             self._work.add_done_callback(lambda _: finish())
+
+
+_WAITED_SECONDS = 0.02  # waiting longer than this for the next event means none was queued
+
+
+class LagClock:
+    """How far a stream's decoding is behind its audio's real time. A client sends audio as it is spoken,
+    so an event taken in late shows as audio received lagging the clock: the lag is (now - audio
+    seconds received) less the least that has been since the stream was last caught up (it waited for
+    an event). A client sending faster than real time is never behind."""
+
+    def __init__(self, now: Callable[[], float] = time.monotonic) -> None:
+        self._now = now
+        self._least = math.inf
+
+    def caught_up(self, audio_seconds: float) -> None:
+        self._least = self._now() - audio_seconds
+
+    def lag(self, audio_seconds: float) -> float:
+        late = self._now() - audio_seconds
+        self._least = min(self._least, late)
+        return late - self._least
 
 
 async def _next_event(events: AsyncIterator[LiveEvent], closing: asyncio.Event, idle: float):

@@ -80,6 +80,9 @@ class Settings(BaseSettings):
     # The frames of a live stream's window for every model, instead of each manifest's encoder_context_frames
     # (issue 43): to try a bounded encoder cost on a model trained without one. None: each model's own.
     live_encoder_context_frames: int | None = Field(None, gt=0)
+    # A live stream that falls further behind its audio's real time than this only takes its events in
+    # until it is back within it, then skips to the present (issue 43): its latency cannot run away.
+    live_max_lag_seconds: float = Field(1.0, gt=0)
 
     # On SIGTERM: readiness goes false, then in-flight requests and streams get this long.
     shutdown_grace_seconds: float = Field(30.0, ge=0)

@@ -19,7 +19,9 @@ across windows. The two modes differ in how the new window takes over:
   whenever the frame about to be decoded would otherwise hear less than that; the decoder continues
   its cache across those re-encodings (Stepper.set_memory). A model trained for it (the manifest's
   `encoder_context_frames`, issue 43) decodes a live stream in windows that short, so a re-encoding
-  costs the same at any point of a stream however long the model's own window is.
+  costs the same at any point of a stream however long the model's own window is. A stream that has
+  fallen behind skips to the present (`LiveDecoder.skip_to`): the frames up to it are neither decoded
+  nor sent, and a window begins there as at any take-over, over the last pose sent held still.
 
 A generation may start from a `Prefix` (runtime.direction's continuation: the last frames of an
 earlier answer): the first window then begins that many frames before frame 0, over the prefix's
@@ -100,12 +102,12 @@ class WindowedDecoder:
         """The generation is over (finished or abandoned)."""
         self._decoder.release()
 
-    def _begin_window(self, start: int, encodable: int) -> None:
-        """Move to the window from frame `start` (its overlap with the one before already decoded) and
-        encode its frames below `encodable`."""
+    def _begin_window(self, start: int, encodable: int, held: np.ndarray | None = None) -> None:
+        """Move to the window from frame `start` (its overlap with the one before already decoded, or
+        to be fed as the pose `held` [N,P] still) and encode its frames below `encodable`."""
         if start > -self._lead:
             hop = start - self.start
-            self._poses[:, :self.seed_frames] = self._poses[:, hop:]
+            self._poses[:, :self.seed_frames] = self._poses[:, hop:] if held is None else held[:, None]
             self._force_end, self._cross_end = self._forced, self.seed_frames
         else:  # the first window: only a prefix is carried into it
             self._force_end = self._cross_end = self._lead
@@ -215,6 +217,20 @@ class LiveDecoder(WindowedDecoder):
             self._decode_run(self._run_end(end, ready, encodable))
             if self.frame - self.emitted == self.chunk_frames or self.frame == end:
                 yield from self._flush(self.frame)
+
+    def skip_to(self, frame: int, available: int) -> int:
+        """Go on from `frame`, where `available` frames have speech features (a stream that fell behind
+        catches up): the frames from the next one to send up to it are neither decoded nor sent, and a
+        window begins `seed_frames` before it, teacher-forced over the last pose sent held still, its
+        jump faded out as at any take-over. Returns the frames skipped: none before the first frame
+        is sent, or where fewer than `seed_frames` would be (decoding them catches up as well)."""
+        if self.emitted == 0 or frame - self.emitted < self.seed_frames:
+            return 0
+        held = self._poses[:, self.emitted - 1 - self.start].copy()  # [N,P]
+        skipped, self.emitted = frame - self.emitted, frame
+        start = frame - self.seed_frames
+        self._begin_window(start, min(start + self.window, available), held)
+        return skipped
 
     def _run_end(self, end: int, ready: int, encodable: int) -> int:
         """Where the run of steps from the current frame stops: at the window's end, the first frame

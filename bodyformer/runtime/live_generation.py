@@ -35,6 +35,7 @@ class LiveGeneration:
         self.lookahead = round(lookahead_seconds * model.manifest.fps)  # frames
         self._decoder = model.live_decoder(self._inputs, latents.eta, chunk_frames, self.lookahead, prefix)
         self._modes = np.zeros(0, np.int8)  # per frame, the mode of the latest encoding before it was decoded
+        self.frames_skipped = 0  # by skip_to_present
 
     def _inputs(self, start: int, stop: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         features = self.speech.features(start, stop)
@@ -67,7 +68,16 @@ class LiveGeneration:
 
     @property
     def frames_sent(self) -> int:
+        """Frames handed out or skipped: the frame the stream has reached."""
         return self._decoder.emitted
+
+    def skip_to_present(self) -> int:
+        """A stream that fell behind catches up: the frames the audio so far allows, less the lookahead, are
+        skipped rather than decoded (runtime.decoding.LiveDecoder.skip_to); returns how many."""
+        available = self.speech.available_frames
+        skipped = self._decoder.skip_to(max(0, available - self.lookahead), available)
+        self.frames_skipped += skipped
+        return skipped
 
     @property
     def done(self) -> bool:

@@ -284,3 +284,25 @@ def test_a_long_streams_modes_are_the_whole_clips_as_its_ranges_move_on(model, s
         ranged = live.features(start, start + 20)
         assert np.array_equal(ranged.mode, whole.mode[start:start + 20])
         assert np.array_equal(ranged.mode_time, whole.mode_time[start:start + 20])
+
+
+def test_a_stream_that_fell_behind_skips_to_the_present(model, speech):
+    """Audio that piled up while the stream was busy is skipped, not decoded: the stream goes on from
+    the frame the audio allows less its lookahead, and counts the frames it skipped."""
+    audio, rate, _ = long_speech(speech)
+    hop, lookahead = rate // 20, 10
+    live = model.live(rate, 2, 7, 1.0, 0.5, 4)
+    live.add_audio(audio[:2 * rate])
+    sent = sum(c.rotations.shape[1] for c in live.advance())
+    assert sent == 2 * 20 - lookahead
+    live.add_audio(audio[2 * rate:6 * rate])  # 4 s that arrived while it was busy
+    present = 6 * rate // hop - lookahead
+    assert live.skip_to_present() == present - sent == live.frames_skipped
+    assert live.skip_to_present() == 0  # already there
+    live.add_audio(audio[6 * rate:])
+    live.end()
+    chunks = list(live.advance())
+    assert chunks[0].start_frame == present and live.done
+    starts = [c.start_frame for c in chunks]
+    assert starts == list(present + np.cumsum([0] + [c.rotations.shape[1] for c in chunks[:-1]]))
+    assert starts[-1] + chunks[-1].rotations.shape[1] == -(-len(audio) // hop) == live.frames_sent

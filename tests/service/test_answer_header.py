@@ -21,7 +21,7 @@ from service.header import END, FILE_HEADERS, FRAMES, HEADER, MotionHeader, head
 from servicekit import grpc_request, multipart
 
 SEED, SAMPLES = 4, 2
-STREAM_ONLY = {"seeds", "styles", "total_frames", "audio_seconds"}
+STREAM_ONLY = {"seeds", "styles", "total_frames", "audio_seconds", "frames_skipped"}
 
 
 @pytest.fixture(scope="module")
@@ -111,7 +111,8 @@ def _live_expectations(answer, speech) -> dict:
     return {**{name: answer[name] for name in header_fields(HEADER) if name not in ("seeds", "styles")},
             "seeds": [s["seed"] for s in answer["samples"]], "styles": [s["style"] for s in answer["samples"]],
             "has_words": True, "words": speech.words,
-            "words_format": "live-words", "warnings": [], "audio_seconds": speech.seconds}
+            "words_format": "live-words", "warnings": [], "audio_seconds": speech.seconds,
+            "frames_skipped": 0}  # sent as fast as the server takes it: never behind
 
 
 def test_grpc_live_carries_each_field_in_its_event(server, speech, answer):
