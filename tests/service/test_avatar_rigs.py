@@ -15,11 +15,10 @@ import pytest
 
 import gltfkit
 from bodyformer.motion import forward_kinematics, read_bvh
+from blenderkit import BLENDER_PYTHON, build_rigs
 from servicekit import multipart
-from toolcheck import tool_unavailable
 
 ROOT = Path(__file__).resolve().parents[2]
-BLENDER_PYTHON = ROOT / ".venv-blender" / "bin" / "python"
 RUNTIME_TESTS = ROOT / "tests" / "runtime"
 SEED = 7
 # per bone: the model's joints, then each rig's (start, end) of the same bone
@@ -44,13 +43,7 @@ FRAME_OF = {"mixamo": ("mixamorig:Hips", "mixamorig:Head", "mixamorig:LeftUpLeg"
 
 @pytest.fixture(scope="module")
 def rigs(tmp_path_factory) -> Path:
-    if not BLENDER_PYTHON.exists():
-        tool_unavailable(f"no Blender Python at {BLENDER_PYTHON}: make venv-blender")
-    out = tmp_path_factory.mktemp("rigs")
-    done = subprocess.run([str(BLENDER_PYTHON), str(RUNTIME_TESTS / "blender_rigs.py"), str(out)], capture_output=True,
-                          text=True, timeout=300)
-    assert "BLENDER_RIGS_DONE" in done.stdout, done.stdout[-2000:] + done.stderr[-2000:]
-    return out
+    return build_rigs(tmp_path_factory.mktemp("rigs"))
 
 
 @pytest.fixture(scope="module")
