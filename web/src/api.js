@@ -56,7 +56,7 @@ export async function getModel(model) {
 /**
  * POST /v1/models/{model}/generate, multipart.
  * request: {model, audio: Blob, audioName, words: Blob|null, wordsName, transcript: string|null, numSamples,
- *           seed, temperature}
+ *           seed, temperature, avatar: Blob|undefined (your character), avatarName}
  * format "json" answers the parsed JSON; "bvh", "glb" and "vrma" answer {text|blob, filename}
  * (text for one BVH; a blob for glTF files and zips).
  */
@@ -65,6 +65,7 @@ export async function generate(request, format = "json") {
   form.append("audio", request.audio, request.audioName || "speech.wav");
   if (request.words) form.append("words", request.words, request.wordsName || "words.json");
   if (request.transcript) form.append("transcript", request.transcript);
+  if (request.avatar) form.append("avatar", request.avatar, request.avatarName || "avatar.glb");
   form.append("num_samples", String(request.numSamples));
   if (request.seed !== null && request.seed !== undefined && request.seed !== "") form.append("seed", String(request.seed));
   if (request.temperature !== undefined && request.temperature !== "") form.append("temperature", String(request.temperature));

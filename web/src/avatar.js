@@ -3,10 +3,11 @@
 // createVRMAnimationClip for a VRM humanoid. The mannequin is built here, from the animation's own
 // rest skeleton (the VRM T-pose): capsules skinned to its bones, no downloaded asset.
 import {
-  AnimationMixer, Bone, CapsuleGeometry, Float32BufferAttribute, Group, LoopOnce, MeshStandardMaterial, Quaternion,
+  AnimationMixer, Bone, Box3, CapsuleGeometry, Float32BufferAttribute, Group, LoopOnce, MeshStandardMaterial, Quaternion,
   Skeleton, SkinnedMesh, SphereGeometry, Uint16BufferAttribute, Vector3,
 } from "three";
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
+import { clone as cloneSkinned } from "three/examples/jsm/utils/SkeletonUtils.js";
 import { mergeGeometries } from "three/examples/jsm/utils/BufferGeometryUtils.js";
 import { VRMCore, VRMHumanoid, VRMLoaderPlugin } from "@pixiv/three-vrm";
 import { createVRMAnimationClip, VRMAnimationLoaderPlugin } from "@pixiv/three-vrm-animation";
@@ -157,6 +158,42 @@ export class AvatarPlayer {
     return names.map((name) => this.vrm.humanoid.getRawBoneNode(name).getWorldPosition(new Vector3())
       .sub(origin).divideScalar(scale).toArray());
   }
+}
+
+const STANDING_METRES = 1.7; // your character is shown this tall, whatever its file's units
+
+/** Your character's GLB answer (your file with one animation a sample) -> a player per animation, each its own
+ *  copy of the character, scaled to stand STANDING_METRES tall on the floor; the view's avatar interface
+ *  (vrm.scene, showTime, nodePositions). */
+export async function userAvatarPlayers(buffer) {
+  const gltf = await new Promise((resolve, reject) => new GLTFLoader().parse(buffer, "", resolve, reject));
+  const box = new Box3().setFromObject(gltf.scene);
+  const scale = STANDING_METRES / Math.max(box.max.y - box.min.y, 1e-6);
+  return gltf.animations.map((clip) => {
+    const character = cloneSkinned(gltf.scene);
+    const scene = new Group();
+    character.scale.setScalar(scale);
+    character.position.set(-(box.min.x + box.max.x) / 2 * scale, -box.min.y * scale, -(box.min.z + box.max.z) / 2 * scale);
+    scene.add(character);
+    const mixer = new AnimationMixer(character);
+    const action = mixer.clipAction(clip);
+    action.setLoop(LoopOnce, 1);
+    action.clampWhenFinished = true;
+    action.play();
+    return {
+      vrm: { scene },
+      name: clip.name,
+      showTime(seconds) {
+        mixer.setTime(Math.max(0, Math.min(seconds, clip.duration)));
+        scene.updateMatrixWorld(true);
+      },
+      /** World positions [nodes][3] of the named nodes in the file's own frame and units. */
+      nodePositions(names) {
+        const inverse = character.matrixWorld.clone().invert();
+        return names.map((name) => character.getObjectByName(name).getWorldPosition(new Vector3()).applyMatrix4(inverse).toArray());
+      },
+    };
+  });
 }
 
 /** The poses of a VRM (.vrm bytes) playing a .vrma (bytes) at the given times: [time][bone][xyz]. */

@@ -1,7 +1,7 @@
 // The page: the request form, the 3D view, the player, the word timeline and the downloads.
 import { unzipSync } from "fflate";
 import { ApiError, generate, getModel, listModels } from "./api.js";
-import { AvatarPlayer, buildMannequin, parseVRMAnimation, posesOfGLB, posesOnVRM } from "./avatar.js";
+import { AvatarPlayer, buildMannequin, parseVRMAnimation, posesOfGLB, posesOnVRM, userAvatarPlayers } from "./avatar.js";
 import { parseBvh } from "./bvh.js";
 import { Player } from "./player.js";
 import { LiveSession } from "./live_session.js";
@@ -93,6 +93,11 @@ $("words-file").addEventListener("change", async () => {
     console.warn("could not read the words file for the timeline:", error);
   }
   page.words = { blob: file, name: file.name, list };
+});
+
+$("avatar-file").addEventListener("change", () => {
+  const file = $("avatar-file").files[0];
+  page.avatar = file ? { blob: file, name: file.name } : null;
 });
 
 const recorder = new Recorder();
@@ -279,6 +284,7 @@ function show(answer, key, rig) {
  */
 async function loadAvatars(answer, key) {
   page.vrma = [];
+  if (page.avatar) return loadUserAvatar(answer, key);
   let file;
   try {
     file = await generate({ ...page.request, model: key, numSamples: answer.samples.length, seed: answer.samples[0].seed }, "vrma");
@@ -364,6 +370,15 @@ function downloads(answer, key) {
 }
 
 // For the browser tests and the devtools console.
+/** Your character: the same request with your avatar as a GLB answer (your file, one animation a sample), each
+ *  sample played on its own copy of your character beside its skeleton. */
+async function loadUserAvatar(answer, key) {
+  const file = await generate({ ...page.request, model: key, numSamples: answer.samples.length, seed: answer.samples[0].seed,
+                                avatar: page.avatar.blob, avatarName: page.avatar.name }, "glb");
+  view.setAvatars(await userAvatarPlayers(await file.blob.arrayBuffer()), answer.fps);
+  return `; your character ${page.avatar.name} gesturing`;
+}
+
 window.bodyformer = { page, view, player, timeline, avatars: { posesOnVRM, posesOfGLB } };
 setState("idle");
 loadModels();
