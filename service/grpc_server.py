@@ -52,7 +52,7 @@ def to_request(message, context: grpc.aio.ServicerContext, limits: JsonLimits) -
         temperature=message.temperature if message.HasField("temperature") else 1.0,
         encoding=encoding, sample_rate=message.sample_rate or None,
         chunk_frames=message.chunk_frames or None, timeout=context.time_remaining(), **direction_fields(message),
-        end_pose=message.end_pose or None)
+        end_pose=message.end_pose or None, style_reference=message.style_reference or None)
 
 
 def direction_fields(message) -> dict:

@@ -58,6 +58,7 @@ class GenerateRequest:
     style: str | None = None
     style_strength: float = 1.0
     end_pose: str | None = None
+    style_reference: bytes | None = None  # a motion clip (BVH on the model's skeleton) whose style the samples take
 
 
 @dataclass(frozen=True)

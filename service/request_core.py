@@ -98,7 +98,11 @@ def direction_of(model: ServedModel, request: GenerateRequest | LiveStart) -> Di
     if end_pose is not None and end_pose not in END_POSES:
         raise InvalidInput(f"end_pose {end_pose!r} is not one of {', '.join(END_POSES)}", "end_pose")
     continuation = directed(lambda: model.continuation(request.continue_from)) if request.continue_from else None
-    return Direction(continuation, request.style, request.style_strength, end_pose)
+    reference = getattr(request, "style_reference", None)
+    if reference and request.style is not None:
+        raise InvalidInput("send style or style_reference, not both", "style_reference")
+    latent = directed(lambda: model.style_latent(reference)) if reference else None
+    return Direction(continuation, request.style, request.style_strength, end_pose, latent)
 
 
 def directed(call):

@@ -41,8 +41,8 @@ def _export(module: torch.nn.Module, args: tuple, path: Path, input_names: list[
 
 
 def export_graphs(model: BodyFormer, directory: Path) -> dict[str, GraphSpec]:
-    """Write encoder.onnx, decoder_step.onnx and decoder_batch.onnx into `directory`; returns their specs
-    by name."""
+    """Write encoder.onnx, decoder_step.onnx, decoder_batch.onnx and posterior.onnx (style references)
+    into `directory`; returns their specs by name."""
     c = model.config
     L, H, dh, W, P = c.n_decoder_layers, c.n_heads, c.d_model // c.n_heads, c.window, c.pose_dim
     batch, frames, samples = torch.export.Dim("batch"), torch.export.Dim("frames", max=W), torch.export.Dim("samples")
@@ -67,7 +67,10 @@ def export_graphs(model: BodyFormer, directory: Path) -> dict[str, GraphSpec]:
         ["pose", *new],
         ({0: samples}, None, {0: samples}, {0: samples}, {0: samples},
          (*[{3: frames}, {2: frames}] * L, *[{0: samples, 3: cache}, {0: samples, 2: cache}] * L)))  # varargs, one tuple
-    return {"encoder": encoder, "decoder_step": decoder, "decoder_batch": export_batch_graph(model, directory)}
+    from bodyformer.export.posterior_graph import export_posterior  # imports this module's _export
+
+    return {"encoder": encoder, "decoder_step": decoder, "decoder_batch": export_batch_graph(model, directory),
+            "posterior": export_posterior(model, directory)}
 
 
 def export_batch_graph(model: BodyFormer, directory: Path) -> GraphSpec:

@@ -9,7 +9,9 @@
   faded out. The token is stateless: nothing is kept on the server between the two requests.
 - Style: `style` names a part of the prior (the components of the training recordings of that style,
   the manifest's `styles`); `style_strength` moves each draw from the whole prior's component
-  towards the style's (runtime.prior.Prior.sample).
+  towards the style's (runtime.prior.Prior.sample). A style reference, a motion clip on the model's
+  skeleton, is encoded by the posterior (posterior.onnx) with the modes of continuous speech, and
+  the style half of its mean replaces every sample's.
 - End pose: `end_pose="start"` brings the last second back to the model's start pose, the pose it
   decodes first from silence and the prior's mean, so clips can be cut and looped there.
 """
@@ -25,6 +27,7 @@ import numpy as np
 
 TOKEN_FORMAT = 1  # the first byte of every token; bumped when the layout changes
 END_POSES = ("start",)
+REFERENCE_STYLE = "reference"  # the style a sample styled by a reference clip reports
 _HEAD = struct.Struct("<BIHHH")  # format, version, frames K, pose width P, latent size d
 
 
@@ -110,6 +113,7 @@ class Direction:
     style: str | None = None  # a name of the manifest's styles
     style_strength: float = 1.0  # 0: the whole prior, 1: the style's part only
     end_pose: str | None = None  # "start": back at the model's start pose on the last frame
+    style_latent: np.ndarray | None = None  # [style_dims]: a reference clip's style half (GestureModel.style_latent)
 
 
 @dataclass(frozen=True)

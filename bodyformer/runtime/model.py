@@ -19,8 +19,10 @@ import numpy as np
 from bodyformer.constants import MODE_NAMES
 from bodyformer.motion.bvh import BVH, read_bvh
 from bodyformer.motion.rotations import matrix_to_sixd
+from bodyformer.motion.resample import resample_rotations
 from bodyformer.runtime.decoding import ClipDecoder, LiveDecoder, Prefix, WindowInputs
-from bodyformer.runtime.direction import Continuation, ContinuationError, Direction, DirectionError, Latents, end_weights
+from bodyformer.runtime.direction import (REFERENCE_STYLE, Continuation, ContinuationError, Direction, DirectionError,
+                                          Latents, end_weights)
 from bodyformer.runtime.live_generation import LiveGeneration
 from bodyformer.runtime.manifest import ModelFileError, ModelManifest
 from bodyformer.runtime.output import AnimationFiles, sixd_to_rotations, to_bvh, to_quaternions
@@ -78,7 +80,7 @@ class GestureModel:
         if context is not None and not m.seed_frames < context <= m.window_frames:
             raise ValueError(f"an encoder context of {context} frames is not in (seed_frames, window_frames] = "
                              f"({m.seed_frames}, {m.window_frames}]")
-        self._encoder = self._decoder = self._engine = None
+        self._encoder = self._decoder = self._engine = self._posterior = None
         self._featurizer: SpeechFeaturizer | None = None
 
     @property
@@ -121,6 +123,7 @@ class GestureModel:
         self._encoder = create_session(d / m.graphs["encoder"].file, self.threads)
         self._decoder = create_session(d / m.graphs["decoder_step"].file, self.threads, profile_prefix)
         self._silence, self.start_pose = self._start_frames()
+        self._posterior = create_session(d / m.graphs["posterior"].file, self.threads) if "posterior" in m.graphs else None
         if self.step_engine and "decoder_batch" in m.graphs:
             n = m.network
             self._engine = StepEngine(create_session(d / m.graphs["decoder_batch"].file, self.threads),
@@ -153,7 +156,7 @@ class GestureModel:
         return max(1, m.seed_frames - m.seed_frames // 2)
 
     def unload(self) -> None:
-        self._encoder = self._decoder = self._featurizer = self._engine = None
+        self._encoder = self._decoder = self._featurizer = self._engine = self._posterior = None
 
     def end_profiling(self) -> str:
         """Stop decoder profiling; returns the trace file."""
@@ -242,11 +245,55 @@ class GestureModel:
         owner = {k: style["name"] for style in m.styles for k in style["components"]}
         styles = [owner.get(int(k), "") for k in drawn]
         kept = direction.continuation
-        if kept is not None and direction.style is None:
+        if direction.style_latent is not None:  # a reference clip's style half, for every sample
+            eta[:, m.latent_dim - m.style_dims:] = direction.style_latent
+            styles = [REFERENCE_STYLE] * num_samples
+        elif kept is not None and direction.style is None:
             split = m.latent_dim - (m.style_dims or m.latent_dim)  # the style half's first dimension
             eta[:, split:] = kept.latent[split:]
             styles = [kept.style] * num_samples
         return Latents(eta.astype(np.float32), tuple(styles))
+
+    def style_latent(self, clip: bytes) -> np.ndarray:
+        """A reference clip's style half [style_dims]: a BVH holding the model's joints (any others are
+        left out), at any frame rate, encoded by the posterior with the modes of continuous speech, its
+        mean over the clip's windows, spread as the prior's style half is. DirectionError naming
+        style_reference for a clip, or a version, that cannot give one."""
+        m = self.manifest
+        if self._posterior is None or not m.style_dims:
+            raise DirectionError(f"{m.name} v{m.version} has no posterior graph with a style half (exported before "
+                                 "style references); use a version that has one, or `style`", "style_reference")
+        try:
+            text = clip.decode("utf-8", errors="replace").replace("\r\n", "\n")
+            clip_bvh = read_bvh(text if "\n" in text else text + "\n")  # text, never a path
+            missing = [name for name in m.joint_names if name not in clip_bvh.skeleton.names]
+            if missing:
+                raise ValueError(f"it lacks the model's joints {missing[:5]}{' ...' if len(missing) > 5 else ''}: "
+                                 "until avatars' bone mapping serves references, give a BVH on the model's skeleton")
+            clip_bvh = clip_bvh.subset(list(m.joint_names))
+            rotations = clip_bvh.rotations()
+            if clip_bvh.fps != m.fps:
+                rotations, _ = resample_rotations(rotations, clip_bvh.root_positions(), clip_bvh.fps, m.fps)
+        except ValueError as error:  # BVHError among them
+            raise DirectionError(f"style_reference: {error}", "style_reference") from None
+        if len(rotations) < 2:
+            raise DirectionError("style_reference: the clip has fewer than 2 frames at the model's rate",
+                                 "style_reference")
+        n = self._norm
+        poses = ((matrix_to_sixd(rotations).reshape(len(rotations), -1) - n["motion_mean"]) / n["motion_std"])
+        means = []
+        for start in range(0, len(poses), m.window_frames):  # whole windows, as the posterior was trained on
+            window = poses[start:start + m.window_frames].astype(np.float32)[None]
+            T = window.shape[1]
+            speech = np.full((1, T), MODE_NAMES.index("SS"), np.int64)  # continuous speech: one SS segment
+            mu, _ = self._posterior.run(None, {"motion": window, "mode": speech,
+                                               "mode_time": np.arange(T, dtype=np.float32)[None]})
+            means.append(mu[0] * T)
+        mu = np.sum(means, axis=0) / len(poses)
+        split = m.latent_dim - m.style_dims
+        scale = np.float32(m.evaluation.get("style_prior_scale", m.evaluation.get("prior_scale", 1.0)))
+        prior = self.prior.mu[split:]
+        return (prior + scale * (mu[split:] - prior)).astype(np.float32)
 
     def continuation(self, token: str) -> Continuation:
         """A continuation token read and checked against this version; ContinuationError otherwise."""

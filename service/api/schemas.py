@@ -121,6 +121,8 @@ class GenerateJSON(GenerateParams):
     audio_base64: str = Field(description="the audio file (or raw PCM), base64-encoded")
     avatar_base64: str | None = Field(None, description="your avatar (GLB, VRM or BVH), base64-encoded: the answer "
                                                         "is on its skeleton")
+    style_reference_base64: str | None = Field(None, description="a motion clip whose style the samples take "
+                                                                 "(a BVH on the model's skeleton), base64-encoded")
     words: Any = Field(None, description='word timings: [{"word", "start", "end"}] in seconds, '
                                          '{"words": [...]}, or the text of any supported format')
 
@@ -134,6 +136,9 @@ class GenerateMultipart(GenerateParams):
     avatar: bytes | None = Field(None, json_schema_extra={"format": "binary"},
                                  description="your avatar (GLB, VRM or BVH): the answer is on its skeleton, and "
                                              "format=glb is your own file with one animation a sample added")
+    style_reference: bytes | None = Field(None, json_schema_extra={"format": "binary"},
+                                          description="a motion clip whose style the samples take, instead of "
+                                                      "`style`: a BVH holding the model's joints, at any frame rate")
 
 
 class Sample(BaseModel):

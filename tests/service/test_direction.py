@@ -186,3 +186,30 @@ def test_cli_continues_from_its_own_json_answer(model_store, speech, tmp_path):
     bad = subprocess.run([sys.executable, "-m", "bodyformer.cli", "generate", str(audio), "--model", str(version),
                           "-o", str(tmp_path / "x.bvh"), "--continue-from", str(audio)], capture_output=True, text=True)
     assert bad.returncode != 0 and "--continue-from" in bad.stderr
+
+
+def test_a_style_reference_styles_every_sample(styled_server, speech):
+    """Item 3: a BVH on the model's skeleton, encoded by the version's posterior graph."""
+    from modelkit import FIXTURE_SKELETON
+    clip = FIXTURE_SKELETON.read_bytes()
+
+    def with_reference(data: bytes, **fields):
+        files = {**multipart(speech)["files"], "style_reference": ("clip.bvh", data, "text/plain")}
+        return styled_server.rest.post(f"/v1/models/{fields.pop('model', STYLED)}/generate", files=files,
+                                       data={"seed": "0", "num_samples": "2", **fields})
+
+    styled = with_reference(clip)
+    assert styled.status_code == 200, styled.text
+    assert [s["style"] for s in styled.json()["samples"]] == ["reference"] * 2
+    plain = post(styled_server, speech, model=STYLED, seed=0, num_samples=2).json()["samples"]
+    assert styled.json()["samples"][0]["frames"] != plain[0]["frames"]
+    from service.grpc_server import pb
+    unary = styled_server.stub().Generate(grpc_request(speech, model=STYLED, seed=0, num_samples=2,
+                                                       style_reference=clip), timeout=60)
+    assert [s.style for s in unary.samples] == ["reference"] * 2
+    for data, model, words in ((b"HIERARCHY\nROOT nothing", STYLED, "style_reference"),
+                               (clip, f"{MODEL}@1", "no posterior graph")):
+        refused = with_reference(data, model=model).json()
+        assert refused["field"] == "style_reference" and words in refused["detail"] + refused["field"], refused
+    both = with_reference(clip, style="sad").json()
+    assert both["field"] == "style_reference" and "not both" in both["detail"]

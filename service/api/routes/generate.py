@@ -46,13 +46,13 @@ _BODY_DOC = {"requestBody": {"required": True, "content": {
              summary="Generate gesture sequences for speech audio")
 async def generate(model: str, request: Request, dataplane: DataPlaneDep, ctx: ContextDep) -> Response:
     """`model` is a name, `name@version` (e.g. `demo@11`) or `default`."""
-    params, audio, words, avatar = await _read_body(request)
+    params, audio, words, avatar, reference = await _read_body(request)
     generate_request = GenerateRequest(
         model=model, audio=audio, words=words, num_samples=params.num_samples, seed=params.seed,
         temperature=params.temperature, encoding=params.encoding, sample_rate=params.sample_rate,
         avatar=avatar, avatar_name=params.avatar_name, bone_map=parse_bone_map(params.bone_map),
         transcript=params.transcript, continue_from=params.continue_from, style=params.style,
-        style_strength=params.style_strength, end_pose=params.end_pose)
+        style_strength=params.style_strength, end_pose=params.end_pose, style_reference=reference)
     encode = _encode_json if params.format == "json" else partial(_encode_file, answer_format=params.format)
     (content, media_type, filename), motion = await dataplane.generate(
         generate_request, ctx, lambda motion: (encode(motion), motion))
@@ -62,8 +62,8 @@ async def generate(model: str, request: Request, dataplane: DataPlaneDep, ctx: C
     return Response(content, media_type=media_type, headers=headers)
 
 
-async def _read_body(request: Request) -> tuple[GenerateParams, bytes, WordTimings | None, bytes | None]:
-    """The parameters, the audio, the word timings and the avatar file."""
+async def _read_body(request: Request) -> tuple[GenerateParams, bytes, WordTimings | None, bytes | None, bytes | None]:
+    """The parameters, the audio, the word timings, the avatar file and the style reference clip."""
     content_type = request.headers.get("content-type", "").split(";")[0].strip().lower()
     if content_type == "multipart/form-data":
         return await _read_multipart(request)
@@ -73,16 +73,19 @@ async def _read_body(request: Request) -> tuple[GenerateParams, bytes, WordTimin
                        "content-type")
 
 
-async def _read_multipart(request: Request) -> tuple[GenerateParams, bytes, WordTimings | None, bytes | None]:
+async def _read_multipart(request: Request
+                          ) -> tuple[GenerateParams, bytes, WordTimings | None, bytes | None, bytes | None]:
     # a text field (`words`, `transcript`) may be as large as the body: the field's own check names it
     form = await request.form(max_part_size=get_settings(request).max_request_bytes)
     audio = form.get("audio")
     if not isinstance(audio, UploadFile):
         raise InvalidInput("multipart field 'audio' must be a file", "audio")
-    fields = {k: v for k, v in form.items() if k not in ("audio", "words", "avatar") and v != ""}
-    avatar = form.get("avatar")
+    fields = {k: v for k, v in form.items() if k not in ("audio", "words", "avatar", "style_reference") and v != ""}
+    avatar, reference = form.get("avatar"), form.get("style_reference")
     if avatar is not None and not isinstance(avatar, UploadFile):
         raise InvalidInput("multipart field 'avatar' must be a file (a GLB, VRM or BVH)", "avatar")
+    if reference is not None and not isinstance(reference, UploadFile):
+        raise InvalidInput("multipart field 'style_reference' must be a file (a BVH)", "style_reference")
     params = parse_params(GenerateParams, fields)
     words, limits = form.get("words"), get_settings(request).json_limits()
     # parsing a large words document takes seconds at the limits: off the event loop, so other
@@ -92,10 +95,11 @@ async def _read_multipart(request: Request) -> tuple[GenerateParams, bytes, Word
                                         limits)
     elif words:
         words = await run_in_threadpool(parse_words_field, words, None, params.words_format, limits)
-    return params, await audio.read(), words or None, await avatar.read() if avatar else None
+    return (params, await audio.read(), words or None, await avatar.read() if avatar else None,
+            await reference.read() if reference else None)
 
 
-async def _read_json(request: Request) -> tuple[GenerateParams, bytes, WordTimings | None, bytes | None]:
+async def _read_json(request: Request) -> tuple[GenerateParams, bytes, WordTimings | None, bytes | None, bytes | None]:
     settings = get_settings(request)
     try:
         body = await run_in_threadpool(load_json, await request.body(), settings.json_limits(settings.max_body_bytes))
@@ -110,15 +114,22 @@ async def _read_json(request: Request) -> tuple[GenerateParams, bytes, WordTimin
         audio = base64.b64decode(params.audio_base64, validate=True)
     except (binascii.Error, ValueError):
         raise InvalidInput("audio_base64 is not valid base64", "audio_base64") from None
-    try:
-        avatar = base64.b64decode(params.avatar_base64, validate=True) if params.avatar_base64 else None
-    except (binascii.Error, ValueError):
-        raise InvalidInput("avatar_base64 is not valid base64", "avatar_base64") from None
+    avatar, reference = (_base64_field(params, name) for name in ("avatar_base64", "style_reference_base64"))
     words = params.words
     if words is not None:  # a structure goes through the same parser as a file's text
         words = await run_in_threadpool(parse_words_field, words if isinstance(words, str) else json.dumps(words),
                                         None, params.words_format, settings.json_limits())
-    return GenerateParams(**params.model_dump(include=set(GenerateParams.model_fields))), audio, words or None, avatar
+    return (GenerateParams(**params.model_dump(include=set(GenerateParams.model_fields))), audio, words or None, avatar,
+            reference)
+
+
+def _base64_field(params: GenerateJSON, name: str) -> bytes | None:
+    """An optional base64 field of the JSON body, decoded; InvalidInput naming it."""
+    value = getattr(params, name)
+    try:
+        return base64.b64decode(value, validate=True) if value else None
+    except (binascii.Error, ValueError):
+        raise InvalidInput(f"{name} is not valid base64", name) from None
 
 
 # Encoders run on the inference thread (they get the finished Motion): (content, media type, file name).
