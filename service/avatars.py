@@ -48,10 +48,10 @@ def avatar_header(header: MotionHeader, animation: AvatarAnimation | None) -> Mo
 class Avatars:
     """The store's named avatars and the caches. Thread-safe: inference threads share it."""
 
-    def __init__(self, store: Path, limits: AvatarLimits, cache_size: int) -> None:
+    def __init__(self, store: Path, limits: AvatarLimits, cache_size: int, cache_bytes: int = 256 * 1024 * 1024) -> None:
         self.directory = store / AVATARS_DIR
         self.limits = limits
-        self._files = AvatarCache(cache_size)
+        self._files = AvatarCache(cache_size, cache_bytes)
         self._animations: OrderedDict[tuple, AvatarAnimation] = OrderedDict()
         self._capacity = cache_size
         self._lock = threading.Lock()
@@ -104,6 +104,9 @@ class Avatars:
             raise InvalidInput(str(error), "bone_map") from None
         with self._lock:
             self._animations[key] = animation
+            # an avatar the file cache let go of goes here too: it holds the file's bytes
+            for stale in [k for k in self._animations if k[0] not in self._files and k != key]:
+                del self._animations[stale]
             while len(self._animations) > self._capacity:
                 self._animations.popitem(last=False)
         return animation

@@ -42,7 +42,8 @@ class DataPlane:
         self.registry = registry
         self.metrics = metrics
         self._pool = InferencePool(settings, metrics)
-        self.avatars = Avatars(settings.model_store, settings.avatar_limits(), settings.avatar_cache_size)
+        self.avatars = Avatars(settings.model_store, settings.avatar_limits(), settings.avatar_cache_size,
+                               settings.avatar_cache_bytes)
         self._core = RequestCore(settings.max_audio_seconds, self.avatars)
         self.live_streams = LiveStreams(settings, registry, metrics, self.avatars)
         self._draining = False

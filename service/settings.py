@@ -52,11 +52,12 @@ class Settings(BaseSettings):
     max_json_items: int = Field(WORD_LIMITS.max_items, gt=0)  # array items and object members
     # Users' avatars (service.avatars): an upload's size (the request body limit admits it beside the
     # audio), a GLB's nodes (5,000 admits a MetaHuman with its face), a BVH's joints, and how many
-    # parsed avatars (and their retargetings) are kept by content hash.
+    # parsed avatars (and their retargetings) are kept by content hash, and how many bytes of files.
     max_avatar_bytes: int = Field(AVATAR_LIMITS.max_bytes, gt=0)
     max_avatar_nodes: int = Field(AVATAR_LIMITS.max_nodes, gt=0)
     max_avatar_bvh_joints: int = Field(AVATAR_LIMITS.max_bvh_joints, gt=0)
     avatar_cache_size: int = Field(16, gt=0)
+    avatar_cache_bytes: int = Field(256 * MIB, gt=0)  # the cached avatars' files together (GLB answers write them back)
 
     # Inference runs on this many threads, off the event loop; each onnxruntime session gets
     # `onnx_threads` intra-op threads, and numpy's BLAS as many, so the two multiply to the cores used.

@@ -63,11 +63,11 @@ class Avatar:
     bvh: BVH | None = None
 
 
-def read_avatar(data: bytes, limits: AvatarLimits = AvatarLimits()) -> Avatar:
-    """A GLB or BVH avatar; AvatarError for anything it cannot use."""
+def read_avatar(data: bytes, limits: AvatarLimits = AvatarLimits(), digest: str | None = None) -> Avatar:
+    """A GLB or BVH avatar (`digest`: its sha256 where known); AvatarError for anything it cannot use."""
     if len(data) > limits.max_bytes:
         raise AvatarTooLarge(f"the avatar is {len(data) / 2**20:.1f} MiB; the limit is {limits.max_bytes / 2**20:.0f} MiB")
-    digest = hashlib.sha256(data).hexdigest()
+    digest = digest or hashlib.sha256(data).hexdigest()
     if data[:4] == _MAGIC:
         return _read_glb(data, limits, digest)
     if data.lstrip()[:9] == b"HIERARCHY":
@@ -302,11 +302,12 @@ def _vrm_humanoid(document: dict, index: dict[int, int]) -> dict[str, int] | Non
 
 
 class AvatarCache:
-    """Parsed avatars by content hash, the `capacity` most recently used; thread-safe."""
+    """Parsed avatars by content hash, the `capacity` most recently used and at most `max_bytes` of files
+    among them (a GLB answer writes the user's file back, so its bytes are kept); thread-safe."""
 
-    def __init__(self, capacity: int) -> None:
-        self.capacity = capacity
-        self._items: OrderedDict[str, Avatar] = OrderedDict()
+    def __init__(self, capacity: int, max_bytes: int = 256 * 1024 * 1024) -> None:
+        self.capacity, self.max_bytes = capacity, max_bytes
+        self._items: OrderedDict[str, tuple[Avatar, int]] = OrderedDict()
         self._lock = threading.Lock()
 
     def get(self, data: bytes, limits: AvatarLimits) -> Avatar:
@@ -316,13 +317,17 @@ class AvatarCache:
         with self._lock:
             if key in self._items:
                 self._items.move_to_end(key)
-                return self._items[key]
-        avatar = read_avatar(data, limits)
+                return self._items[key][0]
+        avatar = read_avatar(data, limits, key)
         with self._lock:
-            self._items[key] = avatar
-            while len(self._items) > self.capacity:
+            self._items[key] = (avatar, len(data))
+            while len(self._items) > 1 and (len(self._items) > self.capacity
+                                            or sum(size for _, size in self._items.values()) > self.max_bytes):
                 self._items.popitem(last=False)
         return avatar
+
+    def __contains__(self, digest: str) -> bool:
+        return digest in self._items
 
     def __len__(self) -> int:
         return len(self._items)

@@ -20,6 +20,10 @@ def test_the_cache_keeps_the_most_recent_avatars_by_content(glbs):
     cache.get(glbs[1], AvatarLimits())
     cache.get(glbs[2], AvatarLimits())
     assert len(cache) == 2 and cache.get(glbs[0], AvatarLimits()) is not first  # the oldest went
+    by_size = AvatarCache(capacity=10, max_bytes=len(glbs[0]) + len(glbs[1]))
+    for glb in glbs:
+        by_size.get(glb, AvatarLimits())
+    assert len(by_size) == 2  # the files' bytes bound it too
 
 
 def test_limits_and_faults(glbs):
