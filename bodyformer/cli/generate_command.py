@@ -11,7 +11,7 @@ several), `demo-v11-2-samples.glb`, `demo-v11-seed0.json`.
 
 Directing (issue 41): `--continue-from PREVIOUS.json` (a JSON answer this command wrote, sample
 `--continue-sample`) starts from where that sample ended, keeping its style; `--style NAME`
-(`--style-strength`), `--end-pose start`.
+(`--style-strength`) or `--style-reference CLIP.bvh`, `--end-pose start`.
 
 Your own character (issue 40): `--avatar FILE` (GLB, VRM or BVH) or `--avatar-name NAME` (the store's
 avatars/NAME.glb), with `--bone-map JSON`: the answer is on the avatar's skeleton, and `--format glb`
@@ -49,6 +49,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--style", help="draw from this style's part of the prior (the model's `styles`)")
     parser.add_argument("--style-strength", type=float, default=1.0,
                         help="0 to 1: how far each draw moves from the whole prior towards --style")
+    parser.add_argument("--style-reference", type=Path, metavar="CLIP.bvh",
+                        help="a motion clip whose style the samples take (a BVH holding the model's joints)")
     parser.add_argument("--end-pose", choices=("start",), help="start: end at the model's start pose")
     character = parser.add_mutually_exclusive_group()
     character.add_argument("--avatar", type=Path, metavar="FILE",
@@ -79,6 +81,7 @@ def run(args: argparse.Namespace) -> int:
                                   num_samples=args.num_samples, seed=args.seed, temperature=args.temperature,
                                   transcript=args.transcript, continue_from=_continuation(args),
                                   style=args.style, style_strength=args.style_strength, end_pose=args.end_pose,
+                                  style_reference=args.style_reference.read_bytes() if args.style_reference else None,
                                   **avatar_fields(args.avatar.read_bytes() if args.avatar else None, args.avatar_name,
                                                   args.bone_map))
         name = Path(os.path.abspath(directory)).parent.name  # the store's name for it, the registry's: its folder
