@@ -21,6 +21,10 @@ would: WAV bytes and their words in, the answer's rotations and continuation tok
   labels.json) in a copy of the version in a temporary store, style_dims 64 (demo v10's and v11's
   style half, their model card). Per style, `--samples` samples of one 15 s stretch of the test
   recording: hand speed (cm/s), hand height above the hips (cm), diversity (mm, evaluate.diversity).
+- Style by example (`--references DIR`, a version exported with posterior.onnx and a style half):
+  two takes of each style among the BVH files of DIR that the corpus never used (labels.json's clips),
+  each sent as style_reference with the 15 s stretch, `--samples` samples: the Spearman correlation
+  between the clips' hand speed and their samples', and the same for hand height above the hips.
 - Cost: a 15 s request with N=1, plain, with continue_from, style=NAME and end_pose=start, each
   timed 9 times alternating, medians.
 """
@@ -172,6 +176,52 @@ def styles(bench: Bench, ref: str, stretch, samples: int) -> list[dict]:
     return rows
 
 
+def unused_takes(directory: Path, labels: Path, per_style: int) -> list[Path]:
+    """`per_style` takes of each style in `directory` that no recording of the corpus used."""
+    used: set[str] = set()
+
+    def walk(value) -> None:
+        if isinstance(value, dict):
+            used.update(v for k, v in value.items() if k in ("clip", "idle_clip") and isinstance(v, str))
+            for v in value.values():
+                walk(v)
+        elif isinstance(value, list):
+            for v in value:
+                walk(v)
+
+    walk(json.loads(labels.read_text()))
+    by_style: dict[str, list[Path]] = {}
+    for path in sorted(directory.glob("*.bvh")):
+        if path.stem not in used:
+            parts = path.stem.split("_")  # dataset-2_bow_active_001
+            by_style.setdefault(f"{parts[0]}/{parts[-2]}", []).append(path)
+    return [path for paths in by_style.values() for path in paths[:per_style]]
+
+
+def references(bench: Bench, ref: str, stretch, clips: list[Path], samples: int) -> dict:
+    from scipy.stats import spearmanr
+
+    from bodyformer.motion.bvh import read_bvh
+
+    fps = bench.model.manifest.fps
+    rows = []
+    for path in clips:
+        clip = read_bvh(path).subset(list(bench.model.manifest.joint_names))
+        positions = forward_kinematics(clip.skeleton, clip.rotations(), clip.root_positions())
+        clip_speed = np.linalg.norm(np.diff(positions[:, bench.hands], axis=0), axis=-1).mean() * clip.fps
+        clip_height = (positions[:, bench.hands, 1] - positions[:, bench.hips, None, 1]).mean()
+        motion = bench.run(request(ref, *stretch, seed=0, num_samples=samples, style_reference=path.read_bytes()))
+        generated = bench.positions(motion.rotations)
+        rows.append({"clip": path.stem, "clip_speed": float(clip_speed), "clip_height": float(clip_height),
+                     "sample_speed": float(np.linalg.norm(np.diff(generated[:, :, bench.hands], axis=1),
+                                                          axis=-1).mean() * fps),
+                     "sample_height": float((generated[:, :, bench.hands, 1]
+                                             - generated[:, :, bench.hips, None, 1]).mean())})
+    speed = spearmanr([r["clip_speed"] for r in rows], [r["sample_speed"] for r in rows]).statistic
+    height = spearmanr([r["clip_height"] for r in rows], [r["sample_height"] for r in rows]).statistic
+    return {"rows": rows, "spearman_speed": float(speed), "spearman_height": float(height)}
+
+
 def cost(bench: Bench, ref: str, stretch, token: str, style: str, rounds: int = 9) -> dict:
     variants = {"plain": {}, "continue_from": {"continue_from": token}, "style": {"style": style},
                 "end_pose=start": {"end_pose": "start"}}
@@ -196,11 +246,15 @@ def main() -> None:
     parser.add_argument("--samples", type=int, default=8, help="samples per style")
     parser.add_argument("--style-dims", type=int, default=STYLE_DIMS,
                         help="the style half a continuation keeps (0: the whole latent)")
+    parser.add_argument("--references", type=Path, help="a folder of BVH takes for style by example (e.g. the "
+                        "Bandai Namco dataset); needs a --model exported with posterior.onnx")
     parser.add_argument("--out", type=Path, default=Path("build/direction"))
     args = parser.parse_args()
 
     with tempfile.TemporaryDirectory() as scratch:
-        directory = styled_copy(args.model, args.corpus / "labels.json", Path(scratch), args.style_dims)
+        named = json.loads((args.model / "model.json").read_text()).get("styles")
+        directory = args.model if named else styled_copy(args.model, args.corpus / "labels.json", Path(scratch),
+                                                         args.style_dims)
         model = GestureModel(directory)
         model.load()
         bench = Bench(model, directory.parent.name)
@@ -212,11 +266,25 @@ def main() -> None:
         parts, whole = pieces(audio, words, args.sentences, args.seconds)
         _, stretch = pieces(audio, words, 1, 15.0)
         ref = str(directory)
-        results = {"joins": joins(bench, ref, parts, whole, args.chains)}
+        results = {}
+        if args.references:
+            clips = unused_takes(args.references, args.corpus / "labels.json", 2)
+            results["references"] = references(bench, ref, stretch, clips, args.samples)
+            report_references(results["references"])
+        results["joins"] = joins(bench, ref, parts, whole, args.chains)
         results["styles"] = styles(bench, ref, stretch, args.samples)
         token = bench.run(request(ref, *stretch, seed=0)).continuations[0]
         results["cost_seconds"] = cost(bench, ref, stretch, token, results["styles"][0]["style"])
     report(results, args)
+
+
+def report_references(r: dict) -> None:
+    print(f"## Style by example ({len(r['rows'])} takes no corpus used)")
+    print("| take | its hand speed (cm/s) | samples' | its hand height (cm) | samples' |\n| --- | --- | --- | --- | --- |")
+    for row in r["rows"]:
+        print(f"| {row['clip']} | {row['clip_speed']:.1f} | {row['sample_speed']:.1f} | {row['clip_height']:.1f} | "
+              f"{row['sample_height']:.1f} |")
+    print(f"Spearman: hand speed {r['spearman_speed']:.2f}, hand height {r['spearman_height']:.2f}\n")
 
 
 def report(results: dict, args: argparse.Namespace) -> None:
