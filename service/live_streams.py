@@ -165,8 +165,7 @@ class _LiveStream:
         while True:
             asked = time.monotonic()
             event = await _next_event(events, closing, idle)
-            if time.monotonic() - asked > _WAITED_SECONDS:  # nothing was queued: the stream is not behind
-                self._clock.caught_up(self._received / self._start.sample_rate)
+            self._clock.waited(time.monotonic() - asked)
             if event is _CLOSING:
                 for chunk in await self._step(LiveEnd()):
                     yield chunk
@@ -254,21 +253,25 @@ class _LiveStream:
             self._work.add_done_callback(lambda _: finish())
 
 
-_WAITED_SECONDS = 0.02  # waiting longer than this for the next event means none was queued
+# Taking a queued event takes the event loop up to this long (more on a loaded machine): only waiting past
+# it is a client that had not sent the event yet
+_LOOP_SECONDS = 0.05
 
 
 class LagClock:
     """How far a stream's decoding is behind its audio's real time. A client sends audio as it is spoken,
     so an event taken in late shows as audio received lagging the clock: the lag is (now - audio
-    seconds received) less the least that has been since the stream was last caught up (it waited for
-    an event). A client sending faster than real time is never behind."""
+    seconds received) less the least of it so far, and a client faster than real time is never behind.
+    Time spent waiting for the client is not lag (it paused, or sends in larger chunks): each wait,
+    less the event loop's own delay, comes off it."""
 
     def __init__(self, now: Callable[[], float] = time.monotonic) -> None:
         self._now = now
         self._least = math.inf
 
-    def caught_up(self, audio_seconds: float) -> None:
-        self._least = self._now() - audio_seconds
+    def waited(self, seconds: float) -> None:
+        """The stream waited `seconds` for its next event (`lag` keeps the lag from going below 0)."""
+        self._least += max(0.0, seconds - _LOOP_SECONDS)
 
     def lag(self, audio_seconds: float) -> float:
         late = self._now() - audio_seconds

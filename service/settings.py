@@ -5,9 +5,10 @@ handed to `create_app(settings)`.
 """
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
-from pydantic import Field, SecretStr
+from pydantic import Field, SecretStr, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from bodyformer.runtime.avatar import AvatarLimits
@@ -16,6 +17,24 @@ from bodyformer.speech.bounded_json import WORD_LIMITS, JsonLimits
 
 MIB = 1024 * 1024
 AVATAR_LIMITS = AvatarLimits()
+# Live streams a core holds on time, for the default max_live_streams: 16 of the 5 s clip held on time on
+# this project's 2-core machine (the README's Speed table, bench/engine_bench.py). The long stream of
+# issue 43 held 1 on time on those cores under other load (docs/lab/live-streams.md): measure yours with
+# bench/engine_bench.py --parts live and set live_streams_per_core (BODYFORMER_LIVE_STREAMS_PER_CORE).
+LIVE_STREAMS_PER_CORE = 8.0
+
+
+def usable_cores() -> float:
+    """The cores this process may use: those its CPU affinity allows, fewer where its cgroup's CPU quota
+    (cgroup v2 cpu.max: a container's CPU limit) allows less."""
+    cores = float(len(os.sched_getaffinity(0)))
+    try:
+        quota, period = Path("/sys/fs/cgroup/cpu.max").read_text().split()
+        if quota != "max":
+            cores = min(cores, int(quota) / int(period))
+    except (OSError, ValueError):  # no cgroup v2 file, or none readable: the affinity's count
+        pass
+    return cores
 
 
 class Settings(BaseSettings):
@@ -71,8 +90,10 @@ class Settings(BaseSettings):
 
     # Live streams (GenerateLive, the /live WebSocket): held at once (beyond it RESOURCE_EXHAUSTED / 429),
     # how long one may go without sending anything, the lookahead a start without one gets and the
-    # most a start may ask for, and the longest stream.
-    max_live_streams: int = Field(16, gt=0)
+    # most a start may ask for, and the longest stream. max_live_streams, where not given, is computed at
+    # start-up: the usable cores (usable_cores) times live_streams_per_core, at least 1.
+    max_live_streams: int | None = Field(None, gt=0)
+    live_streams_per_core: float = Field(LIVE_STREAMS_PER_CORE, gt=0)
     live_idle_timeout_seconds: float = Field(10.0, gt=0)
     live_lookahead_seconds: float = Field(0.5, gt=0)
     max_lookahead_seconds: float = Field(5.0, gt=0)
@@ -97,6 +118,12 @@ class Settings(BaseSettings):
 
     def avatar_limits(self) -> AvatarLimits:
         return AvatarLimits(self.max_avatar_bytes, self.max_avatar_nodes, self.max_avatar_bvh_joints)
+
+    @model_validator(mode="after")
+    def _live_streams_from_cores(self) -> Settings:
+        if self.max_live_streams is None:
+            self.max_live_streams = max(1, int(usable_cores() * self.live_streams_per_core))
+        return self
 
     def json_limits(self, max_bytes: int | None = None) -> JsonLimits:
         """The limits on one client document of at most `max_bytes` (None: a words document's)."""

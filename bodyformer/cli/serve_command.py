@@ -26,7 +26,8 @@ _OPTIONS = {
     "--max-num-samples": ("max_num_samples", int, "most samples per request (default 8)"),
     "--request-timeout": ("request_timeout_seconds", float, "deadline per request in seconds (default 120)"),
     "--step-engine": ("step_engine", str, "on: one batched decoder step for all generations (default); off: each alone"),
-    "--max-live-streams": ("max_live_streams", int, "live streams at once; beyond: RESOURCE_EXHAUSTED (default 16)"),
+    "--max-live-streams": ("max_live_streams", int, "live streams at once; beyond: RESOURCE_EXHAUSTED (default: "
+                                                    "the usable cores x BODYFORMER_LIVE_STREAMS_PER_CORE, 8)"),
     "--live-encoder-context-frames": ("live_encoder_context_frames", int,
                                       "frames of a live stream's window for every model, instead of each "
                                       "manifest's encoder_context_frames (default: the manifest's)"),

@@ -36,12 +36,23 @@ def test_a_client_faster_than_real_time_is_never_behind():
         assert lag.lag(0.1 * chunk) == 0.0
 
 
-def test_a_client_that_paused_is_not_behind_once_the_stream_waited_for_it():
+def test_a_client_that_paused_is_not_behind_by_the_time_the_stream_waited_for_it():
     clock = Clock()
     lag = LagClock(clock)
     lag.lag(0.1)
     clock.now += 5.0  # the client sent nothing for 5 s; the stream waited for its next event
-    lag.caught_up(0.2)
-    assert lag.lag(0.2) == 0.0
+    lag.waited(5.0)
+    assert lag.lag(0.2) < 0.1
     clock.now += 0.1
-    assert abs(lag.lag(0.3)) < 1e-9
+    assert lag.lag(0.3) < 0.1
+
+
+def test_waits_as_short_as_the_event_loops_own_delay_do_not_hide_a_lag():
+    clock = Clock()
+    lag = LagClock(clock)
+    lag.lag(0.1)
+    for chunk in range(2, 30):  # each chunk decoded in 0.2 s: 0.1 s later each time
+        clock.now += 0.2
+        lag.waited(0.03)  # it was queued: taking it took the loop 30 ms
+        behind = lag.lag(0.1 * chunk)
+    assert abs(behind - 2.8) < 1e-6
