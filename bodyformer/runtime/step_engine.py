@@ -196,7 +196,9 @@ class StepEngine:
         with self._lock:
             while decoder.left:
                 while self._asked:
-                    self._active.append(self._asked.popleft())
+                    asked = self._asked.popleft()
+                    if asked not in self._active:  # still there from a run that ended as this one began
+                        self._active.append(asked)
                 self._run(self._rows_in_use, self._active)
                 for done in (d for d in self._active if not d.left and d is not decoder):
                     done.woken.set()
@@ -312,8 +314,11 @@ class BatchedStepDecoder:
             raise ValueError(f"window of {self.window} frames is full")
         if len(modes) == 0:
             return
-        self.modes, self.mode_times, self._after_step = modes, mode_times, after_step
-        self.done_steps, self.left, self._error = 0, len(modes), None
+        # under the lock: a runner may still hold this generation among its runs (its thread can be woken
+        # before the runner drops a finished run), and must never read one run's modes with another's step
+        with self._engine._arrays():
+            self.modes, self.mode_times, self._after_step = modes, mode_times, after_step
+            self.done_steps, self.left, self._error = 0, len(modes), None
         self._engine._run_steps(self)
         if self._error is not None:
             raise self._error
