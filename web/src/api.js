@@ -56,7 +56,8 @@ export async function getModel(model) {
 /**
  * POST /v1/models/{model}/generate, multipart.
  * request: {model, audio: Blob, audioName, words: Blob|null, wordsName, transcript: string|null, numSamples,
- *           seed, temperature, avatar: Blob|undefined (your character), avatarName}
+ *           seed, temperature, avatar: Blob|undefined (your character), avatarName,
+ *           style: string|undefined, styleReference: Blob|undefined (a BVH), continueFrom: string|undefined}
  * format "json" answers the parsed JSON; "bvh", "glb" and "vrma" answer {text|blob, filename}
  * (text for one BVH; a blob for glTF files and zips).
  */
@@ -69,6 +70,9 @@ export async function generate(request, format = "json") {
   form.append("num_samples", String(request.numSamples));
   if (request.seed !== null && request.seed !== undefined && request.seed !== "") form.append("seed", String(request.seed));
   if (request.temperature !== undefined && request.temperature !== "") form.append("temperature", String(request.temperature));
+  if (request.style) form.append("style", request.style);
+  if (request.styleReference) form.append("style_reference", request.styleReference, "style.bvh");
+  if (request.continueFrom) form.append("continue_from", request.continueFrom);
   form.append("format", format);
   const response = await send(`/v1/models/${encodeURIComponent(request.model)}/generate`, { method: "POST", body: form });
   if (format === "json") return response.json();

@@ -20,6 +20,7 @@ const page = {
   vrma: [], // per sample of the answer: {bytes, filename}, its VRM Animation
   answer: null,
   request: null,
+  continueFrom: null, // the next request's continue_from: the last answer's first sample's token (Continue)
 };
 
 function setState(state, message = "") {
@@ -73,6 +74,10 @@ function describeModel() {
   $("model-info").textContent = `${m.joints.length} joints at ${m.fps} fps; at most ${m.limits.max_num_samples} samples ` +
     `and ${m.limits.max_audio_seconds} s of audio`;
   $("num-samples").max = String(m.limits.max_num_samples);
+  const styles = (m.styles || []).map((s) => new Option(`${s.name}: ${s.description}`, s.name));
+  $("style").replaceChildren(new Option(styles.length ? "as the model draws" : "(this model names no styles)", ""),
+                             ...styles);
+  $("style").disabled = styles.length === 0;
 }
 
 // --- inputs ------------------------------------------------------------------------------
@@ -224,7 +229,11 @@ $("request").addEventListener("submit", async (event) => {
     numSamples: parseInt($("num-samples").value, 10) || 1,
     seed: seedText === "" ? null : parseInt(seedText, 10),
     temperature: $("temperature").value.trim(),
+    style: $("style").value || undefined,
+    styleReference: $("style-reference").files[0] || undefined,
+    continueFrom: page.continueFrom || undefined,
   };
+  page.continueFrom = null;
   setState("generating", `generating ${page.request.numSamples} sample(s)…`);
   const started = performance.now();
   try {
@@ -238,6 +247,7 @@ $("request").addEventListener("submit", async (event) => {
     const avatars = await loadAvatars(answer, key);
     const seconds = ((performance.now() - started) / 1000).toFixed(1);
     setState("ready", `${answer.samples.length} sample(s) from ${key}, ${answer.samples[0].frames.length} frames at ${answer.fps} fps, made in ${seconds} s${avatars}`);
+    $("continue").hidden = !answer.samples[0].continuation;
   } catch (error) {
     showError(error);
   }
@@ -378,6 +388,12 @@ async function loadUserAvatar(answer, key) {
   view.setAvatars(await userAvatarPlayers(await file.blob.arrayBuffer()), answer.fps);
   return `; your character ${page.avatar.name} gesturing`;
 }
+
+// Continue: the next audio (chosen after this answer) goes on from where the first sample ended, in its style.
+$("continue").addEventListener("click", () => {
+  page.continueFrom = page.answer.samples[0].continuation;
+  $("request").requestSubmit();
+});
 
 window.bodyformer = { page, view, player, timeline, avatars: { posesOnVRM, posesOfGLB } };
 setState("idle");
