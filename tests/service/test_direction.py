@@ -213,3 +213,17 @@ def test_a_style_reference_styles_every_sample(styled_server, speech):
         assert refused["field"] == "style_reference" and words in refused["detail"] + refused["field"], refused
     both = with_reference(clip, style="sad").json()
     assert both["field"] == "style_reference" and "not both" in both["detail"]
+
+
+def test_the_websocket_takes_and_gives_tokens(server, speech):
+    import asyncio
+
+    from test_live_websocket import _stream
+    first, _ = asyncio.run(_stream(server, speech, False, seed=1))
+    token = first[-1]["continuations"][0]
+    continued, _ = asyncio.run(_stream(server, speech, False, seed=1, continue_from=token))
+    assert continued[-1]["type"] == "end" and continued[-1]["continuations"][0] != token
+    from livekit import last_answer
+    start = json.dumps({"type": "start", "sample_rate": 16000, "continue_from": "garbage"})
+    refused, code = asyncio.run(last_answer(server, start))
+    assert refused["type"] == "error" and refused["field"] == "continue_from" and code == 4400, refused

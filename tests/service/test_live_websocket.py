@@ -59,7 +59,9 @@ def test_real_time_speech_streams_frames_back(server, speech):
     assert header["type"] == "header" and header["seeds"] == [5] and len(header["joints"]) == len(header["parents"])
     assert end == {"type": "end", "frames": frames, "compute_seconds": end["compute_seconds"], "has_words": True,
                    "words": speech.words, "words_format": "live-words", "warnings": [],
-                   "audio_seconds": pytest.approx(speech.seconds), "frames_skipped": 0}
+                   "audio_seconds": pytest.approx(speech.seconds), "frames_skipped": 0,
+                   "continuations": end["continuations"]}
+    assert len(end["continuations"]) == 1 and end["continuations"][0]  # the sample's token (issue 41)
     assert sorted(latencies) == list(range(frames))
     # Frames come while the speech is still arriving: the typical frame within lookahead + one 100 ms
     # chunk (with room for a shared machine). The median, not the p95: one stall of the machine (seen
