@@ -33,6 +33,7 @@ nav:
       - Results as measured: lab/results.md
       - Training trials: lab/training-trials.md
       - Engine measurements: lab/engine-measurements.md
+      - Live streams that last: lab/live-streams.md
       - Earlier model cards:
           - demo v4: lab/model-cards/demo-v4.md
           - demo v5: lab/model-cards/demo-v5.md
