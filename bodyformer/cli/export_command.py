@@ -126,8 +126,14 @@ def _styles_prior(model, state: dict, windows_file: Path, corpus: Path | None):
     if not windows_file.is_file():
         raise CommandError(f"{windows_file}: missing; --prior styles needs the windows the run trained on, which "
                            "bodyformer train keeps in <run>/windows/ beside its checkpoints")
+    mirror = None
+    if state.get("train_config", {}).get("mirrored", 0.0) > 0:  # the run trained on both hands
+        from bodyformer.motion.mirror import Mirror
+        from bodyformer.train.corpus import MIRROR_FILE
+
+        mirror = Mirror.load(windows_file.parent.parent / MIRROR_FILE)
     try:
-        mu, logvar, recordings = run_window_posteriors(model, state, windows_file)
+        mu, logvar, recordings = run_window_posteriors(model, state, windows_file, mirror)
         labels = corpus / "labels.json" if corpus is not None else None
         styles = named_styles(recordings, labels) if labels is not None and labels.is_file() else ()
         return recording_mixture_prior(mu, logvar, recordings), styles

@@ -11,6 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
+MIRRORED = "/mirrored"  # the suffix of a recording's id for its windows mirrored left for right
+
 # one line each, as the Bandai Namco Research Motion Dataset's style labels mean them
 DESCRIPTIONS = {
     "active": "lively and energetic, large quick movements",
@@ -46,7 +48,8 @@ def named_styles(recording_ids: np.ndarray, labels_file: Path) -> tuple[dict, ..
     description and its components. ValueError for a recording the labels lack."""
     labels = {r["id"]: r.get("style", "") for r in json.loads(Path(labels_file).read_text())["recordings"]}
     components: dict[str, list[int]] = {}
-    for k, recording in enumerate(np.unique(np.asarray(recording_ids))):
+    for k, component in enumerate(np.unique(np.asarray(recording_ids))):
+        recording = component.removesuffix(MIRRORED)  # a recording mirrored keeps its style
         if recording not in labels:
             raise ValueError(f"{labels_file}: no recording {recording!r}")
         if labels[recording]:

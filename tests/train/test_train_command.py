@@ -5,6 +5,7 @@ import csv
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 import torch
 
@@ -151,6 +152,15 @@ def test_train_from_a_built_corpus(tmp_path):
     exported = tmp_path / "store" / "tiny" / "1"  # a kept epoch exports as best.pt does
     assert main(["export", "--checkpoint", str(run / kept[0]), "--corpus", str(corpus), "--out", str(exported),
                  "--prior-scale", "0.35"]) == 0
+    # trained on mirrored windows, each recording's mirror image is a style component of its own
+    styled = tmp_path / "store" / "tiny" / "2"
+    assert main(["export", "--checkpoint", str(run / "best.pt"), "--corpus", str(corpus), "--out", str(styled),
+                 "--prior", "styles"]) == 0
+    recordings = set(TrainingWindows.load(run / "windows" / "train.npz").recording_ids)
+    with np.load(styled / "prior.npz") as prior:
+        assert prior["component_mu"].shape[0] == 2 * len(recordings)
+    styles = json.loads((styled / "model.json").read_text())["styles"]
+    assert sorted(k for style in styles for k in style["components"]) == list(range(2 * len(recordings)))
     assert main(["evaluate", "--checkpoints", *(str(run / name) for name in kept), "--corpus", str(corpus),
                  "--out", str(report), "--num-samples", "2", "--ablation", f"exported={exported}"]) == 0
     ranked = json.loads((report / "checkpoints.json").read_text())
