@@ -74,7 +74,7 @@ def test_rest_vrma_one_file_or_a_zip(server, speech):
 def test_grpc_files_are_the_rest_files(server, speech, answer_format):
     response = server.stub().Generate(grpc_request(speech, seed=9, format=answer_format))
     rest = post(server, speech, format=answer_format, seed=9)
-    assert response.file == rest.content and not response.samples
+    assert response.file == rest.content and not any(sample.frames for sample in response.samples)  # seeds, tokens
     assert f'filename="{response.file_name}"' in rest.headers["content-disposition"]
     assert list(response.humanoid_bones) == list(humanoid_bones_from_names(response.joints))
 
@@ -97,7 +97,7 @@ def test_a_model_that_is_not_humanoid_answers_vrma_with_the_reason():
 
     header = MotionHeader(model="legless", version=1, fps=20.0, joints=["Hips"], parents=[-1], humanoid_bones=["hips"],
                           has_words=False, modes=["NS", "NS"], words=[], words_format="", warnings=[], seeds=[3],
-                          total_frames=2, audio_seconds=0.1)
+                          styles=[""], total_frames=2, audio_seconds=0.1)
     with pytest.raises(InvalidInput) as error:
         Motion(header, np.tile(np.eye(3), (1, 2, 1, 1, 1)), LeglessModel()).file("vrma")
     assert error.value.field == "format" and "leftUpperLeg" in error.value.detail
