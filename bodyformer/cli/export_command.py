@@ -26,6 +26,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                                                       "<checkpoint dir>/word_pca.npz, else <corpus>/word_pca.npz)")
     parser.add_argument("--skeleton", type=Path, help="a BVH with the model's joints (default: from --corpus)")
     parser.add_argument("--seed-frames", type=int, help="window overlap in frames (default: a tenth of the window)")
+    parser.add_argument("--encoder-context-frames", type=int,
+                        help="live streams decode in windows of this many frames, so a chunk's encoding hears at most "
+                             "that many (for a run trained with short_windows; default: the whole window)")
     parser.add_argument("--prior-scale", type=float, default=1.0,
                         help="multiply the prior's standard deviation by this (chosen on validation), so that "
                              "temperature 1 samples the spread that served best; recorded in the manifest")
@@ -73,7 +76,7 @@ def run(args: argparse.Namespace) -> int:
         evaluation={"best_val": state.get("best_val"), "prior": state.get("prior_fit", "learned"),
                     "prior_form": args.prior, "prior_scale": args.prior_scale,
                     **({"style_prior_scale": args.style_prior_scale} if args.style_prior_scale is not None else {})},
-        seed_frames=args.seed_frames, style_dims=state.get("train_config", {}).get("style_dims", 0), styles=styles,
+        seed_frames=args.seed_frames, encoder_context_frames=args.encoder_context_frames, style_dims=state.get("train_config", {}).get("style_dims", 0), styles=styles,
         gesture_tags=_gesture_tags(args.checkpoint, args.corpus, word_pca),
         **({"licence": args.licence} if args.licence else {}))
     manifest = write_version_dir(model, facts, args.out, prior=prior.scaled(spread))

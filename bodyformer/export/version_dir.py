@@ -38,6 +38,7 @@ class ModelFacts:
     licence: str = DEMO_LICENCE
     evaluation: dict | None = None
     seed_frames: int | None = None  # default: a tenth of the window
+    encoder_context_frames: int | None = None  # live windows of this many frames (None: the whole window)
     text_encoder: str = DEFAULT_TEXT_ENCODER
     pause_seconds: float = DEFAULT_PAUSE
     speech_front_end: str = DEFAULT_FRONT_END  # what the model heard of the log-mel in training
@@ -161,7 +162,7 @@ def write_version_dir(model: BodyFormer, facts: ModelFacts, directory: str | Pat
         network=Network(**{k: v for k, v in c.to_dict().items() if k not in STATED_ELSEWHERE}),
         training_data=facts.training_data, licence=facts.licence, evaluation=dict(facts.evaluation or {}),
         created=dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"), speech_front_end=facts.speech_front_end,
-        style_dims=facts.style_dims, styles=facts.styles)
+        style_dims=facts.style_dims, styles=facts.styles, encoder_context_frames=facts.encoder_context_frames)
     (directory / "MODEL_CARD.md").write_text(_model_card(manifest, c, model.num_parameters()))
     manifest.save(directory)
     if facts.gesture_tags is not None:

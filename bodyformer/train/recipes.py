@@ -29,6 +29,7 @@ class ExportStep:
     prior: str  # export --prior
     prior_scale: float = 1.0
     style_prior_scale: float | None = None
+    encoder_context_frames: int | None = None  # export --encoder-context-frames: live windows' length
 
 
 @dataclass(frozen=True)
@@ -71,7 +72,7 @@ RECIPES = {recipe.name: recipe for recipe in (
     Recipe("demo-v12", "demo v11's recipe hearing any voice: the level-normalised front-end and recording variants",
            "demo", 12, _steps(_ANY_VOICE), ExportStep("styles", 0.3, 1.0), threads=2),
     Recipe("demo-v13", "demo v12's recipe, mirrored, cut short and tagged: the hand, live windows and gesture tags",
-           "demo", 13, _steps(_V13), ExportStep("styles", 0.3, 1.0), threads=2),
+           "demo", 13, _steps(_V13), ExportStep("styles", 0.3, 1.0, encoder_context_frames=100), threads=2),
 )}
 
 
@@ -101,4 +102,6 @@ def export_arguments(recipe: Recipe, corpus: str, run: str, out: str) -> list[st
                  "--prior", recipe.export.prior, "--prior-scale", str(recipe.export.prior_scale)]
     if recipe.export.style_prior_scale is not None:
         arguments += ["--style-prior-scale", str(recipe.export.style_prior_scale)]
+    if recipe.export.encoder_context_frames is not None:
+        arguments += ["--encoder-context-frames", str(recipe.export.encoder_context_frames)]
     return arguments

@@ -154,8 +154,10 @@ def test_train_from_a_built_corpus(tmp_path):
                  "--prior-scale", "0.35"]) == 0
     # trained on mirrored windows, each recording's mirror image is a style component of its own
     styled = tmp_path / "store" / "tiny" / "2"
+    live_window = state["model_config"]["window"] // 2  # and live streams decode in windows half as long
     assert main(["export", "--checkpoint", str(run / "best.pt"), "--corpus", str(corpus), "--out", str(styled),
-                 "--prior", "styles"]) == 0
+                 "--prior", "styles", "--encoder-context-frames", str(live_window)]) == 0
+    assert json.loads((styled / "model.json").read_text())["encoder_context_frames"] == live_window
     recordings = set(TrainingWindows.load(run / "windows" / "train.npz").recording_ids)
     with np.load(styled / "prior.npz") as prior:
         assert prior["component_mu"].shape[0] == 2 * len(recordings)
