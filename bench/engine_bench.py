@@ -111,6 +111,12 @@ PAUSES = (0.6, 1.1, 0.8, 1.4, 0.7)  # seconds of silence after each sentence, in
 LONG_SECONDS = 64.0
 
 
+def short_clip() -> tuple[np.ndarray, int, list[dict]]:
+    """int16 PCM and the words of the 5 s load-test clip (CLIP, WORDS): CI's live round."""
+    pcm, rate = sf.read(CLIP, dtype="int16")
+    return pcm, rate, [{k: w[k] for k in ("word", "start", "end")} for w in json.loads(WORDS.read_text())]
+
+
 def long_stream(out: Path) -> tuple[np.ndarray, int, list[dict]]:
     """int16 PCM at 16 kHz and its words: LONG_SENTENCES spoken in turn with PAUSES between them, again
     from the first until LONG_SECONDS are full (cached in `out`)."""

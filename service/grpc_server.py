@@ -17,8 +17,7 @@ from grpc_health.v1.health import aio as health_aio
 from grpc_reflection.v1alpha import reflection
 
 from bodyformer.speech.bounded_json import JsonLimits
-from bodyformer.speech.gesture_tags import tag_name
-from bodyformer.speech.words import EngineWord, Word, WordTimings
+from bodyformer.speech.words import EngineWord, Word, WordTimings, tag_name
 from service.avatars import avatar_fields
 from service.dataplane import DataPlane
 from service.errors import InvalidInput, ServiceError, as_service_error, grpc_code

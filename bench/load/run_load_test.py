@@ -403,10 +403,10 @@ def run_live(server: Server, streams: int) -> Result:
     """`streams` GenerateLive calls at real-time pace (bench/engine_bench.py's live round, the 5 s clip in
     100 ms chunks): each one's first frame and p95 latency must be within lookahead + 100 ms."""
     sys.path.insert(0, str(HERE.parent))
-    from engine_bench import CHUNK, LOOKAHEAD, live_round
+    from engine_bench import CHUNK, LOOKAHEAD, live_round, short_clip
 
     started = time.monotonic()
-    figures = live_round(server, streams)
+    figures = live_round(server, streams, *short_clip())
     result = Result("live", "realtime", "5s", 1, streams, time.monotonic() - started, ok=figures["on_time"],
                     errors=streams - figures["on_time"], p50_ms=figures["median_p95_ms"],
                     p95_ms=figures["worst_p95_ms"])

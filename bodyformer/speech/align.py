@@ -16,8 +16,8 @@ import threading
 import numpy as np
 from scipy.signal import resample_poly
 
-from bodyformer.speech.gesture_tags import tag_name
-from bodyformer.speech.words import EngineWord, FittedWords, WordTimingError, WordTimings, check_word_count, fit_words
+from bodyformer.speech.words import (EngineWord, FittedWords, WordTimingError, WordTimings, check_word_count, fit_words,
+                                     tag_name)
 
 ALIGN_RATE = 16_000  # the acoustic model's rate
 _FRAMES_PER_SECOND = 100  # pocketsphinx's frame rate (10 ms)

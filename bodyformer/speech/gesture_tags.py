@@ -64,11 +64,6 @@ class GestureTags:
                    data["none"].astype(np.float32))
 
 
-def tag_name(text: str) -> str | None:
-    """A tag as a client wrote it, as words carry it: trimmed and lower-cased; None for an empty one."""
-    return text.strip().lower() or None
-
-
 def check_gesture_tags(words: list[Word], tags: GestureTags | None) -> None:
     """GestureTagError naming the first word whose tag `tags` (None: a version without tags) cannot honour."""
     for index, word in enumerate(words):

@@ -29,8 +29,7 @@ from collections.abc import Callable, Iterator
 from typing import Any
 
 from bodyformer.speech.bounded_json import WORD_LIMITS, JsonLimits, JsonRefused, check_size, load_json
-from bodyformer.speech.gesture_tags import tag_name
-from bodyformer.speech.words import EngineWord, Word, WordTimingError, WordTimings
+from bodyformer.speech.words import EngineWord, Word, WordTimingError, WordTimings, tag_name
 
 WORD_FORMATS = ("json-seconds", "json-milliseconds", "whisper", "whisperx", "google-stt", "polly",
                 "aws-transcribe", "azure", "deepgram", "assemblyai", "elevenlabs", "textgrid", "tsv")

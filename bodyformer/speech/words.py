@@ -315,3 +315,9 @@ def _split_overlaps(spans: list[_Span], repairs: _Repairs) -> None:
         previous.end = span.start = (previous.end + span.start) / 2
         split.append(span)
     repairs.add("split the overlap of {count} with the word before at its middle", split)
+
+
+def tag_name(text: str) -> str | None:
+    """A gesture tag as a client wrote it, as words carry it (speech.gesture_tags): trimmed and
+    lower-cased; None for an empty one."""
+    return text.strip().lower() or None

@@ -25,8 +25,7 @@ import orjson
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
 from bodyformer.speech.bounded_json import JsonRefused, load_json
-from bodyformer.speech.gesture_tags import tag_name
-from bodyformer.speech.words import Word
+from bodyformer.speech.words import Word, tag_name
 from service.avatars import avatar_fields
 from service.errors import InvalidInput, as_service_error, http_status
 from service.logs import RequestContext, request_id
